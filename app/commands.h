@@ -1,0 +1,16 @@
+// commands.h — the sds920 subcommands. Each add_*_command registers one subcommand (and
+// its options) on the CLI11 app; its implementation is in cmd_<name>.cpp.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace sds::app {
+
+void add_sim_command(CLI::App& app);    // cmd_sim.cpp: the SIMH-style console
+void add_bench_command(CLI::App& app);  // cmd_bench.cpp: emulated instruction rates
+void add_demo_command(CLI::App& app);   // cmd_demo.cpp: the bundled demo (main job for now)
+
+// Exit status for a subcommand: set by the command's callback.
+int& exit_status();
+
+}  // namespace sds::app

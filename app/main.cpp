@@ -1,0 +1,25 @@
+// main.cpp — `sds920`: one executable, one subcommand per job (commands.h).
+#include <iostream>
+
+#include "app/commands.h"
+
+namespace sds::app {
+int& exit_status() {
+  static int status = 0;
+  return status;
+}
+}  // namespace sds::app
+
+int main(int argc, char** argv) {
+  CLI::App app{"sds920 — an SDS 920 emulator and FORTRAN II system for the 1965 gasifier run"};
+  app.require_subcommand(1);
+  sds::app::add_sim_command(app);
+  sds::app::add_bench_command(app);
+  sds::app::add_demo_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  return sds::app::exit_status();
+}

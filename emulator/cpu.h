@@ -1,0 +1,190 @@
+// cpu.h — the SDS 920 (and 930) central processor, instruction-level and cycle-counted.
+//
+//   Cpu cpu(CpuConfig::sds920());        // 8.0 us memory cycle
+//   cpu.memory().write(0100, 07600200);  // LDA 200
+//   cpu.memory().write(0101, 0);         // HLT
+//   cpu.memory().write(0200, 24);
+//   cpu.regs().p = 0100;
+//   Stop s = cpu.run();                  // s.reason == StopReason::Halt, P == 0102
+//   cpu.regs().a == 24; cpu.cycles() == 3; cpu.seconds() == 24e-6
+//
+// Registers A, B, X (24 bits), P (14 bits), OV; core memory of 4K-16K words; programmed
+// operators trap to 0100+op with the mark in location 0; EOM/SKS/MIW/WIM/POT/PIN go out
+// through the IoBus (bus.h) and nowhere else. Semantics: ../shared/reference/sds920.md
+// §2-§5; every cycle count comes from the ISA table (isa.h), charged in one place,
+// Cpu::charge(), so the clock can be audited.
+//
+// The 920/930 differences are CpuConfig fields, chosen by CpuConfig::sds920()/sds930():
+// cycle time, carry into X bit 0 on ADD/SUB, memory-extension bits in BRM/POP marks, EOD.
+//
+// Known inaccuracies (all documented choices, sds920.md §12):
+//  - no priority interrupts (the memo's program uses none);
+//  - unassigned opcodes stop by default (real 920 behaviour unknown);
+//  - MUL/DIV/shift times are constants from CpuConfig, not operand-dependent;
+//  - RCH decodes the full 930 micro-operation set and ignores address bits 9-13, so that
+//    SYMBOL's combined 910/930 words (BAC 04610012) work.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "emulator/bus.h"
+#include "emulator/isa.h"
+#include "emulator/memory.h"
+
+namespace sds {
+
+struct CpuConfig {
+  Model model = k920;
+  double cycle_us = 8.0;             // 920: 8.0 (derived, sds920-timing.md §2); 930: 1.75
+  bool carry_into_x0 = false;        // ADD/SUB put the carry in X bit 0 (930, SIMH)
+  bool em_bits_in_marks = false;     // BRM/POP marks carry EM3/EM2 = 03200000 (930, SIMH)
+  bool unassigned_stops = true;      // false: treat an unassigned opcode as NOP
+  int indirect_limit = 32;           // levels before "Nested indirects exceed limit"
+  // Timing guesses that users may want to change. 0 = the ISA table's value.
+  std::uint8_t mul_cycles = 0;       // table: 4 (BR900: 32 us on the 920)
+  std::uint8_t div_cycles = 0;       // table: 10 (no 920 figure; 930 ratio)
+  std::uint8_t shift_cycles = 0;     // table: 2, flat
+  double shift_cycles_per_position = 0.0;
+  std::uint8_t brx_no_branch_extra = 1;  // manual: BRX 1 if branch, 2 if not
+  std::uint8_t pop_cycles = 2;       // fetch + store of location 0, as BRM (timing C)
+
+  static CpuConfig sds920() { return {}; }
+  static CpuConfig sds930() {
+    CpuConfig c;
+    c.model = k930;
+    c.cycle_us = 1.75;
+    c.carry_into_x0 = true;
+    c.em_bits_in_marks = true;
+    return c;
+  }
+};
+
+struct Registers {
+  Word a = 0, b = 0, x = 0;
+  Word p = 0;  // 14 bits
+  bool ov = false;
+};
+
+enum class StopReason : std::uint8_t {
+  None,
+  Halt,          // HLT executed; P is the word after it
+  Breakpoint,    // P reached a console breakpoint (before executing it)
+  StepDone,      // the requested number of instructions ran
+  Unassigned,    // an opcode this model does not have
+  IndirectLimit, // indirect chain longer than CpuConfig::indirect_limit
+  IoStall,       // an I/O instruction that can never complete
+  IoError,       // an I/O instruction the bus refused
+  CycleLimit,    // the emulated-time budget ran out
+  Interrupted,   // the host asked the run to stop (console ^E, SIGINT)
+};
+
+struct Stop {
+  StopReason reason = StopReason::None;
+  Word p = 0;            // P at the stop
+  std::string message;   // for IoStall / IoError
+};
+
+// One executed instruction as `show cpu history` prints it: registers before execution.
+struct HistoryEntry {
+  Word p, ir, a, b, x, ea;
+  bool ov;
+};
+
+class Cpu {
+ public:
+  explicit Cpu(CpuConfig cfg = CpuConfig::sds920());
+
+  const CpuConfig& config() const { return cfg_; }
+  void configure(const CpuConfig& cfg);
+
+  Registers& regs() { return r_; }
+  const Registers& regs() const { return r_; }
+  CoreMemory& memory() { return mem_; }
+  const CoreMemory& memory() const { return mem_; }
+  void attach(IoBus* bus) { bus_ = bus ? bus : &empty_bus_; }
+  IoBus& bus() { return *bus_; }
+
+  // The console's four breakpoint switches, tested by SKS 20400 (BPT1) .. 20040 (BPT4).
+  bool breakpoint_switch(int n) const { return (switches_ >> (n - 1)) & 1; }
+  void set_breakpoint_switch(int n, bool on) {
+    switches_ = on ? (switches_ | (1u << (n - 1))) : (switches_ & ~(1u << (n - 1)));
+  }
+  bool interrupts_enabled() const { return interrupts_enabled_; }
+
+  // Run until something stops the machine, at most `max_instructions` instructions and
+  // (if non-zero) until the clock reaches `cycle_limit`.
+  Stop run(std::uint64_t max_instructions = UINT64_MAX, Cycle cycle_limit = 0);
+  // Execute n instructions (fewer if something stops first).
+  Stop step(std::uint64_t n = 1);
+  // Ask a running run() to stop at the next instruction (safe from a signal handler).
+  void interrupt() { interrupt_requested_ = true; }
+
+  // Console breakpoints on addresses (SIMH `br`/`nobr`).
+  void set_breakpoint(Word addr, bool on);
+  bool breakpoint_at(Word addr) const { return breakpoints_[addr & kAddrMask] != 0; }
+  void clear_breakpoints();
+  std::vector<Word> breakpoints() const;
+
+  // Instruction history (SIMH `set cpu history=N`); 0 turns it off.
+  void set_history(std::size_t n);
+  std::size_t history_size() const { return history_.size(); }
+  // The last `n` entries, oldest first.
+  std::vector<HistoryEntry> history(std::size_t n) const;
+
+  Cycle cycles() const { return cycles_; }
+  std::uint64_t instructions() const { return instructions_; }
+  double seconds() const { return static_cast<double>(cycles_) * cfg_.cycle_us * 1e-6; }
+  void reset_clock() { cycles_ = 0, instructions_ = 0; }
+  // Power-on reset: registers cleared, OV off, interrupts off; memory and clock kept.
+  void reset();
+
+ private:
+  enum class Exec : std::uint8_t { Next, Stopped };
+
+  template <bool kDebug>
+  Stop run_loop(std::uint64_t max_instructions, Cycle cycle_limit);
+  // Executes `inst` fetched from `loc` (an EXU target keeps the EXU's location).
+  Exec execute(Word inst, Word loc, int exu_depth);
+  // Effective address; false if the indirect limit was hit (stop_ is then set).
+  bool effective(Word inst, Word& ea);
+  bool effective_shift(Word inst, Word& ea);
+  Exec io_wait(const IoStatus& st, Word loc);
+  Exec stop(StopReason why, Word p, std::string message = {});
+  Word mark(Word loc) const;  // the word BRM and POP save
+  void shift_left(Word inst, Word ea);
+  void shift_right(Word inst, Word ea);
+  void multiply(Word m);
+  void divide(Word m);
+  void register_change(Word inst);
+  Exec system_sks(Word inst, Word loc);
+  Exec system_eom(Word inst, Word loc);
+
+  // The one place where time is charged.
+  void charge(unsigned n) { cycles_ += n; }
+
+  CpuConfig cfg_;
+  Registers r_;
+  CoreMemory mem_;
+  EmptyBus empty_bus_;
+  IoBus* bus_ = &empty_bus_;
+  std::array<std::uint8_t, 128> base_cycles_{};  // by bits 2-8: opcode, or POP
+  unsigned switches_ = 0;
+  bool interrupts_enabled_ = false;
+  volatile bool interrupt_requested_ = false;
+
+  Cycle cycles_ = 0;
+  std::uint64_t instructions_ = 0;
+  Stop stop_;
+
+  std::vector<std::uint8_t> breakpoints_ = std::vector<std::uint8_t>(CoreMemory::kMaxWords);
+  std::size_t breakpoint_count_ = 0;
+  std::vector<HistoryEntry> history_;
+  std::size_t history_next_ = 0;
+  std::size_t history_filled_ = 0;
+  Word last_ea_ = 0;
+};
+
+}  // namespace sds
