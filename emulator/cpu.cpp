@@ -114,6 +114,9 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
 }
 
 Cpu::Exec Cpu::stop(StopReason why, Word p, std::string message) {
+  // An instruction that cannot execute leaves P on itself, so the operator sees it and
+  // RUN retries it (SIMH does the same); HLT leaves P on the next word.
+  if (why != StopReason::Halt) r_.p = p;
   stop_ = Stop{why, p, std::move(message)};
   return Exec::Stopped;
 }
@@ -305,7 +308,8 @@ Cpu::Exec Cpu::execute(Word inst, Word loc, int exu_depth) {
       if (!effective_shift(inst, ea)) return stop(StopReason::IndirectLimit, loc);
       last_ea_ = ea;
       const Word sub = (ea >> 11) & 7;
-      const bool valid = op7 == 066 ? (sub == 0 || sub == 4 || sub == 5) : (sub == 0 || sub == 2 || sub == 4);
+      const bool valid = op7 == 066 ? (sub == 0 || sub == 4 || sub == 5)
+                                    : (sub == 0 || sub == 2 || sub == 4 || (sub == 6 && (cfg_.model & k930)));
       if (!valid) break;
       if (cfg_.shift_cycles_per_position > 0)
         charge(static_cast<unsigned>(std::ceil((ea & kShiftCountMask) * cfg_.shift_cycles_per_position)));
@@ -320,14 +324,15 @@ Cpu::Exec Cpu::execute(Word inst, Word loc, int exu_depth) {
       SDS_EA();
       if (to_signed(r_.a) > to_signed(mem_.read(ea))) r_.p = (r_.p + 1) & kAddrMask;
       return Exec::Next;
-    case 074: {  // SKD: difference exponents and skip
+    case 074: {  // SKD: compare exponents (bits 15-23); X gets the difference of the whole
+                 // words, as SIMH does (sds_diag #37: "SKD sets all 24b of X")
       SDS_EA();
-      const std::int32_t eb = to_signed(sext9(r_.b)), em = to_signed(sext9(mem_.read(ea)));
-      if (eb < em) {
-        r_.x = from_signed(em - eb);
+      const Word m = mem_.read(ea);
+      if (to_signed(sext9(r_.b)) < to_signed(sext9(m))) {
+        r_.x = (m - r_.b) & kWordMask;
         r_.p = (r_.p + 1) & kAddrMask;
       } else {
-        r_.x = from_signed(eb - em);
+        r_.x = (r_.b - m) & kWordMask;
       }
       return Exec::Next;
     }
@@ -395,9 +400,12 @@ void Cpu::shift_left(Word, Word ea) {
   if (sub == 4) {  // LCY
     n %= 48;
     if (n) ab = ((ab << n) | (ab >> (48 - n))) & kAbMask;
-  } else if (sub == 2) {  // NOD: normalize, X counts the shifts down
+  } else if (sub == 2 || sub == 6) {  // NOD: normalize, X counts the shifts down
+    // Sub-op 6 (930 diagnostics) rotates: B bit 23 takes the old A bit 0.
+    const std::uint64_t fill = sub == 6 ? 1 : 0;
     unsigned done = 0;
-    while (done < n && !(((ab >> 47) ^ (ab >> 46)) & 1)) ab = (ab << 1) & kAbMask, ++done;
+    while (done < n && !(((ab >> 47) ^ (ab >> 46)) & 1))
+      ab = ((ab << 1) | (fill & (ab >> 47))) & kAbMask, ++done;
     r_.x = (r_.x - done) & kWordMask;
   } else {  // LSH: OV if bit 0 ever differs from the original sign
     if (n > 48) n = 48;

@@ -109,6 +109,7 @@ inline constexpr auto kTable = std::to_array<Instruction>({
   {"LSH",  006700000, 017734000, Form::Shift,     2, kBoth, 'U', "flat"},
   {"NOD",  006710000, 017734000, Form::Shift,     2, kBoth, 'U', "flat"},
   {"LCY",  006720000, 017734000, Form::Shift,     2, kBoth, 'U', "flat"},
+  {"NODC", 006730000, 017734000, Form::Shift,     2, k930,  'U', "undocumented cyclic NOD of the 930 diagnostics (SIMH)"},
   {"SKM",  007000000, 017700000, Form::Memory,    2, kBoth, 'B', "fetch + read"},
   {"LDX",  007100000, 017700000, Form::Memory,    2, kBoth, 'B', "fetch + read"},
   {"SKA",  007200000, 017700000, Form::Memory,    2, kBoth, 'B', "fetch + read"},
