@@ -32,7 +32,10 @@ endif()
 get_filename_component(SDS_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 set(SDS_SHARED_DIR "${SDS_SHARED_DIR}" CACHE PATH "The project's ../shared folder")
 
-foreach(dir emulator loader fortran model listings app)
+# Which folders to build (all by default); a developer working on one part while others
+# are mid-change can build a subset, e.g. -DSDS_SUBDIRS="emulator;app".
+set(SDS_SUBDIRS "emulator;loader;fortran;model;listings;app" CACHE STRING "folders to build")
+foreach(dir ${SDS_SUBDIRS})
   if(EXISTS "${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()

@@ -1,6 +1,8 @@
 // cpu.cpp — fetch, effective address, execute. See cpu.h for the model and its limits.
 #include "emulator/cpu.h"
 
+#include "emulator/arith.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -79,40 +81,6 @@ Stop Cpu::step(std::uint64_t n) {
   return s;
 }
 
-// The hot loop. kDebug adds breakpoints, history and the cycle limit; the plain loop
-// checks only its instruction budget and the stop flag set by execute().
-template <bool kDebug>
-Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
-  stop_ = Stop{};
-  bool first = true;  // a run that starts on a breakpoint executes it (as SIMH does)
-  while (budget) {
-    const Word loc = r_.p;
-    if constexpr (kDebug) {
-      if (!first && breakpoints_[loc]) return stop(StopReason::Breakpoint, loc), stop_;
-      if (cycle_limit && cycles_ >= cycle_limit) return stop(StopReason::CycleLimit, loc), stop_;
-      first = false;
-    }
-    if (interrupt_requested_) return stop(StopReason::Interrupted, loc), stop_;
-    const Word inst = mem_.read(loc);
-    r_.p = (loc + 1) & kAddrMask;
-    --budget;
-    if constexpr (kDebug) {
-      if (!history_.empty()) {
-        const Registers before = r_;
-        Exec e = execute(inst, loc, 0);
-        history_[history_next_] = {loc, inst, before.a, before.b, before.x, last_ea_, before.ov};
-        history_next_ = (history_next_ + 1) % history_.size();
-        history_filled_ = std::min(history_filled_ + 1, history_.size());
-        if (e == Exec::Stopped) return stop_;
-        continue;
-      }
-    }
-    if (execute(inst, loc, 0) == Exec::Stopped) return stop_;
-  }
-  stop_ = Stop{StopReason::StepDone, r_.p, {}};
-  return stop_;
-}
-
 Cpu::Exec Cpu::stop(StopReason why, Word p, std::string message) {
   // An instruction that cannot execute leaves P on itself, so the operator sees it and
   // RUN retries it (SIMH does the same); HLT leaves P on the next word.
@@ -170,10 +138,9 @@ Cpu::Exec Cpu::io_wait(const IoStatus& st, Word loc) {
   return Exec::Next;
 }
 
-Cpu::Exec Cpu::execute(Word inst, Word loc, int exu_depth) {
+[[gnu::always_inline]] inline Cpu::Exec Cpu::execute(Word inst, Word loc, int exu_depth) {
   const Word op7 = (inst >> 15) & 0177;  // P bit + opcode
   charge(base_cycles_[op7]);
-  ++instructions_;
   Word ea = 0;
 
 #define SDS_EA()                                                                 \
@@ -210,7 +177,7 @@ Cpu::Exec Cpu::execute(Word inst, Word loc, int exu_depth) {
     case 023:  // EXU: execute M[EA] as if it stood here
       SDS_EA();
       if (exu_depth >= cfg_.indirect_limit) return stop(StopReason::IndirectLimit, loc);
-      return execute(mem_.read(ea), loc, exu_depth + 1);
+      return execute_target(mem_.read(ea), loc, exu_depth + 1);
     case 030:  // YIM
     case 032: {  // WIM
       SDS_EA();
@@ -357,6 +324,58 @@ Cpu::Exec Cpu::execute(Word inst, Word loc, int exu_depth) {
   return stop(StopReason::Unassigned, loc);
 }
 
+Cpu::Exec Cpu::execute_target(Word inst, Word loc, int exu_depth) {
+  return execute(inst, loc, exu_depth);
+}
+
+// The hot loop. kDebug adds breakpoints, history and the cycle limit; the plain loop
+// checks only its instruction budget, and the host's stop request once per chunk.
+// `instructions` counts fetches from P: an EXU and its target count as one.
+template <bool kDebug>
+Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
+  constexpr std::uint64_t kChunk = 4096;
+  stop_ = Stop{};
+  bool first = true;  // a run that starts on a breakpoint executes it (as SIMH does)
+  while (budget) {
+    if (interrupt_requested_) return stop(StopReason::Interrupted, r_.p), stop_;
+    const std::uint64_t chunk = budget < kChunk ? budget : kChunk;
+    std::uint64_t left = chunk;
+    while (left) {
+      const Word loc = r_.p;
+      if constexpr (kDebug) {
+        if ((!first && breakpoints_[loc]) || (cycle_limit && cycles_ >= cycle_limit)) {
+          instructions_ += chunk - left;
+          return stop(breakpoints_[loc] && !first ? StopReason::Breakpoint : StopReason::CycleLimit, loc), stop_;
+        }
+        first = false;
+      }
+      const Word inst = mem_.read(loc);
+      r_.p = (loc + 1) & kAddrMask;
+      --left;
+      Exec e;
+      if constexpr (kDebug) {
+        const Registers before = r_;
+        e = execute(inst, loc, 0);
+        if (!history_.empty()) {
+          history_[history_next_] = {loc, inst, before.a, before.b, before.x, last_ea_, before.ov};
+          history_next_ = (history_next_ + 1) % history_.size();
+          history_filled_ = std::min(history_filled_ + 1, history_.size());
+        }
+      } else {
+        e = execute(inst, loc, 0);
+      }
+      if (e == Exec::Stopped) {
+        instructions_ += chunk - left;
+        return stop_;
+      }
+    }
+    instructions_ += chunk;
+    budget -= chunk;
+  }
+  stop_ = Stop{StopReason::StepDone, r_.p, {}};
+  return stop_;
+}
+
 void Cpu::register_change(Word inst) {
   const Word f = inst & 01777;  // bits 9-13 ignored: SYMBOL's 910-compatible words
   const Word a = r_.a, b = r_.b, x = r_.x;
@@ -420,45 +439,17 @@ void Cpu::shift_left(Word, Word ea) {
   r_.b = static_cast<Word>(ab & kWordMask);
 }
 
-// MUL, sds920.md §4.4: signed magnitude on two's-complement fractions, AB = 2*|A|*|M|.
+// MUL and DIV live in arith.h, where they are tested bit for bit.
 void Cpu::multiply(Word m) {
-  const bool neg = ((r_.a ^ m) & kSign) != 0;
-  const std::uint64_t a = (r_.a & kSign) ? negate(r_.a) : r_.a;
-  const std::uint64_t mm = (m & kSign) ? negate(m) : m;
-  if (a == 0 || mm == 0) {
-    r_.a = r_.b = 0;
-    return;
-  }
-  std::uint64_t ab = (a * mm) << 1;
-  if (neg) ab = (~ab + 1) & kAbMask;
-  else if (ab & kAbSign) r_.ov = true;  // only (-1) x (-1)
-  r_.a = static_cast<Word>((ab >> 24) & kWordMask);
-  r_.b = static_cast<Word>(ab & kWordMask);
+  const AB r = sds::multiply(r_.a, m);
+  r_.a = r.a, r_.b = r.b;
+  if (r.overflow) r_.ov = true;
 }
 
-// DIV, sds920.md §4.5: non-restoring, quotient in A, remainder (dividend's sign) in B.
 void Cpu::divide(Word m) {
-  const Word a0 = r_.a;
-  Word dh = r_.a, dl = r_.b;
-  const Word d = (m & kSign) ? negate(m) : m;
-  if (a0 & kSign) {  // 47-bit negate starting at B bit 22, B bit 23 unchanged
-    dl = (((dl ^ kWordMask) + 2) & (kWordMask & ~Word{1})) | (dl & 1);
-    dh = ((dh ^ kWordMask) + (dl <= 1 ? 1 : 0)) & kWordMask;
-  }
-  if (dh > d || (dh == d && dl) || (dh == d && !((a0 ^ m) & kSign))) r_.ov = true;
-  dh = (dh - d) & kWordMask;
-  Word q = 0;
-  for (int i = 0; i < 23; ++i) {
-    q = (q << 1) | ((dh & kSign) ? 0 : 1);
-    dh = ((dh << 1) | (dl >> 23)) & kWordMask;
-    dl = (dl << 1) & kWordMask;
-    dh = (q & 1) ? (dh - d) & kWordMask : (dh + d) & kWordMask;
-  }
-  q = (q << 1) & kWordMask;
-  if (dh & kSign) dh = (dh + d) & kWordMask;
-  else q |= 1;
-  r_.a = ((a0 ^ m) & kSign) ? negate(q) : q;
-  r_.b = (a0 & kSign) ? negate(dh) : dh;
+  const AB r = sds::divide(r_.a, r_.b, m);
+  r_.a = r.a, r_.b = r.b;
+  if (r.overflow) r_.ov = true;
 }
 
 // EOM mode 2 (sds920.md §4.11, §7.2): the CPU's own system codes.

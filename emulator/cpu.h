@@ -147,7 +147,9 @@ class Cpu {
   template <bool kDebug>
   Stop run_loop(std::uint64_t max_instructions, Cycle cycle_limit);
   // Executes `inst` fetched from `loc` (an EXU target keeps the EXU's location).
-  Exec execute(Word inst, Word loc, int exu_depth);
+  // Inlined into the run loop; EXU re-enters through the out-of-line execute_target().
+  inline Exec execute(Word inst, Word loc, int exu_depth);
+  Exec execute_target(Word inst, Word loc, int exu_depth);
   // Effective address; false if the indirect limit was hit (stop_ is then set).
   bool effective(Word inst, Word& ea);
   bool effective_shift(Word inst, Word& ea);

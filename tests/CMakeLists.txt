@@ -11,7 +11,7 @@ function(sds_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
 endfunction()
 
-foreach(dir emulator loader fortran model listings app)
+foreach(dir ${SDS_SUBDIRS} io)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})
   endif()
