@@ -207,3 +207,42 @@ TEST(SimhDifferential, TwentyThousandRandomInstructions930) {
   std::printf("[ diff     ] %d cases, %zu examined values compared, %d mismatches\n", kCases, ours.size(),
               mismatches);
 }
+
+namespace {
+std::string run_simh(const std::string& script) {
+  std::string out;
+  std::string cmd = std::string(kSimh) + " " + script + " < /dev/null 2>&1";
+  FILE* f = popen(cmd.c_str(), "r");
+  if (!f) return out;
+  char buf[4096];
+  for (std::size_t n; (n = fread(buf, 1, sizeof buf, f)) > 0;) out.append(buf, n);
+  pclose(f);
+  return out;
+}
+}  // namespace
+
+// The shared SIMH scripts examine the same values in `sds920 sim` as in /usr/bin/sds, and
+// the values the scripts' comments promise.
+TEST(SimhScripts, SharedLoopsExamineTheSameValues) {
+  const std::string dir = std::string(SDS_SHARED_DIR) + "/simh/";
+  if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " absent";
+  const bool have_simh = std::filesystem::exists(kSimh);
+  for (const char* name : {"bench_add.sim", "bench_muldiv.sim", "step_probe.sim"}) {
+    Cpu cpu;  // the 920 is the default; these loops do not depend on 930 behaviour
+    std::ostringstream out, err;
+    Console con(cpu, out, err);
+    EXPECT_EQ(con.run_script(dir + name), 0) << name << ": " << err.str();
+    const auto ours = examined_lines(out.str());
+    if (std::string(name) == "bench_add.sim") {
+      EXPECT_NE(out.str().find("HALT instruction, P: 00110 (HLT)"), std::string::npos);
+      EXPECT_EQ(ours, (std::vector<std::string>{"201:\t75000000", "203:\t77777777"}));
+      EXPECT_EQ(cpu.instructions(), 131078000u);
+    }
+    if (std::string(name) == "bench_muldiv.sim") {
+      EXPECT_EQ(ours, (std::vector<std::string>{"A:\t00002322", "B:\t00000000", "OV:\t0"}));
+    }
+    if (have_simh) {
+      EXPECT_EQ(ours, examined_lines(run_simh(dir + name))) << name;
+    }
+  }
+}
