@@ -1,0 +1,15 @@
+# sds_model — the native C++ model of the free-piston gasifier (memo §3, App. B/C/E/F).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+add_library(sds_model
+  deck.cpp
+  adaptive.cpp
+)
+target_include_directories(sds_model PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sds_model PRIVATE sds_warnings PUBLIC PkgConfig::CAIRO)
+# The 39-bit floating-point twin (fortran/float39.h) lives in the fortran library.
+if(TARGET sds_fortran)
+  target_link_libraries(sds_model PUBLIC sds_fortran)
+endif()
+target_compile_definitions(sds_model PUBLIC SDS_MODEL_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
