@@ -1,0 +1,105 @@
+// sema.h — phase 4: names, types, storage classes and the allocation of one unit.
+//
+//   UnitAst ast = parse_unit(u, d);
+//   Sema sema = analyze(ast, cards, d);
+//   sema.find("H")->common_addr == 077672      // EQUIVALENCE (H,C(26)) with COMMON C,A,B,D
+//   sema.externals == {"ACCEL", "IABS"}        // order of first reference = transfer vector
+//   Layout l = layout(sema, /*temp_words=*/6);
+//   l.addr["U"] == 020 (relative to BASE)     // INTRKPMC's PROGRAM ALLOCATION
+//
+// Rules (fortran2.md §3.2, §5.1, §5.2): type by first letter (I-N integer), 8 significant
+// characters; integer 1 word, real 2 words; COMMON downward from 077777, the first name
+// highest, each block ascending; EQUIVALENCE shares storage, also into COMMON. The data
+// area after BASE: transfer vector (one word per external, first reference order),
+// temporaries, dummy-argument slots (2 words each), arrays, integer scalars, real
+// scalars — each group in order of first appearance. Dummies are listed in their type
+// group as DUMMY; the unit's own name is an ordinary variable (the FUNCTION value).
+//
+// Known inaccuracies: EQUIVALENCE between two local variables that are both arrays is
+// allocated at the first one; statement-function dummies get slots after the unit's
+// dummies (the original's place for them was not observed).
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "fortran/ast.h"
+#include "fortran/cards.h"
+#include "fortran/diagnostics.h"
+
+namespace sds::fortran {
+
+struct Symbol {
+  enum class Kind { Variable, External, StmtFunc };
+  std::string name;
+  Kind kind = Kind::Variable;
+  Type type = Type::Real;
+  std::vector<int> dims;           // empty = scalar
+  bool dummy = false;
+  int dummy_index = -1;            // position in the SUBROUTINE/FUNCTION list
+  bool in_common = false;
+  std::uint32_t common_addr = 0;   // 077xxx address of the first word
+  int first_use = 0;               // order of first appearance
+  SourcePos pos;
+  // EQUIVALENCE to a local: the symbol shares the storage of `equiv_root` at word offset
+  Symbol* equiv_root = nullptr;
+  int equiv_offset = 0;
+  bool is_unit_name = false;
+  bool called = false;             // External used in CALL (subroutine)
+  int words() const {
+    int n = 1;
+    for (int d : dims) n *= d;
+    return n * (type == Type::Real ? 2 : 1);
+  }
+  int elem_words() const { return type == Type::Real ? 2 : 1; }
+  bool array() const { return !dims.empty(); }
+};
+
+struct StmtFunc {
+  Symbol* sym = nullptr;
+  std::vector<std::string> dummies;
+  std::vector<Type> dummy_types;
+  const Stmt* stmt = nullptr;
+  int first_slot = 0;              // index of its first dummy slot
+};
+
+struct Sema {
+  const UnitAst* ast = nullptr;
+  std::map<std::string, std::unique_ptr<Symbol>> symbols;
+  std::vector<Symbol*> order;              // all variables, first appearance order
+  std::vector<Symbol*> externals;          // transfer-vector order
+  std::vector<Symbol*> common;             // COMMON statement order
+  std::vector<Symbol*> common_listing;     // COMMON ALLOCATION order (then equivalenced)
+  std::vector<Symbol*> dummies;            // SUBROUTINE/FUNCTION argument order
+  std::vector<StmtFunc> stmt_funcs;
+  std::uint32_t common_low = 0100000;      // lowest COMMON address used (0100000 = none)
+  std::map<int, const Stmt*> labels;       // statement number -> statement
+  Symbol* find(const std::string& name) const {
+    auto it = symbols.find(name);
+    return it == symbols.end() ? nullptr : it->second.get();
+  }
+  int dummy_slots() const;                 // unit dummies + statement-function dummies
+};
+
+// Resolves names and types, checks labels, DO nesting and declarations. Errors go to
+// diags; the returned Sema is usable for the listing even when there are errors.
+std::unique_ptr<Sema> analyze(const UnitAst& ast, Diagnostics& diags);
+
+// The data area once the code generator knows how many temporary words it needs.
+struct Layout {
+  int tv = 0, temps = 0, slots = 0, arrays = 0, ints = 0, reals = 0, size = 0;  // BASE-relative
+  std::map<const Symbol*, int> addr;       // BASE-relative address of local storage / slots
+  int temp_base() const { return tv; }
+};
+Layout layout(const Sema& sema, int temp_words);
+
+// PROGRAM ALLOCATION, COMMON ALLOCATION and SUBPROGRAMS REQUIRED as the original typed
+// them (fortran2.md §3.1; goldens S1, S4).
+std::string allocation_listing(const Sema& sema, const Layout& l);
+
+Type implicit_type(const std::string& name);
+
+}  // namespace sds::fortran
