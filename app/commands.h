@@ -9,7 +9,6 @@ namespace sds::app {
 void add_sim_command(CLI::App& app);    // cmd_sim.cpp: the SIMH-style console
 void add_bench_command(CLI::App& app);  // cmd_bench.cpp: emulated instruction rates
 void add_demo_command(CLI::App& app);   // cmd_demo.cpp: the bundled demo (main job for now)
-void add_model_command(CLI::App& app);  // cmd_model.cpp: the native gasifier model
 
 // Exit status for a subcommand: set by the command's callback.
 int& exit_status();
