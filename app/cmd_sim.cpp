@@ -2,7 +2,7 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "emulator/console.h"
+#include "emulator/machine.h"
 
 namespace sds::app {
 
@@ -13,9 +13,11 @@ void add_sim_command(CLI::App& app) {
   cmd->add_option("script", script, "SIMH command script (.sim)");
   cmd->add_option("--cpu", model, "CPU model before the script runs")->check(CLI::IsMember({"920", "930"}));
   cmd->callback([] {
-    Cpu cpu(model == "930" ? CpuConfig::sds930() : CpuConfig::sds920());
-    Console console(cpu, std::cout, std::cerr);
+    // The whole machine: CPU, W buffer and peripherals (emulator/machine.h).
+    Machine machine(std::cout, std::cerr, model == "930" ? CpuConfig::sds930() : CpuConfig::sds920());
+    Console& console = machine.console();
     exit_status() = script.empty() ? console.run_interactive(std::cin) : console.run_script(script);
+    machine.finish();
   });
 }
 

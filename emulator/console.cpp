@@ -333,7 +333,9 @@ Stop Console::run_machine(std::uint64_t max_instructions) {
   Stop s = cpu_.run(max_instructions);
   std::signal(SIGINT, old);
   g_running = nullptr;
-  out_ << '\n' << stop_message(s) << '\n';
+  bool print = true;
+  for (auto& f : stop_hooks_) print = f(s) && print;
+  if (print) out_ << '\n' << stop_message(s) << '\n';
   out_.flush();
   return s;
 }

@@ -54,6 +54,9 @@ class Console {
   void add_set_handler(const std::string& device, Handler h) { set_[device] = std::move(h); }
   void add_show_handler(const std::string& device, Handler h) { show_[device] = std::move(h); }
   void on_reset(std::function<void()> f) { reset_hooks_.push_back(std::move(f)); }
+  // Called after every run of the machine, before the stop message; a hook returning
+  // false suppresses the message (an EXPECT match stops silently, as in SIMH).
+  void on_stop(std::function<bool(const Stop&)> f) { stop_hooks_.push_back(std::move(f)); }
 
   // Runs the CPU (P already set) and prints the stop message; used by go/c/step/boot.
   Stop run_machine(std::uint64_t max_instructions = UINT64_MAX);
@@ -84,6 +87,7 @@ class Console {
   std::map<std::string, Handler> set_;
   std::map<std::string, Handler> show_;
   std::vector<std::function<void()>> reset_hooks_;
+  std::vector<std::function<bool(const Stop&)>> stop_hooks_;
   std::string where_;  // "file:line" of the line being executed, for messages
   bool exited_ = false;
 };

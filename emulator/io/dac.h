@@ -1,0 +1,115 @@
+// dac.h — the 6-channel D-A converter, the XY plotter on channels 1-2 and the memory
+// oscilloscope, as defined in docs/DA-CONVERTER.md (not a historical interface).
+//
+//   DaConverter dac;  io.add(&dac);              // units 071-076 channels, 077 plotter
+//   // EOM 014077 (pen down) / EOM 010071 / POT X / EOM 010072 / POT Y / SKS 014077
+//   dac.plotter().strokes()                       // the ink on the paper, 0..1 units
+//   dac.attach_plot("fig.png"); dac.render();      // Cairo PNG (or .svg, .pdf)
+//   dac.attach_csv("da.csv");                      // seconds,channel,volts,word
+//
+// POT word: bits 0-11 a 12-bit two's-complement fraction of full scale (±10 V).
+// Channel 1 latches X; channel 2 loads Y and sends (X,Y) to the plotter, whose pen
+// slews at 20 in/s over 10 x 10 in paper with zero at the lower left; pen up/down
+// takes 25 ms; a D-A channel settles in 20 us (a POT to it before then waits).
+//
+// Known inaccuracies: all of it is a plausible definition (the lab's hardware is
+// unknown); the pen has no acceleration limit or overshoot; pictures are rendered at
+// stops, not continuously.
+#pragma once
+
+#include <array>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "emulator/io/io_system.h"
+
+namespace sds::io {
+
+struct PlotPoint {
+  double x, y;
+};
+
+// The XY recorder: a servo pen following a target, in emulated seconds.
+class Plotter {
+ public:
+  void move_to(double t, double x, double y);  // new target (fractions of full scale)
+  void pen(double t, bool down);               // takes effect pen_seconds later
+  bool ready(double t);                        // at its target and the pen settled
+  void advance(double t);                      // move the pen up to time t
+  void complete();                             // let every motion finish
+  // Time at which ready() becomes true, given no new commands.
+  double ready_time() const;
+  const std::vector<std::vector<PlotPoint>>& strokes() const { return strokes_; }
+  PlotPoint position() const { return pos_; }
+  bool pen_down() const { return down_; }
+  void clear();
+
+  double inches_per_second = 20.0;
+  double paper_inches = 10.0;
+  double pen_seconds = 0.025;
+
+ private:
+  void step_to(double t);
+  PlotPoint pos_{0, 0}, target_{0, 0};
+  double t_ = 0;
+  bool down_ = false;
+  bool pen_pending_ = false, pen_next_ = false;
+  double pen_at_ = 0;
+  std::vector<std::vector<PlotPoint>> strokes_;
+};
+
+struct DaSample {
+  double seconds;
+  int channel;
+  double volts;
+  Word word;
+};
+
+class DaConverter final : public Device {
+ public:
+  DaConverter() : Device("DAC") {}
+  bool has_unit(unsigned u) const override { return u >= 071 && u <= 077; }
+  IoStatus connect(unsigned unit, Word inst, Cycle now) override;
+  void disconnect(Cycle) override {}
+  IoStatus command(Word inst, Cycle now) override;
+  IoStatus test(Word inst, unsigned cond, Cycle now, bool& skip) override;
+  IoStatus pot(Word value, Cycle now) override;
+  void flush() override;
+  void finish() override;
+
+  static double fraction(Word w);  // bits 0-11 as a fraction of full scale
+  Plotter& plotter() { return plotter_; }
+  const std::vector<DaSample>& samples() const { return samples_; }
+  double volts(int channel) const { return volts_.at(static_cast<std::size_t>(channel)); }
+
+  bool attach_csv(const std::string& path, std::string& error);
+  bool attach_plot(const std::string& path, std::string& error);
+  bool attach_scope(const std::string& path, std::string& error);
+  void detach_csv();
+  void detach_plot();
+  void detach_scope();
+  // Renders the attached plot/scope pictures now (also done by flush()).
+  bool render(std::string* error = nullptr);
+  std::string describe() const;
+
+  double settle_seconds = 20e-6;
+
+ private:
+  int channel_ = 0;  // alerted channel 1-6
+  std::array<double, 7> volts_{};
+  std::array<Cycle, 7> settled_{};
+  double x_latch_ = 0;
+  Plotter plotter_;
+  std::vector<DaSample> samples_;
+  std::ofstream csv_;
+  std::string plot_path_, scope_path_;
+  Cycle last_now_ = 0;
+};
+
+// Draws strokes on 10 x 10 in paper into PNG/SVG/PDF (by the file's extension).
+bool render_plot(const std::vector<std::vector<PlotPoint>>& strokes, const std::string& path, std::string& error);
+// The memory oscilloscope: samples against time, ±10 V vertical.
+bool render_scope(const std::vector<DaSample>& samples, const std::string& path, std::string& error);
+
+}  // namespace sds::io

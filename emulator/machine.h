@@ -1,0 +1,99 @@
+// machine.h — an SDS 920 with its peripherals and the operator's console.
+//
+//   Machine m(std::cout, std::cerr);           // 920, 8K, typewriter on stdout
+//   m.console().execute("att cr decks/fortran/fort,decks/fortran/hello.cbn");
+//   m.console().execute("att -n cp hello.bo");
+//   m.console().execute("boot cr");            // FILL from the card reader
+//   // ... "HALT instruction, P: 00224 (BRU 223)"; hello.bo holds the object deck
+//
+// The Machine owns the Cpu, the IoSystem (W buffer) and the devices, and teaches the
+// console (emulator/console.h) the device commands SIMH spells the same way:
+//   att [-n] cr FILE[,FILE...]   stack decks in the card reader (CBN or text)
+//   att [-n] cp|ptp|lpt FILE     punch/printer output (always a new file)
+//   att ptr FILE                 paper tape to read
+//   att tty FILE                 copy of everything the typewriter prints
+//   att dac|plot|scope FILE      D-A samples (CSV), plotter / oscilloscope picture
+//   det DEV | det all            detach (output files are completed)
+//   boot cr | boot ptr           FILL (sds-software README §4; sds920.md §9.1)
+//   show cr|cp|ptr|ptp|lpt|tty|chan|dac   device state
+//   set tty cps=N, set cr cpm=N, set ptr cps=N, set ptp cps=N, set lpt lpm=N
+//   expect [N] "text"            stop (silently) when the typewriter has printed
+//                                `text` N times (SIMH EXPECT, the form the goldens use)
+//   type "text"                  the operator types text (\r = carriage return)
+// At every stop the devices are brought up to the stop's cycle and their files
+// flushed, so transcripts, punch, printer and plot files are complete after a halt,
+// an error or SIGINT. Operator messages (reader empty, end of tape) go to `err`.
+//
+// Known inaccuracies: see io_system.h and devices.h; the D-A interface is a
+// definition (docs/DA-CONVERTER.md).
+#pragma once
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "emulator/console.h"
+#include "emulator/cpu.h"
+#include "emulator/io/dac.h"
+#include "emulator/io/devices.h"
+#include "emulator/io/io_system.h"
+
+namespace sds {
+
+class Machine {
+ public:
+  Machine(std::ostream& out, std::ostream& err, CpuConfig cfg = CpuConfig::sds920());
+  ~Machine();
+  Machine(const Machine&) = delete;
+  Machine& operator=(const Machine&) = delete;
+
+  Cpu& cpu() { return cpu_; }
+  Console& console() { return *console_; }
+  io::IoSystem& io() { return io_; }
+  io::Typewriter& typewriter() { return tty_; }
+  io::CardReader& card_reader() { return cr_; }
+  io::CardPunch& card_punch() { return cp_; }
+  io::PaperTapeReader& tape_reader() { return ptr_; }
+  io::PaperTapePunch& tape_punch() { return ptp_; }
+  io::LinePrinter& printer() { return lpt_; }
+  io::DaConverter& dac() { return dac_; }
+
+  // Whether the typewriter's output is also written to `out` (the console).
+  void set_echo_typewriter(bool on) { echo_ = on; }
+  // Brings the devices to the CPU's clock and flushes every file (called at stops).
+  void sync();
+  // Completes and closes everything (also done by the destructor).
+  void finish();
+
+ private:
+  std::string cmd_attach(const std::vector<std::string>& w);
+  std::string cmd_detach(const std::vector<std::string>& w);
+  std::string cmd_boot(const std::vector<std::string>& w);
+  std::string cmd_expect(const std::vector<std::string>& w);
+  std::string cmd_type(const std::vector<std::string>& w);
+  std::string set_device(const std::vector<std::string>& w);
+  void expect_check(const std::string& s);
+
+  std::ostream& out_;
+  std::ostream& err_;
+  Cpu cpu_;
+  io::IoSystem io_;
+  io::Typewriter tty_;
+  io::PaperTapeReader ptr_;
+  io::PaperTapePunch ptp_;
+  io::CardReader cr_;
+  io::CardPunch cp_;
+  io::LinePrinter lpt_;
+  io::DaConverter dac_;
+  std::unique_ptr<Console> console_;
+  bool echo_ = true;
+  bool finished_ = false;
+
+  // expect
+  std::string expect_text_;
+  unsigned expect_left_ = 0;
+  std::string expect_window_;
+  bool expect_fired_ = false;
+};
+
+}  // namespace sds
