@@ -129,9 +129,9 @@ Real39 fld(Real39 x, Real39 y) {
   const std::int64_t yh = y.hi(), yl = low_word(y);
   const std::int64_t n = x.fraction() << 7;   // the halved dividend as DIV sees it
   const std::int64_t q = n / yh, r = n % yh;  // DIV: quotient, remainder
-  const std::int64_t t = r - mul_high(q, yl);
-  const std::int64_t q2 = (t * (std::int64_t{1} << 23)) / yh;  // DIV of t:0, truncating
-  const Real39 res = normalise(q * (std::int64_t{1} << 24) + 2 * q2, x.exponent() - y.exponent() + 1);
+  const std::int64_t t = r - mul_high(q, yl);  // in (-2^23, 2^23)
+  const std::int64_t q2 = (t * (std::int64_t{1} << 22)) / yh;  // DIV of (t:0)/2, truncating
+  const Real39 res = normalise(q * (std::int64_t{1} << 24) + 4 * q2, x.exponent() - y.exponent() + 1);
   return neg ? fln(res) : res;
 }
 

@@ -36,8 +36,9 @@
 //     920's product; the AL*ML product is dropped), NORMALISE(P, ex + ey), negate.
 //   FLD  x / y: y == 0 -> OVERFLOW (the memo divides by a zero PERIOD and goes on);
 //     x == 0 -> 0. On magnitudes: N = 48-bit form of x halved; q,r = DIV(N, yh);
-//     t = r - A(MUL(q, yl)); q2 = DIV(t:0, yh); P = q*2^24 + 2*q2 (borrow from q when
-//     q2 < 0), NORMALISE(P, ex - ey + 1), negate. This is RT63's Q + (R - Q*ML)/MH.
+//     t = r - A(MUL(q, yl)), in (-2^23, 2^23); q2 = DIV((t:0)/2, yh) (halved so that DIV
+//     cannot overflow); P = q*2^24 + 4*q2 (double-length, borrow/carry into q),
+//     NORMALISE(P, ex - ey + 1), negate. This is RT63's Q + (R - Q*ML)/MH.
 //   FLOAT i: NORMALISE(i * 2^24, 23) — exact.  FIX x: truncation towards zero; |x| < 1
 //     -> 0; E > 23 -> OVERFLOW, result 037777777 or 040000000.
 //   Decimal input (parse_real, the run-time's 236SYS): digits accumulate as v = v*10 +

@@ -1,3 +1,17 @@
 sds_add_test(test_float39
   SOURCES float39_test.cpp
   LIBS sds_fortran sds_emulator)
+if(TARGET sds_loader)
+  sds_add_test(test_runtime
+    SOURCES runtime_test.cpp
+    LIBS sds_fortran sds_loader sds_emulator)
+endif()
+
+# The FORTRAN II compiler: phases, original's goldens, diagnostics, corpus/*.f.
+sds_add_test(test_fortran_compiler
+  SOURCES compiler_test.cpp
+  LIBS sds_fortran sds_emulator)
+if(TARGET sds_loader)
+  target_link_libraries(test_fortran_compiler PRIVATE sds_loader)
+  target_compile_definitions(test_fortran_compiler PRIVATE SDS_HAVE_ASSEMBLER=1)
+endif()

@@ -1,0 +1,534 @@
+* FLOAT.S -- THE FLOATING-POINT AND INTEGER POPS OF THE FORTRAN II RUN-TIME.
+*
+* EXAMPLE: A:B = 1.5 (A=30000000 B=00000001), Y = 2.5 AT 3000 (00000002 24000000):
+*     FLM 3000  GIVES A=36000000 B=00000003 (3.75); FLD 3000 ON 1.0 GIVES 0.4.
+*
+* THE ALGORITHMS ARE THOSE OF FORTRAN/FLOAT39.H (NORMALISE, FLA, FLM, FLD, FLOAT, FIX),
+* WRITTEN ONCE THERE; FLOAT39.CPP IS THE BIT-EXACT C++ TWIN AND TESTS/FORTRAN/
+* RUNTIME_TEST.CPP COMPARES THE TWO ON 100,000 RANDOM OPERAND PAIRS PER POP.
+* REAL = 2 WORDS, LOW WORD (15 FRACTION BITS + EXPONENT IN BITS 15-23) AT THE LOWER
+* ADDRESS, A:B = HIGH:LOW (FORTRAN2.MD 4.2). POP NUMBERS FROM FORTRAN/RUNTIME_ABI.H
+* (FORTRAN2.MD 4.3). ENTRY: LOCATION 0 HOLDS THE MARK, EAX* 0 GIVES THE OPERAND
+* ADDRESS; THE REAL-OPERAND POPS DOUBLE X FIRST (2-WORD ELEMENTS). EVERY HANDLER
+* RETURNS THROUGH EXIT: X RESTORED, OV RESET, BRR 0.
+*
+* KNOWN INACCURACIES: RT63'S OWN INSTRUCTION SEQUENCES WERE NOT AVAILABLE; THESE FOLLOW
+* ITS DESCRIPTION (TRUNCATION, NO AL*ML TERM, Q+(R-Q*ML)/MH), SO TIMES AND LAST BITS MAY
+* DIFFER FROM THE 1965 CODE. XDV BY ZERO SETS THE INDICATOR AND GIVES 0. THE OVERFLOW
+* INDICATOR (017) IS SET TO 1.
+*
+         IDENT  FLOATPOP
+         AORG   017
+OVIND    DATA   0
+* ------------------------------------------------------------ POP VECTOR (0100-0157)
+         ORG    0104
+         BRU    XSTH
+         BRU    FSTH
+         ORG    0107
+         BRU    STDH
+         ORG    0122
+         BRU    LTFH
+         BRU    LTXH
+         ORG    0125
+         BRU    LDPH
+         BRU    FTAH
+         ORG    0131
+         BRU    FLAH
+         BRU    FTSH
+         ORG    0135
+         BRU    FLSH
+         BRU    FTMH
+         ORG    0140
+         BRU    XMPH
+         BRU    FLMH
+         BRU    FTDH
+         ORG    0144
+         BRU    XDVH
+         BRU    FLDH
+         ORG    0147
+         BRU    FLNH
+* ------------------------------------------------------------ HANDLERS
+         ORG    01000
+LDPH     BRM    REALEA
+         LDA    1,2
+         LDB    0,2
+         BRU    EXIT
+STDH     STA    XH
+         BRM    REALEA
+         LDA    XH
+         STA    1,2
+         STB    0,2
+         BRU    EXIT
+FLNH     STX    SAVX
+         BRM    NEGAB
+         BRU    EXIT
+LTFH     STX    SAVX
+         EAX*   0
+         LDA    0,2
+         BRM    FLOATA
+         BRU    EXIT
+LTXH     BRM    REALEA
+         LDA    1,2
+         LDB    0,2
+         BRM    FIXAB
+         BRU    EXIT
+XSTH     STX    SAVX
+         BRM    FIXAB
+         STA    XR
+         LDX    SAVX
+         EAX*   0
+         LDA    XR
+         STA    0,2
+         BRU    EXIT
+FSTH     STX    SAVX
+         BRM    FLOATA
+         STA    XH
+         LDX    SAVX
+         BRM    REALEA
+         LDA    XH
+         STA    1,2
+         STB    0,2
+         BRU    EXIT
+XMPH     STX    SAVX
+         EAX*   0
+         MUL    0,2
+         RSH    1
+         CBA
+         BRU    EXIT
+XDVH     STX    SAVX
+         EAX*   0
+         STA    T1
+         LDA    0,2
+         SKE    =0
+         BRU    XDV1
+         LDA    =1
+         STA    OVIND
+         CLA
+         BRU    EXIT
+XDV1     LDA    T1
+         CLB
+         RSH    23
+         DIV    0,2
+         BRU    EXIT
+* REAL OPERAND INTO YH/YL, X INTO A:B AT XH/XL
+FLAH     BRM    GETY
+         BRU    FADD
+FLSH     BRM    GETY
+         BRM    NEGY
+         BRU    FADD
+FLMH     BRM    GETY
+         BRU    FMUL
+FLDH     BRM    GETY
+         BRU    FDIV
+* INTEGER OPERAND, FLOATED INTO YH/YL
+FTAH     BRM    GETI
+         BRU    FADD
+FTSH     BRM    GETI
+         BRM    NEGY
+         BRU    FADD
+FTMH     BRM    GETI
+         BRU    FMUL
+FTDH     BRM    GETI
+         BRU    FDIV
+*
+EXIT     LDX    SAVX
+         ROV
+         BRR    0
+FZERO    CLA
+         CLB
+         BRU    EXIT
+* ------------------------------------------------------------ OPERAND FETCH
+* REALEA: X = ADDRESS OF THE 2-WORD OPERAND, THE CALLER'S X DOUBLED (KEPT IN SAVX).
+* A IS LOST, B KEPT.
+REALEA   DATA   0
+         STX    SAVX
+         CXA
+         STA    T1
+         ADD    T1
+         CAX
+         EAX*   0
+         BRR    REALEA
+* GETY: XH/XL = A:B, YH/YL = THE REAL OPERAND.
+GETY     DATA   0
+         STA    XH
+         STB    XL
+         BRM    REALEA
+         LDA    1,2
+         STA    YH
+         LDA    0,2
+         STA    YL
+         BRR    GETY
+* GETI: XH/XL = A:B, YH/YL = FLOAT OF THE INTEGER OPERAND (X NOT DOUBLED).
+GETI     DATA   0
+         STA    XH
+         STB    XL
+         STX    SAVX
+         EAX*   0
+         LDA    0,2
+         BRM    FLOATA
+         STA    YH
+         STB    YL
+         BRR    GETI
+* NEGY: YH/YL = -YH/YL.
+NEGY     DATA   0
+         LDA    YH
+         LDB    YL
+         BRM    NEGAB
+         STA    YH
+         STB    YL
+         BRR    NEGY
+* ------------------------------------------------------------ FLA  (FLOAT39.H FLA)
+FADD     LDA    YH
+         SKE    =0
+         BRU    FA1
+         LDA    XH
+         LDB    XL
+         BRU    EXIT
+FA1      LDA    XH
+         SKE    =0
+         BRU    FA2
+         LDA    YH
+         LDB    YL
+         BRU    EXIT
+FA2      LDB    XL
+         STE
+         STB    XL
+         STX    EX
+         LDB    YL
+         STE
+         STB    YL
+         STX    EY
+         LDA    EX
+         SUB    EY
+         SKA    =040000000
+         BRU    FASWAP
+* X HAS THE LARGER EXPONENT, A = D = EX-EY >= 0 (AT MOST 48 IS ENOUGH FOR RSH)
+FA3      SKG    =48
+         BRU    FA4
+         LDA    =48
+FA4      CAX
+         LDA    YH
+         LDB    YL
+         RSH    1,2
+         STA    SH
+         STB    SL
+         LDA    XH
+         LDB    XL
+         RSH    1
+         STA    RH
+         STB    PL
+* DOUBLE-LENGTH SUM: LOW WORDS UNSIGNED, CARRY INTO THE HIGH SUM (THE HALVED HIGH
+* WORDS CANNOT OVERFLOW)
+         ADD    SH
+         STA    RH
+         LDA    PL
+         ADD    SL
+         STA    RL
+         SKN    PL
+         BRU    FA5
+         SKN    SL
+         BRU    FA6
+         BRU    FACY
+FA5      SKN    SL
+         BRU    FANORM
+FA6      SKN    RL
+         BRU    FACY
+         BRU    FANORM
+FACY     MIN    RH
+FANORM   LDA    EX
+         ADD    =1
+         STA    T1
+         LDX    T1
+         LDA    RH
+         LDB    RL
+         BRM    NORM
+         BRU    EXIT
+FASWAP   LDA    XH
+         XMA    YH
+         STA    XH
+         LDA    XL
+         XMA    YL
+         STA    XL
+         LDA    EX
+         XMA    EY
+         STA    EX
+         SUB    EY
+         BRU    FA3
+* ------------------------------------------------------------ FLM  (FLOAT39.H FLM)
+FMUL     LDA    XH
+         SKE    =0
+         BRU    FM1
+         BRU    FZERO
+FM1      LDA    YH
+         SKE    =0
+         BRU    FM2
+         BRU    FZERO
+FM2      BRM    MAGS
+         LDA    XH
+         MUL    YH
+         RSH    1
+         STA    RH
+         STB    RL
+         LDA    XH
+         MUL    YLP
+         STA    C2
+         LDA    XLP
+         MUL    YH
+         STA    C3
+* RH:RL = XH*YH (THE HALVED PRODUCT), + C2 + C3 WITH CARRIES
+         LDA    RL
+         ADD    C2
+         STA    T1
+         SKN    RL
+         BRU    FM7
+         SKN    T1
+         MIN    RH
+FM7      LDA    T1
+         STA    RL
+         ADD    C3
+         STA    T1
+         SKN    RL
+         BRU    FM8
+         SKN    T1
+         MIN    RH
+FM8      LDA    EX
+         ADD    EY
+         ADD    =1
+         STA    T2
+         LDX    T2
+         LDA    RH
+         LDB    T1
+         BRM    NORM
+         SKN    SGN
+         BRU    EXIT
+         BRM    NEGAB
+         BRU    EXIT
+* ------------------------------------------------------------ FLD  (FLOAT39.H FLD)
+FDIV     LDA    YH
+         SKE    =0
+         BRU    FD1
+         LDA    =1
+         STA    OVIND
+         LDA    XH
+         SKA    =040000000
+         BRU    FDOVN
+         LDA    =037777777
+         LDB    =077777377
+         BRU    EXIT
+FDOVN    LDA    =040000000
+         LDB    =01377
+         BRU    EXIT
+FD1      LDA    XH
+         SKE    =0
+         BRU    FD2
+         BRU    FZERO
+FD2      BRM    MAGS
+         LDA    XH
+         LDB    XL
+         RSH    1
+         DIV    YH
+         STA    Q1
+         STB    R1
+         MUL    YLP
+         STA    T1
+* T = R - A(Q*ML) LIES IN (-2**23, 2**23): DIVIDE T/2 SO THAT DIV CANNOT OVERFLOW,
+* THEN P = Q*2**24 + 4*Q2 (RSH 22 FORMS 4*Q2 DOUBLE-LENGTH, ITS HIGH PART -2..1)
+         LDA    R1
+         SUB    T1
+         CLB
+         RSH    1
+         DIV    YH
+         CLB
+         RSH    22
+         STB    T1
+         ADD    Q1
+         STA    RH
+         LDA    EX
+         SUB    EY
+         ADD    =1
+         STA    T2
+         LDX    T2
+         LDA    RH
+         LDB    T1
+         BRM    NORM
+         SKN    SGN
+         BRU    EXIT
+         BRM    NEGAB
+         BRU    EXIT
+* MAGS: SGN = SIGN OF THE PRODUCT/QUOTIENT; XH/XL, YH/YL MADE POSITIVE; EX, EY THE
+* EXPONENTS, XL/YL THE LOW FRACTIONS ONLY; XLP/YLP THEM AS POSITIVE WORDS (BITS 1-15).
+MAGS     DATA   0
+         LDA    XH
+         EOR    YH
+         STA    SGN
+         LDA    XH
+         SKA    =040000000
+         BRU    MG1
+         BRU    MG2
+MG1      LDB    XL
+         BRM    NEGAB
+         STA    XH
+         STB    XL
+MG2      LDA    YH
+         SKA    =040000000
+         BRU    MG3
+         BRU    MG4
+MG3      LDB    YL
+         BRM    NEGAB
+         STA    YH
+         STB    YL
+MG4      LDB    XL
+         STE
+         STX    EX
+         STB    XL
+         LDB    YL
+         STE
+         STX    EY
+         STB    YL
+         LDA    XL
+         RSH    1
+         ETR    =037777400
+         STA    XLP
+         LDA    YL
+         RSH    1
+         ETR    =037777400
+         STA    YLP
+         BRR    MAGS
+* ------------------------------------------------------------ NORMALISE
+* NORM: A:B = 48-BIT VALUE P (EXPONENT FIELD PART OF IT), X = EXPONENT E. RETURNS THE
+* REAL IN A:B (FLOAT39.H NORMALISE): NOD, TRUNCATE TO 39 BITS, -1.0 TO -0.5*2, RANGE.
+NORM     DATA   0
+         NOD    48
+         SKE    =0
+         BRU    NM1
+         CLB
+         BRR    NORM
+NM1      STA    NT
+         CBA
+         ETR    =077777000
+         CAB
+         LDA    NT
+         SKE    =040000000
+         BRU    NM2
+         SKB    =077777777
+         BRU    NM2
+         CXA
+         ADD    =1
+         CAX
+         LDA    =060000000
+NM2      STA    NT
+         CXA
+         SKG    =255
+         BRU    NM3
+         LDA    =1
+         STA    OVIND
+         LDA    NT
+         SKA    =040000000
+         BRU    NMOVN
+         LDA    =037777777
+         LDB    =077777377
+         BRR    NORM
+NMOVN    LDA    =040000000
+         LDB    =01377
+         BRR    NORM
+NM3      SKG    =-257
+         BRU    NMZERO
+         LDA    NT
+         LDE
+         BRR    NORM
+NMZERO   CLA
+         CLB
+         BRR    NORM
+* NEGAB: A:B = -A:B (39-BIT TWO'S COMPLEMENT, EXPONENT KEPT; EXACT).
+NEGAB    DATA   0
+         SKE    =0
+         BRU    NG1
+         BRR    NEGAB
+NG1      STA    NH
+         CBA
+         ETR    =077777000
+         SKE    =0
+         BRU    NG2
+         LDA    NH
+         CNA
+         BRR    NEGAB
+NG2      CNA
+         STA    NT
+         CBA
+         ETR    =0777
+         MRG    NT
+         CAB
+         LDA    NH
+         EOR    =077777777
+         BRR    NEGAB
+* FLOATA: A:B = FLOAT(A), EXACT.
+FLOATA   DATA   0
+         CLB
+         LDX    =23
+         BRM    NORM
+         BRR    FLOATA
+* FIXAB: A = FIX(A:B), TRUNCATION TOWARDS ZERO; E > 23 SETS THE INDICATOR.
+FIXAB    DATA   0
+         SKE    =0
+         BRU    FX1
+         BRR    FIXAB
+FX1      STA    FXH
+         STE
+         CXA
+         SKG    =0
+         BRU    FXZERO
+         SKG    =23
+         BRU    FX2
+         LDA    =1
+         STA    OVIND
+         LDA    FXH
+         SKA    =040000000
+         BRU    FXOVN
+         LDA    =037777777
+         BRR    FIXAB
+FXOVN    LDA    =040000000
+         BRR    FIXAB
+FXZERO   CLA
+         BRR    FIXAB
+FX2      STA    T1
+         LDA    =23
+         SUB    T1
+         STA    T1
+         LDA    FXH
+         SKA    =040000000
+         BRU    FXNEG
+         LDX    T1
+         RSH    0,2
+         BRR    FIXAB
+FXNEG    BRM    NEGAB
+         LDX    T1
+         RSH    0,2
+         CNA
+         BRR    FIXAB
+* ------------------------------------------------------------ WORKING CELLS
+SAVX     DATA   0
+XH       DATA   0
+XL       DATA   0
+YH       DATA   0
+YL       DATA   0
+EX       DATA   0
+EY       DATA   0
+SH       DATA   0
+SL       DATA   0
+PL       DATA   0
+RH       DATA   0
+RL       DATA   0
+C2       DATA   0
+C3       DATA   0
+XLP      DATA   0
+YLP      DATA   0
+SGN      DATA   0
+Q1       DATA   0
+R1       DATA   0
+T1       DATA   0
+T2       DATA   0
+NT       DATA   0
+NH       DATA   0
+FXH      DATA   0
+XR       DATA   0
+         END

@@ -1,0 +1,95 @@
+// runtime_harness.h — assemble the run-time's absolute units (fortran/runtime/*.s) into an
+// sds::Cpu and run one POP at a time; shared by runtime_test.cpp and bench_runtime.cpp.
+//
+//   Harness h;                                   // assembles float.s, loads it
+//   auto r = h.pop("FLM", Real39(1.5), {Real39(2.5)});
+//   r.value == Real39(3.75); r.cycles == emulated memory cycles of the POP alone
+//
+// Known inaccuracies: only absolute units (AORG) are loaded; the linker is not used, so a
+// relocatable run-time unit would be refused with a message.
+#pragma once
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "emulator/cpu.h"
+#include "fortran/float39.h"
+#include "fortran/runtime_abi.h"
+#include "loader/assembler.h"
+
+namespace sds::fortran::test {
+
+inline std::string read_source(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error(path + ": cannot open");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+struct PopResult {
+  Word a = 0, b = 0, x = 0;
+  Real39 value;       // A:B as a REAL
+  bool indicator = false;
+  Cycle cycles = 0;   // from the POP word to its return, HLT excluded
+  StopReason stop = StopReason::None;
+};
+
+class Harness {
+ public:
+  static constexpr Word kProgram = 02000;  // POP word, then HLT
+  static constexpr Word kOperand = 03000;  // operand cells
+
+  explicit Harness(std::vector<std::string> units = {"float.s"}) : cpu_(CpuConfig::sds920()) {
+    for (const std::string& u : units) {
+      const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + u;
+      auto r = loader::assemble(read_source(path), path);
+      if (!r.ok()) throw std::runtime_error(r.errors());
+      for (const loader::ObjectWord& w : r.unit->words) {
+        if (w.section != loader::Section::Absolute || w.reloc != loader::Reloc::None)
+          throw std::runtime_error(path + ": relocatable word at " + std::to_string(w.location));
+        cpu_.memory().write(w.location, w.value);
+      }
+    }
+  }
+
+  Cpu& cpu() { return cpu_; }
+
+  // Runs POP `name` (fortran/runtime_abi.h) with A:B = `acc`, X = `x`, the operand cells
+  // `operand` at kOperand (+ indexed address `addr_offset` in the POP word).
+  PopResult pop(std::string_view name, Real39 acc, const std::vector<Word>& operand, Word x = 0,
+                bool indexed = false, Word addr = kOperand, Word a_override = ~Word{0}) {
+    const abi::Pop* p = abi::find_pop(name);
+    if (!p) throw std::runtime_error(std::string(name) + ": no such POP");
+    for (std::size_t i = 0; i < operand.size(); ++i) cpu_.memory().write(kOperand + static_cast<Word>(i), operand[i]);
+    cpu_.memory().write(kProgram, (p->code << 15) | (indexed ? kIndexBit : 0) | (addr & kAddrMask));
+    cpu_.memory().write(kProgram + 1, 0);  // HLT
+    cpu_.memory().write(abi::kOverflowFlag, 0);
+    Registers& r = cpu_.regs();
+    r.a = a_override != ~Word{0} ? a_override : acc.hi();
+    r.b = acc.lo();
+    r.x = x;
+    r.p = kProgram;
+    r.ov = false;
+    const Cycle c0 = cpu_.cycles();
+    PopResult out;
+    out.stop = cpu_.run(100000).reason;
+    out.cycles = cpu_.cycles() - c0 - 1;  // the HLT's own cycle
+    out.a = r.a, out.b = r.b, out.x = r.x;
+    out.value = Real39::from_words(r.b, r.a);
+    out.indicator = cpu_.memory().read(abi::kOverflowFlag) != 0;
+    return out;
+  }
+  PopResult pop(std::string_view name, Real39 acc, Real39 y, Word x = 0) {
+    return pop(name, acc, std::vector<Word>{y.lo(), y.hi()}, x);
+  }
+  Word cell(Word addr) { return cpu_.memory().read(addr); }
+
+ private:
+  Cpu cpu_;
+};
+
+}  // namespace sds::fortran::test

@@ -1,0 +1,172 @@
+// runtime_test.cpp — the run-time's POPs (fortran/runtime/float.s) on the emulated 920
+// against the C++ twin (fortran/float39.h): identical bits required.
+//
+//   FLM with A:B = 1.5 and 2.5 at 03000 -> A:B = 3.75, exactly the twin's flm(1.5, 2.5)
+//
+// The property test draws 100,000 operand pairs per POP: random fractions over the whole
+// exponent range (so overflow and underflow occur), plus zeros, +-0.5, +-(1 - 2^-38) and
+// small integers, which exercise carries, the -1.0 fix-up and the exact cases.
+// Known inaccuracies: the indicator is compared as set/not set, not by its value.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "tests/fortran/runtime_harness.h"
+
+namespace sds::fortran {
+namespace {
+
+using test::Harness;
+
+Real39 W(Word lo, Word hi) { return Real39::from_words(lo, hi); }
+
+class Gen {
+ public:
+  explicit Gen(std::uint64_t seed) : g_(seed) {}
+  Real39 real() {
+    const unsigned kind = g_() % 16;
+    if (kind == 0) return Real39();
+    if (kind == 1) return pick({0.5, -0.5, 1.0, -1.0, 3.0, -3.0, 0.1, 1e6});
+    if (kind == 2) return W(static_cast<Word>((077777000 | (g_() & 0777))), 037777777);  // 1 - 2^-38
+    if (kind == 3) return W(static_cast<Word>(01000 | (g_() & 0777)), 040000000);       // -(1 - 2^-38)
+    if (kind == 4) return float_int(static_cast<std::int32_t>(g_() % 2001) - 1000);
+    const int e = kind < 8 ? static_cast<int>(g_() % 512) - 256 : static_cast<int>(g_() % 41) - 20;
+    std::int64_t f = static_cast<std::int64_t>(g_() & ((std::uint64_t{1} << 37) - 1)) | (std::int64_t{1} << 37);
+    if (kind == 5) f &= ~std::int64_t{077777};  // low word zero
+    if (g_() & 1) f = -f;
+    const std::uint64_t u = static_cast<std::uint64_t>(f) & ((std::uint64_t{1} << 39) - 1);
+    return W(static_cast<Word>(((u & 077777) << 9) | (static_cast<unsigned>(e) & 0777)), static_cast<Word>(u >> 15));
+  }
+  std::int32_t integer() {
+    switch (g_() % 4) {
+      case 0: return static_cast<std::int32_t>(g_() % 201) - 100;
+      case 1: return static_cast<std::int32_t>(g_() & 077777777) - (1 << 23);
+      default: return static_cast<std::int32_t>(g_() % 200001) - 100000;
+    }
+  }
+  Real39 pick(std::initializer_list<double> v) { return Real39(*(v.begin() + g_() % v.size())); }
+
+ private:
+  std::mt19937_64 g_;
+};
+
+std::string show(Real39 v) { return octal_words(v); }
+
+TEST(Runtime, AssemblesAndFillsThePopVector) {
+  Harness h;
+  for (const char* name : {"FLA", "FLS", "FLM", "FLD", "FLN", "LDP", "STD", "LTF", "LTX", "XST", "FST", "FTA",
+                           "FTS", "FTM", "FTD", "XMP", "XDV"}) {
+    const Word vec = h.cell(abi::find_pop(name)->code);
+    EXPECT_EQ(vec >> 15, 01u) << name << ": POP vector word is not a BRU: " << octal(vec);
+  }
+}
+
+TEST(Runtime, KnownValues) {
+  Harness h;
+  EXPECT_EQ(h.pop("FLM", Real39(1.5), Real39(2.5)).value, Real39(3.75));
+  EXPECT_EQ(h.pop("FLD", Real39(1.0), Real39(2.5)).value, fld(Real39(1.0), Real39(2.5)));
+  EXPECT_EQ(h.pop("FLA", Real39(1.0), Real39(-1.0)).value, Real39(0.0));
+  EXPECT_EQ(h.pop("FLS", Real39(2500.0), Real39(50.0)).value, Real39(2450.0));
+  EXPECT_EQ(h.pop("LDP", Real39(), Real39(1.0e-5)).value, W(010706760, 024761326));
+  auto st = h.pop("STD", Real39(2.5), std::vector<Word>{0, 0});
+  EXPECT_EQ(h.cell(Harness::kOperand), 2u);
+  EXPECT_EQ(h.cell(Harness::kOperand + 1), 024000000u);
+  (void)st;
+  EXPECT_EQ(h.pop("LTF", Real39(), std::vector<Word>{from_signed(-7)}).value, Real39(-7.0));
+  EXPECT_EQ(h.pop("LTX", Real39(), Real39(-2.75)).a, from_signed(-2));
+  h.pop("XST", Real39(123.9), std::vector<Word>{0});
+  EXPECT_EQ(h.cell(Harness::kOperand), 123u);
+  h.pop("FST", Real39(), std::vector<Word>{0, 0}, 0, false, Harness::kOperand, 50);
+  EXPECT_EQ(W(h.cell(Harness::kOperand), h.cell(Harness::kOperand + 1)), Real39(50.0));
+  EXPECT_EQ(h.pop("FTA", Real39(0.5), std::vector<Word>{3}).value, Real39(3.5));
+  EXPECT_EQ(h.pop("XMP", Real39(), std::vector<Word>{from_signed(-12)}, 0, false, Harness::kOperand, 1000).a,
+            from_signed(-12000));
+  EXPECT_EQ(h.pop("XDV", Real39(), std::vector<Word>{7}, 0, false, Harness::kOperand, from_signed(-100)).a,
+            from_signed(-14));
+  EXPECT_EQ(h.pop("FLN", Real39(0.5), std::vector<Word>{}).value, Real39(-0.5));
+}
+
+TEST(Runtime, OverflowIndicatorAndDivideByZero) {
+  Harness h;
+  const Real39 big = scale(Real39(0.75), 255);
+  auto r = h.pop("FLM", big, big);
+  EXPECT_TRUE(r.indicator);
+  EXPECT_EQ(r.value, W(077777377, 037777777));
+  r = h.pop("FLD", Real39(-5.0), Real39(0.0));
+  EXPECT_TRUE(r.indicator);
+  EXPECT_EQ(r.value, W(01377, 040000000));
+  r = h.pop("FLM", scale(Real39(0.5), -200), scale(Real39(0.5), -200));
+  EXPECT_FALSE(r.indicator);
+  EXPECT_EQ(r.value, Real39(0.0));
+  r = h.pop("XDV", Real39(), std::vector<Word>{0}, 0, false, Harness::kOperand, 5);
+  EXPECT_TRUE(r.indicator);
+  EXPECT_FALSE(h.cpu().regs().ov) << "a POP leaves OV as it found it";
+}
+
+TEST(Runtime, IndexedRealOperandDoublesXAndKeepsIt) {
+  Harness h;
+  // FLA 03000-2,2 with X = 3 addresses the element at 03000 - 2 + 2*3 = 03004.
+  std::vector<Word> cells(6, 0);
+  cells[4] = Real39(0.25).lo(), cells[5] = Real39(0.25).hi();
+  auto r = h.pop("FLA", Real39(1.0), cells, 3, true, Harness::kOperand - 2);
+  EXPECT_EQ(r.value, Real39(1.25));
+  EXPECT_EQ(r.x, 3u);
+  // An integer operand is not doubled: FTA 03000,2 with X = 4 reads 03004.
+  std::vector<Word> ints(6, 0);
+  ints[4] = 2;
+  r = h.pop("FTA", Real39(1.0), ints, 4, true, Harness::kOperand);
+  EXPECT_EQ(r.value, Real39(3.0));
+}
+
+// The property test: identical bits (A, B and the indicator) for every pair.
+TEST(RuntimeProperty, HundredThousandPairsPerPopMatchTheTwin) {
+  Harness h;
+  Gen g(19650601);
+  const int n = 100000;
+  const std::pair<const char*, Real39 (*)(Real39, Real39)> binary[] = {
+      {"FLA", fla}, {"FLS", fls}, {"FLM", flm}, {"FLD", fld}};
+  for (const auto& [name, twin] : binary) {
+    for (int i = 0; i < n; ++i) {
+      const Real39 x = g.real(), y = g.real();
+      clear_overflow_indicator();
+      const Real39 want = twin(x, y);
+      const auto got = h.pop(name, x, y);
+      ASSERT_EQ(got.stop, StopReason::Halt) << name;
+      ASSERT_EQ(got.value, want) << name << " x=" << show(x) << " y=" << show(y) << " got " << show(got.value)
+                                 << " want " << show(want);
+      ASSERT_EQ(got.indicator, overflow_indicator()) << name << " x=" << show(x) << " y=" << show(y);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const Real39 x = g.real();
+    const std::int32_t k = g.integer();
+    clear_overflow_indicator();
+    const std::int32_t fixed = fix(x);
+    const bool fix_ov = overflow_indicator();
+    auto r = h.pop("LTX", Real39(), x);
+    ASSERT_EQ(r.a, from_signed(fixed)) << "LTX " << show(x);
+    ASSERT_EQ(r.indicator, fix_ov) << "LTX " << show(x);
+    ASSERT_EQ(h.pop("FLN", x, std::vector<Word>{}).value, fln(x)) << "FLN " << show(x);
+    ASSERT_EQ(h.pop("LTF", Real39(), std::vector<Word>{from_signed(k)}).value, float_int(k)) << "LTF " << k;
+    clear_overflow_indicator();
+    const Real39 ftm = flm(x, float_int(k));
+    ASSERT_EQ(h.pop("FTM", x, std::vector<Word>{from_signed(k)}).value, ftm) << "FTM " << show(x) << " " << k;
+    ASSERT_EQ(h.pop("FTD", x, std::vector<Word>{from_signed(k)}).value, fld(x, float_int(k))) << "FTD";
+    ASSERT_EQ(h.pop("FTA", x, std::vector<Word>{from_signed(k)}).value, fla(x, float_int(k))) << "FTA";
+    ASSERT_EQ(h.pop("FTS", x, std::vector<Word>{from_signed(k)}).value, fls(x, float_int(k))) << "FTS";
+    const std::int32_t j = g.integer();
+    ASSERT_EQ(h.pop("XMP", Real39(), std::vector<Word>{from_signed(j)}, 0, false, Harness::kOperand,
+                    from_signed(k)).a,
+              from_signed(static_cast<std::int64_t>(k) * j))
+        << "XMP " << k << " " << j;
+    if (j != 0 && !(k == -(1 << 23) && j == -1)) {
+      ASSERT_EQ(h.pop("XDV", Real39(), std::vector<Word>{from_signed(j)}, 0, false, Harness::kOperand,
+                      from_signed(k)).a,
+                from_signed(k / j))
+          << "XDV " << k << " " << j;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sds::fortran
