@@ -1,26 +1,30 @@
-* DACON -- the lab's digital-to-analog output routine (SYMBOL), on docs/DA-CONVERTER.md.
+* DACON -- the lab's digital-to-analog output routine (SYMBOL), on docs/DA-
+* CONVERTER.md.
 *
 * Worked example (memo App. D, block 2, output mode 1):
 *     CALL DACON(4,5,6,SC(K3),SC(K4),SC(K5))
-* sends three values to the memory oscilloscope: for each pair, EOM 01007n alerts D-A
-* channel n and POT sends FIX(v*2**23), so SC = 0.5 gives the word 020000000 (+5 V).
-* With n channels DACON takes 2n arguments: n INTEGER channel numbers, then n REAL values
-* (the memo calls it with n = 2, 3, 4, 5). Channel 7 is the plotter pen (unit 077 of the
-* D-A interface): a value >= 0.5 lowers the pen (EOM 014077), a smaller one raises it
-* (EOM 012077), and DACON waits until the plotter reports ready (SKS 014077); this is how
-* the FORTRAN subprograms PENUP and PENDOWN reach the pen.
-* Values outside -1..+1 are clipped to the converter's limits (-1 and +1-2**-23).
+* sends three values to the memory oscilloscope: for each pair, EOM 01007n
+* alerts D-A channel n and POT sends FIX(v*2**23), so SC = 0.5 gives the word
+* 020000000 (+5 V). With n channels DACON takes 2n arguments: n INTEGER
+* channel numbers, then n REAL values (the memo calls it with n = 2, 3, 4, 5).
+* Channel 7 is the plotter pen (unit 077 of the D-A interface): a value >= 0.5
+* lowers the pen (EOM 014077), a smaller one raises it (EOM 012077), and DACON
+* waits until the plotter reports ready (SKS 014077); this is how the FORTRAN
+* subprograms PENUP and PENDOWN reach the pen. Values outside -1..+1 are
+* clipped to the converter's limits (-1 and +1-2**-23).
 *
-* Arguments come through the run-time's argument table (fortran2.md 5.3): the number of
-* actuals is (write pointer 015) - (table base 071), one table word each; every actual is
-* then fetched with XSD/FSD, which type-checks it (ERR ARGM), and BRM* 0202 checks that
-* all were consumed. A bad count or channel types ERR DANA / ERR DACH through the
-* run-time's message typer (BRM 0401) and returns without output.
+* Arguments come through the run-time's argument table (fortran2.md 5.3): the
+* number of actuals is (write pointer 015) - (table base 071), one table word
+* each; every actual is then fetched with XSD/FSD, which type-checks it (ERR
+* ARGM), and BRM* 0202 checks that all were consumed. A bad count or channel
+* types ERR DANA / ERR DACH through the run-time's message typer (BRM 0401)
+* and returns without output.
 *
-* Known inaccuracies: no listing of the lab's DACON survives; the memo's map gives it 67
-* words, this one is 109 (with its literals). The channel-7 pen is this project's reading (the memo's
-* channels skip 3, but nothing says what drove the pen). Counters are kept in memory, not
-* in X, because the POP handlers may use X.
+* Known inaccuracies: no listing of the lab's DACON survives; the memo's map
+* gives it 67 words, this one is 109 (with its literals). The channel-7 pen is
+* this project's reading (the memo's channels skip 3, but nothing says what
+* drove the pen). Counters are kept in memory, not in X, because the POP
+* handlers may use X.
 *
          IDENT DACON
          DEF   DACON
@@ -115,7 +119,7 @@ BADC     BRM   0401              ERR DACH: channel not 1..7
 *
 EOMCH    EOM   010070            template: + n = EOM 01007n
 EOMW     DATA  0
-TWO23    DATA  030,020000000     2.0**23 as a REAL (low word with the exponent first)
+TWO23    DATA  030,020000000     2.0**23, low word (exponent) first
 MINUSN   DATA  0
 K        DATA  0
 WORD     DATA  0
