@@ -5,11 +5,15 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_library(sds_model
   deck.cpp
   adaptive.cpp
+  analysis.cpp
+  appendix_f.cpp
+  plots.cpp
 )
 target_include_directories(sds_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sds_model PRIVATE sds_warnings PUBLIC PkgConfig::CAIRO)
 # The 39-bit floating-point twin (fortran/float39.h) lives in the fortran library.
-if(TARGET sds_fortran)
+if(TARGET sds_fortran AND EXISTS "${PROJECT_SOURCE_DIR}/fortran/float39.h")
   target_link_libraries(sds_model PUBLIC sds_fortran)
+  target_compile_definitions(sds_model PUBLIC SDS_MODEL_HAVE_FLOAT39=1)
 endif()
 target_compile_definitions(sds_model PUBLIC SDS_MODEL_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

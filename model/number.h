@@ -39,6 +39,10 @@ struct NumberOps {
   static T pow(const T& a, const T& b) { return T(std::exp(static_cast<double>(b) * std::log(static_cast<double>(a)))); }
   static T sqrt(const T& a) { return T(std::sqrt(static_cast<double>(a))); }
   static T abs(const T& a) { return a < T(0) ? -a : a; }
+  // a/b where b may be 0 (the memo divides by PERIOD = 0 on an IDP start, A11).
+  static T div(const T& a, const T& b) { return a / b; }
+  static long fix(const T& a) { return static_cast<long>(static_cast<double>(a)); }
+  static std::string format_f(const T& v, int w, int d);  // defined in typeout.h
 };
 
 template <>
@@ -49,6 +53,12 @@ struct NumberOps<double> {
   static double pow(double a, double b) { return std::exp(b * std::log(a)); }
   static double sqrt(double a) { return std::sqrt(a); }
   static double abs(double a) { return std::fabs(a); }
+  static double div(double a, double b) { return a / b; }  // IEEE: ±Inf for b = 0
+  static long fix(double a) {
+    if (!(a == a) || a > 2e9 || a < -2e9) return 0;
+    return static_cast<long>(a);
+  }
+  static std::string format_f(double v, int w, int d);  // defined in typeout.h
 };
 
 }  // namespace sds::model

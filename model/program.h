@@ -270,7 +270,7 @@ class Program {
   void power_stroke_init() {
     Y0() = Y1();
     XMDEL = Ops::lit(2.) * XK1 * YS;
-    WDEL = PERIOD == T(0) ? Ops::from_double(std::numeric_limits<double>::infinity()) : XMDEL / PERIOD;
+    WDEL = Ops::div(XMDEL, PERIOD);  // PERIOD = 0 on an IDP start: +Inf / overflow (A11)
     PB1 = PB();
     PC1 = PC();
     PD1 = PD();
@@ -338,8 +338,7 @@ class Program {
     TOLD = TNEW;
     // 1898 (inside the SW2 branch in 1965, A20): eq. 3.7 and 3.8
     GHP = XK4 * WMEAN * TNEW * (Ops::lit(1.) - pw(PATM() / PDEL(), Ops::lit(1.) - (Ops::lit(1.) / G3()), "1898 (GHP)"));
-    T denom = PERIOD * GHP;
-    SFC = denom == T(0) ? Ops::from_double(std::numeric_limits<double>::infinity()) : F1() * Ops::lit(.0036) / denom;
+    SFC = Ops::div(F1() * Ops::lit(.0036), PERIOD * GHP);
     if (sw[2] && tw.enabled) {
       tw.type({"2/" + f(PD1, 10, 4) + f(PDM, 10, 4) + f(PB1, 10, 4) + f(Y0(), 10, 4) + f(Y00(), 10, 4) +
                f(TDEL, 10, 4) + f(PDEL(), 10, 4)});
@@ -440,7 +439,7 @@ class Program {
     PERIOD = X() - T_;  // 235
     T_ = X();
     double per = d(PERIOD);
-    MM = per > 0 ? static_cast<long>(60.0 / per) : 0;  // MM=60./PERIOD (fix truncates)
+    MM = PERIOD > T(0) ? Ops::fix(Ops::lit(60.) / PERIOD) : 0;  // MM=60./PERIOD (truncates)
     if (tw.enabled) tw.type({fmt_i(MM, 5) + " RPM"});
     cur_.x_odp = d(X()); cur_.y_odp = d(Y1()); cur_.ydot_odp = d(Y2()); cur_.pb_odp = d(PB());
     cur_.period = per; cur_.rpm = per > 0 ? 60.0 / per : 0; cur_.mm = MM;
@@ -502,7 +501,7 @@ class Program {
   Intrkpmc<T>& integrator() { return rk_; }
 
   // Formatting helpers shared with the drivers.
-  static std::string f(const T& v, int w, int dd) { return fmt_f(d(v), w, dd); }
+  static std::string f(const T& v, int w, int dd) { return Ops::format_f(v, w, dd); }
   static double d(const T& v) { return Ops::to_double(v); }
   std::string step_line() const {  // FORMAT 538/560: F11.6,2F9.3,F10.1,3F9.3,F10.6
     return f(X(), 11, 6) + f(Y1(), 9, 3) + f(Y2(), 9, 3) + f(Z2(), 10, 1) + f(PB(), 9, 3) + f(PC(), 9, 3) +

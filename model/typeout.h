@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "model/number.h"
+
 namespace sds::model {
 
 inline std::string fmt_f(double v, int w, int d) {
@@ -38,6 +40,12 @@ inline std::string fmt_i(long v, int w) {
   if (static_cast<int>(s.size()) > w) return std::string(static_cast<size_t>(w), '*');
   return s;
 }
+
+template <class T>
+std::string NumberOps<T>::format_f(const T& v, int w, int d) {
+  return fmt_f(to_double(v), w, d);
+}
+inline std::string NumberOps<double>::format_f(double v, int w, int d) { return fmt_f(v, w, d); }
 
 // The typewriter paper. Program typeouts and the operator's keyed entries both land on
 // it, in order, one record per line, as on the memo's Appendix E transcript.

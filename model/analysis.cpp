@@ -1,0 +1,69 @@
+// analysis.cpp — CSV output and the per-cycle error of the memo's method (analysis.h).
+//
+// Example: pmc_error_per_cycle(appendix_e_deck(), 10)[0].d_y_odp ≈ 0.09 in (first ODP).
+//
+// Known inaccuracies: see analysis.h.
+#include "model/analysis.h"
+
+#include <cstdio>
+
+#include "model/adaptive.h"
+
+namespace sds::model {
+
+void write_cycles_csv(std::ostream& out, const std::vector<CycleRecord>& cycles) {
+  out << "cycle,y_idp,y_odp,rpm,pdel,tdel,tnew,ghp,sfc,pb_odp,mm,period,x_idp,x_odp,ydot_idp,ydot_odp,"
+         "pd1,pdm,yoo,f,wdel,wmean,pinl,beyond_oml\n";
+  char buf[512];
+  for (const auto& c : cycles) {
+    std::snprintf(buf, sizeof buf,
+                  "%d,%.6f,%.6f,%.3f,%.4f,%.4f,%.4f,%.4f,%.6g,%.4f,%ld,%.7f,%.7f,%.7f,%.4f,%.4f,%.4f,%.4f,%.6f,%.3f,"
+                  "%.6g,%.6f,%.4f,%d\n",
+                  c.cycle, c.y_idp, c.y_odp, c.rpm, c.pdel, c.tdel, c.tnew, c.ghp, c.sfc, c.pb_odp, c.mm, c.period,
+                  c.x_idp, c.x_odp, c.ydot_idp, c.ydot_odp, c.pd1, c.pdm, c.yoo, c.f_burnt, c.wdel, c.wmean, c.pinl,
+                  c.beyond_oml ? 1 : 0);
+    out << buf;
+  }
+}
+
+std::vector<CycleError> pmc_error_per_cycle(const Deck& deck, int cycles, double rtol) {
+  Program<double> p(deck);
+  p.initialize();
+  p.start_at_odp();
+  std::vector<CycleError> out;
+  AdaptiveIntegrator ad(rtol);
+  for (int k = 0; k < cycles; ++k) {
+    Program<double> q = p;  // the whole state at the start of this cycle
+    p.run_cycle();
+    ad.compression_stroke(q);
+    q.inner_dead_point();
+    ad.power_stroke(q);
+    q.outer_dead_point();
+    const CycleRecord& a = p.last_cycle();
+    const CycleRecord& b = q.last_cycle();
+    CycleError e;
+    e.cycle = a.cycle;
+    e.y_idp = a.y_idp;
+    e.y_odp = a.y_odp;
+    e.rpm = a.rpm;
+    e.d_y_idp = a.y_idp - b.y_idp;
+    e.d_y_odp = a.y_odp - b.y_odp;
+    e.d_period = a.x_odp - b.x_odp;  // time of the ODP (both start from the same X)
+    e.d_pdel = a.pdel - b.pdel;
+    e.d_pb_odp = a.pb_odp - b.pb_odp;
+    out.push_back(e);
+  }
+  return out;
+}
+
+void write_errors_csv(std::ostream& out, const std::vector<CycleError>& errs) {
+  out << "cycle,y_idp,y_odp,rpm,d_y_idp,d_y_odp,d_time,d_pdel,d_pb_odp\n";
+  char buf[256];
+  for (const auto& e : errs) {
+    std::snprintf(buf, sizeof buf, "%d,%.6f,%.6f,%.3f,%.3e,%.3e,%.3e,%.3e,%.3e\n", e.cycle, e.y_idp, e.y_odp, e.rpm,
+                  e.d_y_idp, e.d_y_odp, e.d_period, e.d_pdel, e.d_pb_odp);
+    out << buf;
+  }
+}
+
+}  // namespace sds::model
