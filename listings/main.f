@@ -5,8 +5,8 @@ C     EXAMPLE (MEMO APP. E) - SET S SW 4, RUN - CARDS ARE READ, PAUSE 7.
 C     SET S SW 3, RUN - TYPES  1/   60.000000 ... (THE PARAMETERS).
 C     COLS 73-80 CARRY THE MEMO'S CODES X, T1, T2, T3, VS. CODE R MARKS
 C     A CARD NOT PRINTED IN THE MEMO (NOTES.MD PART R).
-C     KNOWN INACCURACIES - STATEMENTS 1865, 352 BRANCH AND J=J+1 ARE
-C     RECONSTRUCTED, 385 KEEPS THE MEMO'S FOUR CHANNELS.
+C     KNOWN INACCURACIES - THE CARDS CODED R (1865, THE BRANCH TO 352,
+C     GO TO 370/375, J=J+1) ARE RECONSTRUCTED, 385 KEEPS FOUR CHANNELS.
       DIMENSION Y(2),Z(2),C(60),CS(15),CSM(15),SC(12),A(4),B(4),D(4)
       COMMON C,A,B,D
       EQUIVALENCE (PB,C(1)),(PC,C(2)),(PD,C(3)),(VB,C(4)),(VC,C(5)),
@@ -185,7 +185,7 @@ C     S SW 4 SET FOR TYPEOUTS T3
       VC=AC*YC
       VD=AD*YD
 C     OPTIONAL OUTPUT NUMBER 2
-      GO TO 370                                                         X
+      GO TO 370                                                         R
   172 IF(Y(2)) 130,130,173
 C     COMPRESSION STROKE ENDS
   173 IF(SENSE SWITCH 2) 174,176                                        T1
@@ -343,7 +343,7 @@ C     OPTIONAL OUTPUT NUMBER 2
   226 VB=AB*YB
       VC=AC*YC
       VD=AD*YD
-      GO TO 375                                                         X
+      GO TO 375                                                         R
   227 IF(SENSE SWITCH 4) 228,225                                        T3
   228 TYPE 560,X,Y,Z(2),PB,PC,PD,H                                      T3
   560 FORMAT(/$P/ $F11.6,2F9.3,F10.1,3F9.3,F10.6)                       T3
