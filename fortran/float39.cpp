@@ -1,6 +1,6 @@
 // float39.cpp — the FORTRAN II REAL arithmetic, conversions and library functions; the
 // algorithms are stated in float39.h and mirrored instruction for instruction by
-// fortran/runtime/float.s.
+// fortran/runtime/fp.s.
 //
 //   flm(Real39(1.5), Real39(2.5)) == Real39(3.75)   // exact: no bits lost
 //   fld(Real39(1.0), Real39(3.0)).words() == {037252525, 025252525}  (truncated 1/3)

@@ -14,7 +14,7 @@
 // Every non-zero result is normalised: 0.5 <= |F| < 1, so a negative F lies in (-1, -0.5]
 // (a fraction of -1.0 is turned into -0.5 * 2^(E+1), as RT63's multiply does).
 //
-// THE ALGORITHMS (designed once, implemented here and in fortran/runtime/float.s; each
+// THE ALGORITHMS (designed once, implemented here and in fortran/runtime/fp.s; each
 // step is what one or two 920 instructions compute, so both give identical bits):
 //   f  = 39-bit fraction as an integer (units 2^-38), e = exponent; "48-bit form" of f
 //   is f * 2^9, the A:B register image with the exponent field cleared.

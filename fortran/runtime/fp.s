@@ -1,4 +1,4 @@
-* FLOAT.S -- THE FLOATING-POINT AND INTEGER POPS OF THE FORTRAN II RUN-TIME.
+* FP.S -- THE FLOATING-POINT AND INTEGER POPS OF THE FORTRAN II RUN-TIME.
 *
 * EXAMPLE: A:B = 1.5 (A=30000000 B=00000001), Y = 2.5 AT 3000 (00000002 24000000):
 *     FLM 3000  GIVES A=36000000 B=00000003 (3.75); FLD 3000 ON 1.0 GIVES 0.4.
@@ -10,45 +10,16 @@
 * ADDRESS, A:B = HIGH:LOW (FORTRAN2.MD 4.2). POP NUMBERS FROM FORTRAN/RUNTIME_ABI.H
 * (FORTRAN2.MD 4.3). ENTRY: LOCATION 0 HOLDS THE MARK, EAX* 0 GIVES THE OPERAND
 * ADDRESS; THE REAL-OPERAND POPS DOUBLE X FIRST (2-WORD ELEMENTS). EVERY HANDLER
-* RETURNS THROUGH EXIT: X RESTORED, OV RESET, BRR 0.
+* RETURNS THROUGH EXIT: X RESTORED, OV RESET, BRR 0. THE CODE IS RELOCATABLE; THE
+* POP VECTOR WORDS AND THE OVERFLOW INDICATOR (017) ARE ABSOLUTE (FORTRAN2.MD 5.5).
 *
 * KNOWN INACCURACIES: RT63'S OWN INSTRUCTION SEQUENCES WERE NOT AVAILABLE; THESE FOLLOW
 * ITS DESCRIPTION (TRUNCATION, NO AL*ML TERM, Q+(R-Q*ML)/MH), SO TIMES AND LAST BITS MAY
 * DIFFER FROM THE 1965 CODE. XDV BY ZERO SETS THE INDICATOR AND GIVES 0. THE OVERFLOW
 * INDICATOR (017) IS SET TO 1.
 *
-         IDENT  FLOATPOP
-         AORG   017
-OVIND    DATA   0
-* ------------------------------------------------------------ POP VECTOR (0100-0157)
-         ORG    0104
-         BRU    XSTH
-         BRU    FSTH
-         ORG    0107
-         BRU    STDH
-         ORG    0122
-         BRU    LTFH
-         BRU    LTXH
-         ORG    0125
-         BRU    LDPH
-         BRU    FTAH
-         ORG    0131
-         BRU    FLAH
-         BRU    FTSH
-         ORG    0135
-         BRU    FLSH
-         BRU    FTMH
-         ORG    0140
-         BRU    XMPH
-         BRU    FLMH
-         BRU    FTDH
-         ORG    0144
-         BRU    XDVH
-         BRU    FLDH
-         ORG    0147
-         BRU    FLNH
+         IDENT  FP
 * ------------------------------------------------------------ HANDLERS
-         ORG    01000
 LDPH     BRM    REALEA
          LDA    1,2
          LDB    0,2
@@ -531,4 +502,34 @@ NT       DATA   0
 NH       DATA   0
 FXH      DATA   0
 XR       DATA   0
+* ------------------------------------------------------------ LOW MEMORY
+         AORG   017
+OVIND    DATA   0
+* ------------------------------------------------------------ POP VECTOR (0100-0157)
+         AORG   0104
+         BRU    XSTH
+         BRU    FSTH
+         AORG   0107
+         BRU    STDH
+         AORG   0122
+         BRU    LTFH
+         BRU    LTXH
+         AORG   0125
+         BRU    LDPH
+         BRU    FTAH
+         AORG   0131
+         BRU    FLAH
+         BRU    FTSH
+         AORG   0135
+         BRU    FLSH
+         BRU    FTMH
+         AORG   0140
+         BRU    XMPH
+         BRU    FLMH
+         BRU    FTDH
+         AORG   0144
+         BRU    XDVH
+         BRU    FLDH
+         AORG   0147
+         BRU    FLNH
          END

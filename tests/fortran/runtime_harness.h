@@ -1,15 +1,16 @@
 // runtime_harness.h — assemble the run-time's absolute units (fortran/runtime/*.s) into an
 // sds::Cpu and run one POP at a time; shared by runtime_test.cpp and bench_runtime.cpp.
 //
-//   Harness h;                                   // assembles float.s, loads it
+//   Harness h;                                   // assembles fp.s, links it, loads it
 //   auto r = h.pop("FLM", Real39(1.5), {Real39(2.5)});
 //   r.value == Real39(3.75); r.cycles == emulated memory cycles of the POP alone
 //
-// Known inaccuracies: only absolute units (AORG) are loaded; the linker is not used, so a
-// relocatable run-time unit would be refused with a message.
+// Known inaccuracies: the run-time units are linked on their own (no compiled program);
+// the POP word and its operands sit at fixed addresses above them (kProgram, kOperand).
 #pragma once
 
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,7 @@
 #include "fortran/float39.h"
 #include "fortran/runtime_abi.h"
 #include "loader/assembler.h"
+#include "loader/linker.h"
 
 namespace sds::fortran::test {
 
@@ -40,21 +42,31 @@ struct PopResult {
 
 class Harness {
  public:
-  static constexpr Word kProgram = 02000;  // POP word, then HLT
-  static constexpr Word kOperand = 03000;  // operand cells
+  static constexpr Word kProgram = 016000;  // POP word, then HLT
+  static constexpr Word kOperand = 016100;  // operand cells
 
-  explicit Harness(std::vector<std::string> units = {"float.s"}) : cpu_(CpuConfig::sds920()) {
+  explicit Harness(std::vector<std::string> units = {"fp.s"}) : cpu_(CpuConfig::sds920()) {
+    std::vector<loader::ObjectUnit> objs;
     for (const std::string& u : units) {
       const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + u;
       auto r = loader::assemble(read_source(path), path);
       if (!r.ok()) throw std::runtime_error(r.errors());
-      for (const loader::ObjectWord& w : r.unit->words) {
-        if (w.section != loader::Section::Absolute || w.reloc != loader::Reloc::None)
-          throw std::runtime_error(path + ": relocatable word at " + std::to_string(w.location));
-        cpu_.memory().write(w.location, w.value);
-      }
+      objs.push_back(*r.unit);
     }
+    loader::LinkResult l = loader::link(objs, {});
+    for (const std::string& e : l.errors) throw std::runtime_error("link: " + e);
+    loader::load_image(l.image, cpu_);
+    entries_ = l.entries;
+    first_free_ = l.first_free;
+    if (first_free_ > kProgram) throw std::runtime_error("run-time overlaps the test program area");
   }
+
+  Word entry(const std::string& name) const {
+    auto it = entries_.find(name);
+    if (it == entries_.end()) throw std::runtime_error(name + ": not defined by the run-time");
+    return it->second;
+  }
+  Word first_free() const { return first_free_; }
 
   Cpu& cpu() { return cpu_; }
 
@@ -90,6 +102,8 @@ class Harness {
 
  private:
   Cpu cpu_;
+  std::map<std::string, Word> entries_;
+  Word first_free_ = 0;
 };
 
 }  // namespace sds::fortran::test

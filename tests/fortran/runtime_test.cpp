@@ -1,4 +1,4 @@
-// runtime_test.cpp — the run-time's POPs (fortran/runtime/float.s) on the emulated 920
+// runtime_test.cpp — the run-time's POPs (fortran/runtime/fp.s) on the emulated 920
 // against the C++ twin (fortran/float39.h): identical bits required.
 //
 //   FLM with A:B = 1.5 and 2.5 at 03000 -> A:B = 3.75, exactly the twin's flm(1.5, 2.5)
