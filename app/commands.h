@@ -9,6 +9,11 @@ namespace sds::app {
 void add_sim_command(CLI::App& app);    // cmd_sim.cpp: the SIMH-style console
 void add_bench_command(CLI::App& app);  // cmd_bench.cpp: emulated instruction rates
 void add_demo_command(CLI::App& app);   // cmd_demo.cpp: the bundled demo (main job for now)
+void add_model_command(CLI::App& app);  // cmd_model.cpp: the native gasifier model
+void add_asm_command(CLI::App& app);    // cmd_asm.cpp: assembler (loader/assembler.h)
+void add_link_command(CLI::App& app);   // cmd_link.cpp: linking loader and memory map
+void add_disasm_command(CLI::App& app); // cmd_disasm.cpp: objects, images, card decks
+void add_run_command(CLI::App& app);    // cmd_run.cpp: run a linked image until it halts
 
 // Exit status for a subcommand: set by the command's callback.
 int& exit_status();

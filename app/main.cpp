@@ -16,6 +16,11 @@ int main(int argc, char** argv) {
   sds::app::add_sim_command(app);
   sds::app::add_bench_command(app);
   sds::app::add_demo_command(app);
+  sds::app::add_model_command(app);
+  sds::app::add_asm_command(app);
+  sds::app::add_link_command(app);
+  sds::app::add_disasm_command(app);
+  sds::app::add_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,55 @@
+// cmd_asm.cpp — `sds920 asm FILE.s [-o FILE.rel] [--listing FILE.lst]`: assemble one unit
+// (loader/assembler.h). Errors go to stderr as file:line:col with the line and a caret;
+// a unit with errors writes no object file and exits 1.
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "app/commands.h"
+#include "loader/assembler.h"
+
+namespace sds::app {
+
+void add_asm_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("asm", "Assemble an SDS SYMBOL-style source into a relocatable object file");
+  static std::string input, output, listing;
+  cmd->add_option("file", input, "assembly source (.s)")->required();
+  cmd->add_option("-o,--output", output, "object file (default: the source name with .rel)");
+  cmd->add_option("--listing", listing, "write an SDS-style listing here");
+  cmd->callback([] {
+    std::ifstream in(input, std::ios::binary);
+    if (!in) {
+      std::cerr << input << ": cannot open\n";
+      exit_status() = 1;
+      return;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    auto r = loader::assemble(ss.str(), input);
+    if (!listing.empty()) {
+      std::ofstream l(listing, std::ios::binary);
+      l << r.listing;
+      if (!l) std::cerr << listing << ": cannot write\n";
+    }
+    if (!r.ok()) {
+      std::cerr << r.errors() << r.diagnostics.size() << (r.diagnostics.size() == 1 ? " error" : " errors")
+                << " in " << input << "; no object written\n";
+      exit_status() = 1;
+      return;
+    }
+    std::string out = output;
+    if (out.empty()) {
+      auto dot = input.rfind('.');
+      auto slash = input.rfind('/');
+      out = (dot != std::string::npos && (slash == std::string::npos || dot > slash) ? input.substr(0, dot) : input) + ".rel";
+    }
+    std::ofstream o(out, std::ios::binary);
+    o << loader::write_object(*r.unit);
+    if (!o) {
+      std::cerr << out << ": cannot write\n";
+      exit_status() = 1;
+    }
+  });
+}
+
+}  // namespace sds::app

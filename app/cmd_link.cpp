@@ -1,0 +1,81 @@
+// cmd_link.cpp — `sds920 link A.rel B.rel ... [--library DIR|FILE] [--memory 8k]
+// [--origin 02730] -o PROG.img --map MAP.txt [--tape PROG.ptp] [--deck PROG.cbn]`:
+// the linking loader (loader/linker.h). Inputs are our object files or SDS standard
+// binary card decks (CBN); errors name the unit and exit 1 with no image written.
+#include <fstream>
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/loader_files.h"
+#include "loader/linker.h"
+
+namespace sds::app {
+
+void add_link_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("link", "Link object files and library decks into a memory image");
+  static std::vector<std::string> inputs, libraries;
+  static std::string output, map, tape, deck, memory = "8k", origin, start;
+  cmd->add_option("files", inputs, "object files (.rel) or binary card decks, in load order")->required();
+  cmd->add_option("--library", libraries, "library file or directory, searched until closure (repeatable)");
+  cmd->add_option("--memory", memory, "installed memory: 4k, 8k, 12k or 16k");
+  cmd->add_option("--origin", origin, "octal origin of the first relocatable unit (default: after the resident run-time)");
+  cmd->add_option("--start", start, "octal start address (default: the first unit's END address)");
+  cmd->add_option("-o,--output", output, "memory image (.img)")->required();
+  cmd->add_option("--map", map, "write the memory map (memo Appendix D layout) here; - for stdout");
+  cmd->add_option("--tape", tape, "also punch a self-loading paper tape (SIMH .ptp)");
+  cmd->add_option("--deck", deck, "also punch a self-loading binary card deck (SIMH .cbn)");
+  cmd->callback([] {
+    exit_status() = 1;
+    std::vector<std::string> errors;
+    std::vector<loader::ObjectUnit> units, lib;
+    for (const auto& f : inputs) read_units(f, units, errors);
+    for (const auto& f : libraries) read_library(f, lib, errors);
+    loader::LinkOptions opt;
+    auto mem = parse_memory(memory);
+    if (!mem) errors.push_back("--memory " + memory + ": expected 4k, 8k, 12k or 16k");
+    else opt.memory_words = *mem;
+    if (!origin.empty()) {
+      if (auto o = parse_octal(origin)) opt.origin = *o;
+      else errors.push_back("--origin " + origin + ": expected an octal address");
+    }
+    if (!start.empty()) {
+      if (auto s = parse_octal(start)) opt.start = *s;
+      else errors.push_back("--start " + start + ": expected an octal address");
+    }
+    if (!errors.empty()) {
+      for (const auto& e : errors) std::cerr << e << "\n";
+      return;
+    }
+    auto r = loader::link(units, lib, opt);
+    if (!r.ok()) {
+      for (const auto& e : r.errors) std::cerr << "link: " << e << "\n";
+      return;
+    }
+    std::ofstream o(output, std::ios::binary);
+    o << loader::write_image(r.image);
+    if (!o) {
+      std::cerr << output << ": cannot write\n";
+      return;
+    }
+    if (map == "-") std::cout << r.map;
+    else if (!map.empty()) {
+      std::ofstream m(map, std::ios::binary);
+      m << r.map;
+    }
+    for (auto [path, punched] : {std::pair{tape, &loader::punch_tape}, std::pair{deck, &loader::punch_deck}}) {
+      if (path.empty()) continue;
+      auto p = punched(r.image);
+      if (!p.error.empty()) {
+        std::cerr << path << ": " << p.error << "\n";
+        return;
+      }
+      if (!write_bytes(path, p.bytes.data(), p.bytes.size())) {
+        std::cerr << path << ": cannot write\n";
+        return;
+      }
+    }
+    exit_status() = 0;
+  });
+}
+
+}  // namespace sds::app

@@ -1,0 +1,100 @@
+// loader_files.h — file helpers shared by the asm/link/disasm/run subcommands: read a
+// file whole, tell our text formats from SIMH CBN card decks, parse "8k" and octal.
+//
+//   read_units("flib_corrected", units, errors)   // a CBN deck: 55 library units
+//   read_units("demo.rel", units, errors)         // our object text: its units
+//   parse_memory("8k") == 8192;  parse_octal("02730") == 02730
+//
+// Known inaccuracies: a file is a CBN deck when it is not one of our text formats;
+// nothing else is recognised.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loader/object.h"
+#include "loader/sds_binary.h"
+
+namespace sds::app {
+
+inline std::optional<std::vector<std::uint8_t>> read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+inline bool write_bytes(const std::string& path, const void* data, std::size_t n) {
+  std::ofstream out(path, std::ios::binary);
+  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(n));
+  return static_cast<bool>(out);
+}
+
+// Our object text or an SDS standard binary deck; errors are appended.
+inline void read_units(const std::string& path, std::vector<loader::ObjectUnit>& units,
+                       std::vector<std::string>& errors) {
+  auto bytes = read_bytes(path);
+  if (!bytes) {
+    errors.push_back(path + ": cannot open");
+    return;
+  }
+  const std::string_view text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
+  if (loader::looks_like_object(text)) {
+    auto r = loader::read_objects(text, path);
+    errors.insert(errors.end(), r.errors.begin(), r.errors.end());
+    for (auto& u : r.units) units.push_back(std::move(u));
+    return;
+  }
+  auto d = loader::read_standard_binary(*bytes, path);
+  if (d.records.empty() && d.errors.empty()) d.errors.push_back(path + ": neither an object file nor a binary card deck");
+  errors.insert(errors.end(), d.errors.begin(), d.errors.end());
+  for (auto& u : d.units) units.push_back(std::move(u));
+}
+
+// A library: a file, or every regular file of a directory in name order.
+inline void read_library(const std::string& path, std::vector<loader::ObjectUnit>& units,
+                         std::vector<std::string>& errors) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    std::vector<std::string> files;
+    for (const auto& e : std::filesystem::directory_iterator(path, ec))
+      if (e.is_regular_file()) files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) read_units(f, units, errors);
+    return;
+  }
+  read_units(path, units, errors);
+}
+
+inline std::optional<std::size_t> parse_memory(std::string s) {
+  if (s.empty()) return std::nullopt;
+  std::size_t mult = 1;
+  if (s.back() == 'k' || s.back() == 'K') mult = 1024, s.pop_back();
+  try {
+    std::size_t pos = 0;
+    unsigned long v = std::stoul(s, &pos, 10);
+    if (pos != s.size()) return std::nullopt;
+    v *= mult;
+    if (v != 4096 && v != 8192 && v != 12288 && v != 16384) return std::nullopt;
+    return v;
+  } catch (...) {
+    return std::nullopt;
+  }
+}
+
+inline std::optional<Word> parse_octal(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  Word v = 0;
+  for (char c : s) {
+    if (c < '0' || c > '7') return std::nullopt;
+    v = v * 8 + static_cast<Word>(c - '0');
+    if (v > kAddrMask) return std::nullopt;
+  }
+  return v;
+}
+
+}  // namespace sds::app

@@ -1,0 +1,35 @@
+// console_load.cpp — see console_load.h.
+#include "loader/console_load.h"
+
+#include <fstream>
+#include <iterator>
+
+namespace sds::loader {
+
+ImageReadResult read_image_file(const std::string& path, std::size_t memory_for_tape) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {std::nullopt, path + ": cannot open"};
+  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (looks_like_image(text)) return read_image(text, path);
+  return read_tape(bytes, path, memory_for_tape);
+}
+
+void add_load_command(Console& console) {
+  console.add_command("load", [&console](const std::vector<std::string>& args) -> std::string {
+    if (args.size() != 1) return "usage: load FILE (an .img image or a bootstrap .ptp tape)";
+    Cpu& cpu = console.cpu();
+    auto r = read_image_file(args[0], cpu.memory().size());
+    if (!r.image) return r.error;
+    if (r.image->memory_words > cpu.memory().size())
+      return args[0] + ": image needs " + std::to_string(r.image->memory_words) + " words; set cpu " +
+             std::to_string(r.image->memory_words / 1024) + "k first";
+    const std::size_t mem = cpu.memory().size();
+    Image im = *r.image;
+    im.memory_words = mem;  // keep the installed size the operator chose
+    load_image(im, cpu);
+    return "";
+  });
+}
+
+}  // namespace sds::loader

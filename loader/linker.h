@@ -1,0 +1,65 @@
+// linker.h — the linking loader: places units, maps COMMON, resolves externals, pulls
+// library routines, and prints the memory map in the memo's Appendix D layout.
+//
+//   LinkOptions opt;  opt.memory_words = 8192;  opt.origin = 02730;
+//   LinkResult r = link({main_unit, dmath1}, library_units, opt);
+//   r.ok();  r.image.start == main's END address;  r.map ==
+//     "NAME\tOCTAL ENTRY\tOCTAL BASE\tDEC SIZE\tDEC PROG\n920 CORE\t0000\t17777\t08192\t\n..."
+//
+// Placement (fortran2.md §5.7): the named units in the order given, then the library
+// units in the order they were pulled, each relocatable section directly after the
+// previous one from the origin upward. COMMON is the top of memory: its size is the
+// largest `COMMON n` of any unit or what its lowest CEQU address needs (077560 -> 144
+// words), and compiler addresses 077xxx are masked to the installed size (8K: 017xxx).
+// The library is searched again and again until no outstanding reference is left that
+// a library unit defines. Default origin: just after the highest absolute word of the
+// loaded units (the resident run-time), or 02730 (the memo's main program) when none.
+//
+// Known inaccuracies: the memo's loader printed no names for SYMBOL and library decks
+// and put their entry (origin + 1) in the BASE column; this map names every unit and
+// prints its origin as ENTRY and, for units that define a relocatable BASE, that
+// address as BASE (blank otherwise). Relocated words do not get the 1966 loader's bit-0
+// mark (40000000), which the CPU ignores anyway.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loader/image.h"
+#include "loader/object.h"
+
+namespace sds::loader {
+
+struct LinkOptions {
+  std::size_t memory_words = 8192;  // 4096, 8192, 12288, 16384
+  std::optional<Word> origin;       // first relocatable word; default see above
+  std::optional<Word> start;        // overrides the units' END addresses
+};
+
+struct PlacedUnit {
+  std::string name;
+  std::string source;
+  bool from_library = false;
+  Word origin = 0;   // relocatable section
+  Word size = 0;     // words in the relocatable section
+  Word absolute_words = 0;
+  std::optional<Word> base;
+};
+
+struct LinkResult {
+  Image image;
+  std::string map;
+  std::vector<std::string> errors;
+  std::vector<PlacedUnit> units;
+  std::map<std::string, Word> entries;  // every DEF, absolute address
+  Word common_base = 0, common_size = 0;
+  Word first_free = 0;                  // after the last relocatable unit
+  bool ok() const { return errors.empty(); }
+};
+
+LinkResult link(const std::vector<ObjectUnit>& units, const std::vector<ObjectUnit>& library,
+                const LinkOptions& opt = {});
+
+}  // namespace sds::loader

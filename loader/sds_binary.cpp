@@ -1,0 +1,221 @@
+// sds_binary.cpp — see sds_binary.h.
+#include "loader/sds_binary.h"
+
+#include <algorithm>
+#include <bit>
+#include <map>
+
+#include "loader/charset.h"
+
+namespace sds::loader {
+
+CbnReadResult read_cbn(const std::vector<std::uint8_t>& bytes) {
+  CbnReadResult r;
+  if (bytes.size() % 160 != 0) {
+    r.error = "size " + std::to_string(bytes.size()) + " is not a whole number of 160-byte cards";
+    return r;
+  }
+  for (std::size_t i = 0; i < bytes.size(); i += 160) {
+    Card c;
+    for (std::size_t k = 0; k < 160; ++k) {
+      const std::uint8_t b = bytes[i + k];
+      if (std::popcount(static_cast<unsigned>(b & 0177)) % 2 == 0) {
+        r.error = "card " + std::to_string(i / 160 + 1) + " byte " + std::to_string(k) + " has even parity";
+        r.cards.clear();
+        return r;
+      }
+      c[k] = b;
+    }
+    r.cards.push_back(c);
+  }
+  return r;
+}
+
+CardWords card_words(const Card& c) {
+  CardWords w{};
+  for (std::size_t k = 0; k < 40; ++k) {
+    auto col = [&](std::size_t n) { return (Word(c[2 * n] & 077) << 6) | (c[2 * n + 1] & 077); };
+    w[k] = (col(2 * k) << 12) | col(2 * k + 1);
+  }
+  return w;
+}
+
+std::vector<std::uint8_t> card_bytes(const CardWords& w) {
+  std::vector<std::uint8_t> b;
+  auto half = [](Word six) {
+    six &= 077;
+    return static_cast<std::uint8_t>(six | (std::popcount(six) % 2 ? 0 : 0100));
+  };
+  for (Word v : w)
+    for (Word col : {v >> 12, v & 07777}) b.push_back(half(col >> 6)), b.push_back(half(col));
+  b[0] |= 0200;  // card mark
+  return b;
+}
+
+std::string card_text(const Card& c) {
+  // IBM 026 FORTRAN punches (sds-software README §3.3); rows as bit 11 = 12 ... bit 0 = 9.
+  static const std::map<Word, char> table = [] {
+    std::map<Word, char> t;
+    auto rows = [](std::initializer_list<int> rs) {
+      Word v = 0;
+      for (int r : rs) v |= Word{1} << (r == 12 ? 11 : r == 11 ? 10 : 9 - r);
+      return v;
+    };
+    t[0] = ' ';
+    for (int d = 0; d <= 9; ++d) t[rows({d})] = static_cast<char>('0' + d);
+    for (int i = 0; i < 9; ++i) t[rows({12, i + 1})] = static_cast<char>('A' + i);
+    for (int i = 0; i < 9; ++i) t[rows({11, i + 1})] = static_cast<char>('J' + i);
+    for (int i = 0; i < 8; ++i) t[rows({0, i + 2})] = static_cast<char>('S' + i);
+    t[rows({12})] = '+';
+    t[rows({11})] = '-';
+    t[rows({0, 1})] = '/';
+    t[rows({3, 8})] = '=';
+    t[rows({4, 8})] = '\'';
+    t[rows({12, 3, 8})] = '.';
+    t[rows({12, 4, 8})] = ')';
+    t[rows({11, 3, 8})] = '$';
+    t[rows({11, 4, 8})] = '*';
+    t[rows({0, 3, 8})] = ',';
+    t[rows({0, 4, 8})] = '(';
+    t[rows({11, 7, 8})] = '^';
+    return t;
+  }();
+  std::string s;
+  for (std::size_t n = 0; n < 80; ++n) {
+    const Word v = (Word(c[2 * n] & 077) << 6) | (c[2 * n + 1] & 077);
+    auto it = table.find(v);
+    s += it == table.end() ? '?' : it->second;
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+Word record_checksum(const CardWords& w, int count) {
+  Word x = (w[0] & 077770000) ^ 077770000;
+  for (int k = 1; k < count; ++k) x ^= w[static_cast<std::size_t>(k)];
+  return ((x >> 12) ^ x) & 07777;
+}
+
+bool standard_binary(const CardWords& w) {
+  const Word cw = w[0];
+  const int n = static_cast<int>((cw >> 15) & 077);
+  return ((cw >> 12) & 7) == 5 && n >= 2 && n <= 40 && record_checksum(w, n) == (cw & 07777);
+}
+
+DeckReadResult read_standard_binary(const std::vector<std::uint8_t>& bytes, const std::string& filename) {
+  DeckReadResult r;
+  auto cbn = read_cbn(bytes);
+  if (!cbn.error.empty()) {
+    r.errors.push_back(filename + ": " + cbn.error);
+    return r;
+  }
+  ObjectUnit unit;
+  bool relocatable = false, any = false;
+  std::vector<std::pair<std::string, Word>> chains;  // REF name, relative address of the last use
+  std::string catalog_name;
+  auto fail = [&](int card, const std::string& m) {
+    r.errors.push_back(filename + ": card " + std::to_string(card) + ": " + m);
+  };
+  int card_no = 0;
+  for (const Card& c : cbn.cards) {
+    ++card_no;
+    const CardWords w = card_words(c);
+    if (!standard_binary(w)) {
+      std::string text = card_text(c);
+      if (text.find('?') == std::string::npos && !text.empty()) {
+        r.catalog.push_back(text);
+        // A catalog card `^2  NAME  date  size` heads each library deck.
+        if (text.size() > 8 && text[0] == '^') {
+          std::size_t a = text.find_first_not_of(' ', 2);
+          std::size_t b = text.find(' ', a);
+          catalog_name = a == std::string::npos ? "" : text.substr(a, b - a);
+        }
+      } else {
+        ++r.other_cards;
+      }
+      continue;
+    }
+    BinaryRecord rec;
+    rec.card = card_no;
+    rec.type = static_cast<int>(w[0] >> 21);
+    const int n = static_cast<int>((w[0] >> 15) & 077);
+    rec.words.assign(w.begin(), w.begin() + n);
+    r.records.push_back(rec);
+    any = true;
+    if (rec.type == 0) {
+      const Word aw = w[1];
+      if (aw & 030000000) {
+        fail(card_no, "special relocation words are not supported");
+        continue;
+      }
+      const bool rel = aw & 00100000;
+      const bool has_bits = aw & 02000000;
+      relocatable |= rel;
+      const int data = n - 2 - (has_bits ? 1 : 0);
+      const Word bits = has_bits ? w[static_cast<std::size_t>(n - 1)] : 0;
+      for (int k = 0; k < data; ++k) {
+        ObjectWord ow;
+        ow.section = rel ? Section::Relocatable : Section::Absolute;
+        ow.location = ((aw & kAddrMask) + static_cast<Word>(k)) & kAddrMask;
+        ow.value = w[static_cast<std::size_t>(2 + k)];
+        ow.reloc = (bits >> (23 - k)) & 1 ? Reloc::Relative : Reloc::None;
+        if (rel) unit.size = std::max(unit.size, ow.location + 1);
+        unit.words.push_back(ow);
+      }
+    } else if (rec.type == 1) {
+      if ((n - 1) % 3 != 0) {
+        fail(card_no, "DEF/REF record of " + std::to_string(n) + " words is not 1 + 3k");
+        continue;
+      }
+      for (int k = 1; k + 2 < n; k += 3) {
+        const std::string name = unpack_name(w[static_cast<std::size_t>(k)], w[static_cast<std::size_t>(k + 1)]);
+        const Word v = w[static_cast<std::size_t>(k + 2)];
+        const Word sub = v >> 22;
+        if (sub == 2) unit.defs.push_back({name, v & kAddrMask, (v & 00100000) != 0});
+        else if (sub == 1) {
+          if (std::find(unit.refs.begin(), unit.refs.end(), name) == unit.refs.end()) unit.refs.push_back(name);
+          chains.push_back({name, v & kAddrMask});
+        } else fail(card_no, "entry " + name + " has subtype " + std::to_string(sub));
+      }
+    } else if (rec.type == 2) {
+      fail(card_no, "POP definition records are not supported");
+    } else if (rec.type == 3) {
+      if (n >= 2) unit.size = std::max(unit.size, w[1] & kAddrMask);
+      if (n >= 3 && opcode_of(w[2]) == 01)
+        unit.start = StartAddress{relocatable ? Reloc::Relative : Reloc::None, w[2] & kAddrMask, {}};
+      if (!relocatable) unit.size = 0;
+      // Resolve the REF chains into External words.
+      std::map<Word, ObjectWord*> by_loc;
+      for (ObjectWord& ow : unit.words)
+        if (ow.section == Section::Relocatable) by_loc[ow.location] = &ow;
+      for (const auto& [name, head] : chains) {
+        Word at = head;
+        for (int guard = 0; at != 0; ++guard) {
+          auto it = by_loc.find(at);
+          if (it == by_loc.end() || guard > 040000) {
+            fail(card_no, "REF chain of " + name + " leads to " + octal(at, 5) + ", outside the deck");
+            break;
+          }
+          ObjectWord& ow = *it->second;
+          at = ow.value & kAddrMask;
+          ow.value &= ~kAddrMask;
+          ow.reloc = Reloc::External;
+          ow.external = name;
+        }
+      }
+      unit.name = !unit.defs.empty() ? unit.defs.front().name : catalog_name;
+      unit.source = filename + " card " + std::to_string(card_no);
+      r.units.push_back(std::move(unit));
+      unit = ObjectUnit{};
+      relocatable = any = false;
+      chains.clear();
+      catalog_name.clear();
+    } else {
+      fail(card_no, "record type " + std::to_string(rec.type) + " is not handled");
+    }
+  }
+  if (any) fail(card_no, "deck ends without an end record");
+  return r;
+}
+
+}  // namespace sds::loader
