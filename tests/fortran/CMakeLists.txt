@@ -15,3 +15,10 @@ if(TARGET sds_loader)
   target_link_libraries(test_fortran_compiler PRIVATE sds_loader)
   target_compile_definitions(test_fortran_compiler PRIVATE SDS_HAVE_ASSEMBLER=1)
 endif()
+
+# The run-time's I/O and statement half (io.s, fmt.s, conv.s, stmt.s) on the emulator.
+if(TARGET sds_loader)
+  sds_add_test(test_runtime_io
+    SOURCES runtime_io_test.cpp
+    LIBS sds_fortran sds_loader sds_emulator)
+endif()

@@ -1,0 +1,526 @@
+* stmt.s -- the run-time's statement routines and low memory (fortran2.md 3.7, 4.3, 5.3-5.5)
+*
+* Worked example:  SENSE LIGHT 3 / IF (SENSE LIGHT 3) 20,30  compiles to
+*        LDA =3; BRM* 0227          light 3 on:  cell 075 |= 4
+*        LDA =3; BRM* 0205; BRU 20; BRU 30
+* 205SYS finds bit 4 set, clears it and returns to the first BRU (statement 20).
+*
+* Contents: low-memory cells (1 = BRU SYSINI, 015/016 argument pointers, 023-027 and
+* 076/077 constants, 071/072 argument table, 075 sense lights), the transfer-vector
+* slots 0201-0206, 0227 and the POP vector words of XSD FSD DOX DOF AGX AGF XFA FFA XNA
+* FNA ALX ALF; SYSINI, STOP (203SYS), IF SENSE SWITCH (204SYS), IF SENSE LIGHT (205SYS),
+* SENSE LIGHT (227SYS), computed GO TO (206SYS), prologue 201SYS and argument check
+* 202SYS, and the message typer at 0401 (BRM 0401 + a 4-character word: ERR xxxx).
+*
+* Known inaccuracies: the 1965 routines are known only by their sizes and messages, so
+* every sequence here is a reconstruction; SYSINI restarts the main program through the
+* cell MAINGO, which the loader (or the test) must set -- 0 means "no restart, halt";
+* an out-of-range computed GO TO index types ERR CGTO and halts (RT63's continuation
+* after the message is not known); DOF (floating DO) is not written yet.
+         IDENT STMT
+         DEF   SYSINI,MAINGO,STOP,ERRTYP,ERRSLT,TYPMSG,TYPBUF,MSGBUF,MSGN
+*
+*
+* ---- SYSINI: location 1 --------------------------------------------------------------------
+* Clears the sense lights and the argument pointers, types LOADING COMPLETE, halts; RUN
+* starts the main program at MAINGO (0: halt again).
+SYSINI   CLA
+         STA   075
+         LDA   071
+         STA   015
+         STA   016
+         LDX   =-16
+SYSI1    LDA   LCTEXT+16,2
+         STA   MSGBUF+16,2
+         BRX   SYSI1
+         LDA   =16
+         STA   MSGN
+         BRM   TYPMSG
+SYSH     HLT
+         LDA   MAINGO
+         SKE   =0
+         BRU*  MAINGO
+         BRU   SYSH
+MAINGO   DATA  0
+LCTEXT   DATA  043,046,021,024,031,045,027,060,023,046,044,047,043,025,063,025
+*
+* ---- 203SYS: STOP and END ----------------------------------------------------------------
+* Types CR *STOP* CR and halts; RUN goes to location 1 (3.7).
+STOP     DATA  0
+         CLA
+         STA   MSGN
+         BRM   TYPMSG
+         LDX   =-6
+STOP1    LDA   STTEXT+6,2
+         STA   MSGBUF+6,2
+         BRX   STOP1
+         LDA   =6
+         STA   MSGN
+         BRM   TYPMSG
+         HLT
+         BRU   1
+STTEXT   DATA  054,062,063,046,047,054
+*
+* ---- TYPMSG: type MSGBUF(0..MSGN-1) and a CR on the typewriter --------------------------------
+TYPMSG   DATA  0
+         LDA   =MSGBUF
+         LDB   MSGN
+         BRM   TYPBUF
+         BRR   TYPMSG
+*
+* TYPBUF: A = address of a buffer of characters (one a word, right-justified), B = their
+* count. Types them and a CR on the typewriter (unit 041, one character a word), 060
+* blanks as the typewriter's 012 (fortran2.md 6), and waits until W is free again.
+TYPBUF   DATA  0
+         STA   TBP
+         STB   TBN
+         EOM   02041
+TB1      LDA   TBN
+         SKE   =0
+         BRU   TB2
+         LDA   =052
+         BRM   TBCH
+         TOPW
+TB3      BRTW
+         BRU   TB3
+         BRR   TYPBUF
+TB2      LDA*  TBP
+         MIN   TBP
+         SKR   TBN
+         ETR   =077
+         SKE   =060
+         BRU   *+2
+         LDA   =012
+         BRM   TBCH
+         BRU   TB1
+TBCH     DATA  0
+         CLB
+         LSH   18
+         STA   TBW
+         MIW   TBW
+         BRR   TBCH
+TBP      DATA  0
+TBN      DATA  0
+TBW      DATA  0
+MSGN     DATA  0
+MSGBUF   BSS   40
+*
+* ---- 0401: ERR xxxx, naming the statement's routine, then a halt ---------------------------
+* Called as BRM 0401 / DATA 'CODE'. Types CR ERR CODE nnnSYS CR (nnn = ERRSLT, the slot
+* of the statement routine running, 0 = none) and halts; RUN continues after the code
+* word. fortran2.md 3.7: run-time errors type ERR and a 4-letter code.
+ERRTYP   LDA   0401
+         ETR   =037777
+         ADD   =1
+         STA   ERRA
+         LDA*  ERRA
+         STA   ERRW
+         CLA
+         STA   MSGN
+         BRM   TYPMSG
+         LDA   =025
+         STA   MSGBUF
+         LDA   =051
+         STA   MSGBUF+1
+         STA   MSGBUF+2
+         LDA   =060
+         STA   MSGBUF+3
+         LDX   =-4
+ERRT1    CLA
+         LDB   ERRW
+         LSH   6
+         STB   ERRW
+         STA   MSGBUF+8,2
+         BRX   ERRT1
+         LDA   =8
+         STA   MSGN
+         LDA   ERRSLT
+         SKE   =0
+         BRU   ERRT2
+         BRU   ERRT3
+ERRT2    LDA   =060
+         STA   MSGBUF+8
+         LDX   =-3
+         LDB   ERRSLT
+         LSH   15
+ERRT4    CLA
+         LSH   3
+         STA   MSGBUF+12,2
+         BRX   ERRT4
+         LDA   =062
+         STA   MSGBUF+12
+         LDA   =070
+         STA   MSGBUF+13
+         LDA   =062
+         STA   MSGBUF+14
+         LDA   =15
+         STA   MSGN
+ERRT3    BRM   TYPMSG
+         HLT
+         MIN   0401
+         BRR   0401
+ERRA     DATA  0
+ERRW     DATA  0
+ERRSLT   DATA  0
+*
+* ---- 227SYS: SENSE LIGHT n (A = n); 0 turns all off; n outside 0..24: ERR SNLT --------------
+SLIGHT   DATA  0
+         STA   SLN
+         SKE   =0
+         BRU   SLT1
+         STA   075
+         BRR   SLIGHT
+SLT1     LDA   SLN
+         BRM   LBIT
+         DATA  'SNLT'
+         MRG   075
+         STA   075
+         BRR   SLIGHT
+SLN      DATA  0
+*
+* LBIT: A = n -> A = 2**(n-1) (0 for n = 0); n outside 0..24 types ERR (code in the word
+* after the BRM) and returns with A = 0. Returns past the code word.
+LBIT     DATA  0
+         STA   LBN
+         SKN   LBN
+         BRU   LB1
+         BRU   LBBAD
+LB1      SKG   =24
+         BRU   LB2
+LBBAD    LDA   LBIT
+         ETR   =037777
+         ADD   =1
+         STA   LBA
+         LDA*  LBA
+         STA   LBCODE
+         BRM   0401
+LBCODE   DATA  0
+         CLA
+         BRU   LBRET
+LB2      SKE   =0
+         BRU   LB3
+         BRU   LBRET
+LB3      LDA   =1
+         STA   LBV
+         LDX   LBN
+LB4      EAX   -1,2
+         CXA
+         ETR   =037777
+         SKE   =0
+         BRU   LB5
+         LDA   LBV
+         BRU   LBRET
+LB5      LDA   LBV
+         ADD   LBV
+         STA   LBV
+         BRU   LB4
+LBRET    MIN   LBIT
+         BRR   LBIT
+LBN      DATA  0
+LBA      DATA  0
+LBV      DATA  0
+*
+* ---- 205SYS: IF (SENSE LIGHT n) n1,n2 -- tests and turns the light off (3.7) ---------------
+IFSLT    DATA  0
+         BRM   LBIT
+         DATA  'IFSL'
+         STA   ISLB
+         ETR   075
+         SKE   =0
+         BRU   ISL1
+         MIN   IFSLT
+         BRR   IFSLT
+ISL1     LDA   ISLB
+         EOR   =077777777
+         ETR   075
+         STA   075
+         BRR   IFSLT
+ISLB     DATA  0
+*
+* ---- 204SYS: IF (SENSE SWITCH n) n1,n2 -- breakpoint switch n, SKS 020400>>(n-1) (3.7) -----
+IFSSW    DATA  0
+         SKE   =1
+         BRU   ISS2
+         BPT1
+         BRU   ISSON
+         BRU   ISSOFF
+ISS2     SKE   =2
+         BRU   ISS3
+         BPT2
+         BRU   ISSON
+         BRU   ISSOFF
+ISS3     SKE   =3
+         BRU   ISS4
+         BPT3
+         BRU   ISSON
+         BRU   ISSOFF
+ISS4     SKE   =4
+         BRU   ISSBAD
+         BPT4
+         BRU   ISSON
+         BRU   ISSOFF
+ISSBAD   BRM   0401
+         DATA  'IFSS'
+ISSOFF   MIN   IFSSW
+ISSON    BRR   IFSSW
+*
+* ---- 206SYS: GO TO (l1,...,lk),I -- A = I; the next word is k, then k BRU words ------------
+CGOTO    DATA  0
+         STA   CGI
+         LDA   CGOTO
+         ETR   =037777
+         ADD   =1
+         STA   CGA
+         LDA*  CGA
+         STA   CGK
+         LDA   CGI
+         SKG   =0
+         BRU   CGBAD
+         SKG   CGK
+         BRU   CGOK
+CGBAD    BRM   0401
+         DATA  'CGTO'
+         LDA   CGK
+CGOK     ADD   CGA
+         STA   CGA
+         BRU*  CGA
+CGI      DATA  0
+CGA      DATA  0
+CGK      DATA  0
+*
+* ---- argument passing (5.3): XFA/FFA first actual, XNA/FNA next; the callee's 201SYS,
+* XSD/FSD dummies and 202SYS. A table word = address (+ 01000000 when REAL).
+XFAP     LDA   071
+         STA   015
+XNAP     CLA
+         BRU   ARGPUT
+FFAP     LDA   071
+         STA   015
+FNAP     LDA   =01000000
+ARGPUT   STA   APFLAG
+         STX   APX
+         LDA   APFLAG
+         SKE   =0
+         BRU   AP2
+         BRU   AP3
+AP2      LDA   APX
+         ADD   APX
+         CAX
+AP3      EAX*  0
+         STX   APA
+         LDX   APX
+         LDA   APA
+         ETR   =037777
+         MRG   APFLAG
+         STA*  015
+         MIN   015
+         BRR   0
+APFLAG   DATA  0
+APX      DATA  0
+APA      DATA  0
+*
+PROLOG   DATA  0
+         LDA   071
+         STA   016
+         BRR   PROLOG
+*
+* XSD/FSD slot: slot <- actual address, slot+1 <- address with the index tag; the float
+* flag must match (ERR ARGM); no actual left: ERR ARGN.
+XSDP     CLA
+         BRU   SDGET
+FSDP     LDA   =01000000
+SDGET    STA   SDFLAG
+         LDA   0
+         STA   SDMARK
+         EAX*  0
+         STX   SDSLOT
+         LDA   SDSLOT
+         ETR   =037777
+         STA   SDSLOT
+         LDA   016
+         SKG   015
+         BRU   *+2
+         BRU   SDNONE
+         SKE   015
+         BRU   SDHAVE
+SDNONE   BRM   0401
+         DATA  'ARGN'
+         BRR   SDMARK
+SDHAVE   LDA*  016
+         MIN   016
+         STA   SDW
+         ETR   =01000000
+         SKE   SDFLAG
+         BRU   SDBAD
+         BRU   SDOK
+SDBAD    BRM   0401
+         DATA  'ARGM'
+SDOK     LDA   SDW
+         ETR   =037777
+         STA*  SDSLOT
+         MIN   SDSLOT
+         MRG   =020000000
+         STA*  SDSLOT
+         BRR   SDMARK
+SDFLAG   DATA  0
+SDMARK   DATA  0
+SDSLOT   DATA  0
+SDW      DATA  0
+*
+ARGCHK   DATA  0
+         LDA   016
+         SKE   015
+         BRU   ACBAD
+         BRR   ARGCHK
+ACBAD    BRM   0401
+         DATA  'ARGN'
+         BRR   ARGCHK
+*
+* ---- DO with a non-unit step (5.4): A = step, operand = limit, next word = address of the
+* index. i += step; continue (return past the next two words, into the body) while i <= limit
+* for a positive step (i >= limit for a negative one), else return to the BRU exit word.
+DOXP     STA   DOSTEP
+         LDA   0
+         STA   DOMARK
+         LDA*  0
+         STA   DOLIM
+         LDA   DOMARK
+         ETR   =037777
+         ADD   =1
+         STA   DOA
+         LDA*  DOA
+         STA   DOA
+         LDA*  DOA
+         ADD   DOSTEP
+         STA*  DOA
+         SKN   DOSTEP
+         BRU   DOPOS
+         LDA   DOLIM
+         SKG*  DOA
+         BRU   DOBODY
+         BRU   DOEXIT
+DOPOS    SKG   DOLIM
+         BRU   DOBODY
+DOEXIT   MIN   DOMARK
+         BRR   DOMARK
+DOBODY   MIN   DOMARK
+         MIN   DOMARK
+         BRR   DOMARK
+DOSTEP   DATA  0
+DOLIM    DATA  0
+DOMARK   DATA  0
+DOA      DATA  0
+*
+* ---- ASSIGN / assigned GO TO (5.4): ALX M; BRU label stores the label; AGX M jumps there.
+ALXP     LDA   0
+         STA   ALMARK
+         ETR   =037777
+         ADD   =1
+         STA   ALA
+         LDA*  ALA
+         ETR   =037777
+         STA*  0
+         MIN   ALMARK
+         BRR   ALMARK
+ALFP     LDA   0
+         STA   ALMARK
+         STX   ALX2
+         LDA   ALX2
+         ADD   ALX2
+         CAX
+         EAX*  0
+         STX   ALA2
+         LDX   ALX2
+         LDA   ALMARK
+         ETR   =037777
+         ADD   =1
+         STA   ALA
+         LDA*  ALA
+         ETR   =037777
+         STA   ALV
+         LDA   ALA2
+         ETR   =037777
+         ADD   =1
+         STA   ALA2
+         LDA   ALV
+         STA*  ALA2
+         MIN   ALMARK
+         BRR   ALMARK
+ALMARK   DATA  0
+ALA      DATA  0
+ALA2     DATA  0
+ALX2     DATA  0
+ALV      DATA  0
+AGXP     LDA*  0
+         BRU   AGGO
+AGFP     STX   ALX2
+         LDA   ALX2
+         ADD   ALX2
+         CAX
+         EAX*  0
+         STX   ALA2
+         LDX   ALX2
+         LDA   ALA2
+         ETR   =037777
+         ADD   =1
+         STA   ALA2
+         LDA*  ALA2
+AGGO     ETR   =037777
+         SKE   =0
+         BRU   AGOK
+         BRM   0401
+         DATA  'LABL'
+         HLT
+AGOK     STA   ALA
+         BRU*  ALA
+*
+ARGTAB   BSS   20
+*
+RELEND   EQU   *
+* ---- low memory ------------------------------------------------------------------------
+         AORG  1
+         BRU   SYSINI       restart point: STOP's RUN comes here (3.7)
+         AORG  015
+         DATA  ARGTAB       argument table write pointer
+         DATA  ARGTAB       argument table read pointer
+         AORG  023
+         DATA  0,1,040000000,077777777,037777
+         AORG  071
+         DATA  ARGTAB,20    argument table base and size (5.3)
+         AORG  075
+         DATA  0            sense lights, light n = bit 2**(n-1)
+         DATA  1,020000000
+*
+* ---- transfer-vector and POP-vector words ------------------------------------------------
+         AORG  0201
+         BRU   PROLOG
+         BRU   ARGCHK
+         BRU   STOP
+         BRU   IFSSW
+         BRU   IFSLT
+         BRU   CGOTO
+         AORG  0227
+         BRU   SLIGHT
+         AORG  0100
+         BRU   XSDP
+         BRU   FSDP
+         AORG  0110
+         BRU   DOXP
+         AORG  0112
+         BRU   AGXP
+         BRU   AGFP
+         BRU   XFAP
+         BRU   FFAP
+         BRU   XNAP
+         BRU   FNAP
+         AORG  0150
+         BRU   ALXP
+         BRU   ALFP
+*
+* the message typer: BRM 0401 stores the link at 0401 and runs 0402
+         AORG  0401
+         DATA  0
+         BRU   ERRTYP
+* back to the relocatable section, so that the literal pool follows the code
+         ORG   RELEND
+         END
