@@ -70,9 +70,9 @@ XDVH     STX    SAVX
          EAX*   0
          STA    T1
          LDA    0,2
-         SKE    =0
+         SKE    K0
          BRU    XDV1
-         LDA    =1
+         LDA    K1
          STA    OVIND
          CLA
          BRU    EXIT
@@ -150,13 +150,13 @@ NEGY     DATA   0
          BRR    NEGY
 * ------------------------------------------------------------ FLA  (FLOAT39.H FLA)
 FADD     LDA    YH
-         SKE    =0
+         SKE    K0
          BRU    FA1
          LDA    XH
          LDB    XL
          BRU    EXIT
 FA1      LDA    XH
-         SKE    =0
+         SKE    K0
          BRU    FA2
          LDA    YH
          LDB    YL
@@ -171,12 +171,12 @@ FA2      LDB    XL
          STX    EY
          LDA    EX
          SUB    EY
-         SKA    =040000000
+         SKA    K4000000
          BRU    FASWAP
 * X HAS THE LARGER EXPONENT, A = D = EX-EY >= 0 (AT MOST 48 IS ENOUGH FOR RSH)
-FA3      SKG    =48
+FA3      SKG    K60
          BRU    FA4
-         LDA    =48
+         LDA    K60
 FA4      CAX
          LDA    YH
          LDB    YL
@@ -207,7 +207,7 @@ FA6      SKN    RL
          BRU    FANORM
 FACY     MIN    RH
 FANORM   LDA    EX
-         ADD    =1
+         ADD    K1
          STA    T1
          LDX    T1
          LDA    RH
@@ -227,11 +227,11 @@ FASWAP   LDA    XH
          BRU    FA3
 * ------------------------------------------------------------ FLM  (FLOAT39.H FLM)
 FMUL     LDA    XH
-         SKE    =0
+         SKE    K0
          BRU    FM1
          BRU    FZERO
 FM1      LDA    YH
-         SKE    =0
+         SKE    K0
          BRU    FM2
          BRU    FZERO
 FM2      BRM    MAGS
@@ -264,7 +264,7 @@ FM7      LDA    T1
          MIN    RH
 FM8      LDA    EX
          ADD    EY
-         ADD    =1
+         ADD    K1
          STA    T2
          LDX    T2
          LDA    RH
@@ -276,21 +276,21 @@ FM8      LDA    EX
          BRU    EXIT
 * ------------------------------------------------------------ FLD  (FLOAT39.H FLD)
 FDIV     LDA    YH
-         SKE    =0
+         SKE    K0
          BRU    FD1
-         LDA    =1
+         LDA    K1
          STA    OVIND
          LDA    XH
-         SKA    =040000000
+         SKA    K4000000
          BRU    FDOVN
-         LDA    =037777777
-         LDB    =077777377
+         LDA    K3777777
+         LDB    K7777737
          BRU    EXIT
-FDOVN    LDA    =040000000
-         LDB    =01377
+FDOVN    LDA    K4000000
+         LDB    K1377
          BRU    EXIT
 FD1      LDA    XH
-         SKE    =0
+         SKE    K0
          BRU    FD2
          BRU    FZERO
 FD2      BRM    MAGS
@@ -316,7 +316,7 @@ FD2      BRM    MAGS
          STA    RH
          LDA    EX
          SUB    EY
-         ADD    =1
+         ADD    K1
          STA    T2
          LDX    T2
          LDA    RH
@@ -333,7 +333,7 @@ MAGS     DATA   0
          EOR    YH
          STA    SGN
          LDA    XH
-         SKA    =040000000
+         SKA    K4000000
          BRU    MG1
          BRU    MG2
 MG1      LDB    XL
@@ -341,7 +341,7 @@ MG1      LDB    XL
          STA    XH
          STB    XL
 MG2      LDA    YH
-         SKA    =040000000
+         SKA    K4000000
          BRU    MG3
          BRU    MG4
 MG3      LDB    YL
@@ -358,11 +358,11 @@ MG4      LDB    XL
          STB    YL
          LDA    XL
          RSH    1
-         ETR    =037777400
+         ETR    K3777740
          STA    XLP
          LDA    YL
          RSH    1
-         ETR    =037777400
+         ETR    K3777740
          STA    YLP
          BRR    MAGS
 * ------------------------------------------------------------ NORMALISE
@@ -370,39 +370,39 @@ MG4      LDB    XL
 * REAL IN A:B (FLOAT39.H NORMALISE): NOD, TRUNCATE TO 39 BITS, -1.0 TO -0.5*2, RANGE.
 NORM     DATA   0
          NOD    48
-         SKE    =0
+         SKE    K0
          BRU    NM1
          CLB
          BRR    NORM
 NM1      STA    NT
          CBA
-         ETR    =077777000
+         ETR    K7777700
          CAB
          LDA    NT
-         SKE    =040000000
+         SKE    K4000000
          BRU    NM2
-         SKB    =077777777
+         SKB    K7777777
          BRU    NM2
          CXA
-         ADD    =1
+         ADD    K1
          CAX
-         LDA    =060000000
+         LDA    K6000000
 NM2      STA    NT
          CXA
-         SKG    =255
+         SKG    K377
          BRU    NM3
-         LDA    =1
+         LDA    K1
          STA    OVIND
          LDA    NT
-         SKA    =040000000
+         SKA    K4000000
          BRU    NMOVN
-         LDA    =037777777
-         LDB    =077777377
+         LDA    K3777777
+         LDB    K7777737
          BRR    NORM
-NMOVN    LDA    =040000000
-         LDB    =01377
+NMOVN    LDA    K4000000
+         LDB    K1377
          BRR    NORM
-NM3      SKG    =-257
+NM3      SKG    KM401
          BRU    NMZERO
          LDA    NT
          LDE
@@ -412,13 +412,13 @@ NMZERO   CLA
          BRR    NORM
 * NEGAB: A:B = -A:B (39-BIT TWO'S COMPLEMENT, EXPONENT KEPT; EXACT).
 NEGAB    DATA   0
-         SKE    =0
+         SKE    K0
          BRU    NG1
          BRR    NEGAB
 NG1      STA    NH
          CBA
-         ETR    =077777000
-         SKE    =0
+         ETR    K7777700
+         SKE    K0
          BRU    NG2
          LDA    NH
          CNA
@@ -426,47 +426,47 @@ NG1      STA    NH
 NG2      CNA
          STA    NT
          CBA
-         ETR    =0777
+         ETR    K777
          MRG    NT
          CAB
          LDA    NH
-         EOR    =077777777
+         EOR    K7777777
          BRR    NEGAB
 * FLOATA: A:B = FLOAT(A), EXACT.
 FLOATA   DATA   0
          CLB
-         LDX    =23
+         LDX    K27
          BRM    NORM
          BRR    FLOATA
 * FIXAB: A = FIX(A:B), TRUNCATION TOWARDS ZERO; E > 23 SETS THE INDICATOR.
 FIXAB    DATA   0
-         SKE    =0
+         SKE    K0
          BRU    FX1
          BRR    FIXAB
 FX1      STA    FXH
          STE
          CXA
-         SKG    =0
+         SKG    K0
          BRU    FXZERO
-         SKG    =23
+         SKG    K27
          BRU    FX2
-         LDA    =1
+         LDA    K1
          STA    OVIND
          LDA    FXH
-         SKA    =040000000
+         SKA    K4000000
          BRU    FXOVN
-         LDA    =037777777
+         LDA    K3777777
          BRR    FIXAB
-FXOVN    LDA    =040000000
+FXOVN    LDA    K4000000
          BRR    FIXAB
 FXZERO   CLA
          BRR    FIXAB
 FX2      STA    T1
-         LDA    =23
+         LDA    K27
          SUB    T1
          STA    T1
          LDA    FXH
-         SKA    =040000000
+         SKA    K4000000
          BRU    FXNEG
          LDX    T1
          RSH    0,2
@@ -502,6 +502,23 @@ NT       DATA   0
 NH       DATA   0
 FXH      DATA   0
 XR       DATA   0
+* ------------------------------------------------------------ CONSTANTS (NO LITERAL POOL:
+* IT WOULD FOLLOW THE LAST, ABSOLUTE, SECTION)
+K0       DATA   0
+K1       DATA   1
+K1377    DATA   01377
+K27      DATA   23
+K377     DATA   255
+K3777740 DATA   037777400
+K3777777 DATA   037777777
+K4000000 DATA   040000000
+K60      DATA   48
+K6000000 DATA   060000000
+K777     DATA   0777
+K7777700 DATA   077777000
+K7777737 DATA   077777377
+K7777777 DATA   077777777
+KM401    DATA   -257
 * ------------------------------------------------------------ LOW MEMORY
          AORG   017
 OVIND    DATA   0

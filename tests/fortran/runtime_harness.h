@@ -100,6 +100,46 @@ class Harness {
   }
   Word cell(Word addr) { return cpu_.memory().read(addr); }
 
+  // Calls library routine `entry` (BRM entry) as compiled code does: FFA/XFA for the
+  // first actual, FNA/XNA for the rest (kOperand + 2i), then the value in A (A:B).
+  struct Arg {
+    bool real;
+    Real39 r;
+    std::int32_t i;
+  };
+  PopResult call(const std::string& name, const std::vector<Arg>& args) {
+    Word at = kProgram;
+    for (std::size_t k = 0; k < args.size(); ++k) {
+      const Word cell = kOperand + 2 * static_cast<Word>(k);
+      const Arg& a = args[k];
+      if (a.real) {
+        cpu_.memory().write(cell, a.r.lo());
+        cpu_.memory().write(cell + 1, a.r.hi());
+      } else {
+        cpu_.memory().write(cell, static_cast<Word>(a.i) & kWordMask);
+      }
+      const char* pop = k == 0 ? (a.real ? "FFA" : "XFA") : (a.real ? "FNA" : "XNA");
+      cpu_.memory().write(at++, (abi::find_pop(pop)->code << 15) | cell);
+    }
+    cpu_.memory().write(at++, 04300000 | entry(name));  // BRM entry
+    cpu_.memory().write(at, 0);                          // HLT
+    cpu_.memory().write(abi::kOverflowFlag, 0);
+    Registers& r = cpu_.regs();
+    r.a = r.b = r.x = 0;
+    r.p = kProgram;
+    r.ov = false;
+    const Cycle c0 = cpu_.cycles();
+    PopResult out;
+    out.stop = cpu_.run(1000000).reason;
+    out.cycles = cpu_.cycles() - c0 - 1;
+    out.a = r.a, out.b = r.b, out.x = r.x;
+    out.value = Real39::from_words(r.b, r.a);
+    out.indicator = cpu_.memory().read(abi::kOverflowFlag) != 0;
+    return out;
+  }
+  static Arg real(Real39 v) { return {true, v, 0}; }
+  static Arg integer(std::int32_t v) { return {false, Real39(), v}; }
+
  private:
   Cpu cpu_;
   std::map<std::string, Word> entries_;

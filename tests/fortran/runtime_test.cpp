@@ -168,5 +168,69 @@ TEST(RuntimeProperty, HundredThousandPairsPerPopMatchTheTwin) {
   }
 }
 
+// The library functions (math.s) through the real calling sequence (FFA, BRM; the
+// callee's 201SYS/FSD/202SYS from stmt.s) against the twin's functions.
+class Library : public ::testing::Test {
+ protected:
+  Harness h{{"fp.s", "stmt.s", "math.s"}};
+};
+
+TEST_F(Library, KnownValues) {
+  EXPECT_EQ(h.call("SQRT", {Harness::real(Real39(4.0))}).value, Real39(2.0));
+  EXPECT_EQ(h.call("SQRTF", {Harness::real(Real39(2.0))}).value, sqrt(Real39(2.0)));
+  EXPECT_EQ(h.call("EXP", {Harness::real(Real39(0.0))}).value, Real39(1.0));
+  EXPECT_EQ(h.call("ALOG", {Harness::real(Real39(1.0))}).value, Real39(0.0));
+  EXPECT_EQ(h.call("ABS", {Harness::real(Real39(-3.0))}).value, Real39(3.0));
+  EXPECT_EQ(h.call("IABS", {Harness::integer(-7)}).a, 7u);
+  EXPECT_EQ(h.call("FLOAT", {Harness::integer(-7)}).value, Real39(-7.0));
+  EXPECT_EQ(h.call("IFIX", {Harness::real(Real39(-7.9))}).a, from_signed(-7));
+  EXPECT_EQ(h.call("INT", {Harness::real(Real39(7.9))}).a, 7u);
+  EXPECT_EQ(h.call("MOD", {Harness::integer(-17), Harness::integer(5)}).a, from_signed(-2));
+  EXPECT_EQ(h.call("SIGN", {Harness::real(Real39(3.0)), Harness::real(Real39(-1.0))}).value, Real39(-3.0));
+  EXPECT_EQ(h.call("SIGNF", {Harness::real(Real39(-3.0)), Harness::real(Real39(0.0))}).value, Real39(3.0));
+  EXPECT_EQ(h.call("ISIGN", {Harness::integer(4), Harness::integer(-2)}).a, from_signed(-4));
+  EXPECT_EQ(h.call("POWER", {Harness::integer(2), Harness::integer(3)}).a, 8u);
+  EXPECT_EQ(h.call("POWER", {Harness::real(Real39(2.0)), Harness::real(Real39(0.5))}).value,
+            pow(Real39(2.0), Real39(0.5)));
+  auto r = h.call("ALOG", {Harness::real(Real39(-1.0))});
+  EXPECT_TRUE(r.indicator);
+  EXPECT_EQ(r.stop, StopReason::Halt);
+  EXPECT_EQ(h.cell(0230) >> 15, 01u) << "230SYS slot holds BRU POWER";
+}
+
+TEST_F(Library, FunctionsMatchTheTwinBitForBit) {
+  std::mt19937_64 g(1966);
+  auto uni = [&](long double lo, long double hi) {
+    return Real39::from_long_double(std::uniform_real_distribution<long double>(lo, hi)(g));
+  };
+  auto wide = [&] {
+    const int e = static_cast<int>(g() % 200) - 100;
+    const Real39 m = uni(0.5L, 1.0L);
+    return scale((g() & 1) ? fln(m) : m, e);
+  };
+  const int n = 1500;
+  for (int i = 0; i < n; ++i) {
+    const Real39 xs[] = {wide(), uni(-200, 200), uni(-4, 4), uni(0.5L, 2.0L)};
+    for (const Real39 x : xs) {
+      struct F { const char* name; Real39 (*twin)(Real39); };
+      const F fs[] = {{"SQRT", sqrt}, {"EXP", exp}, {"ALOG", log}, {"SIN", sin}, {"COS", cos}, {"ATAN", atan}};
+      for (const F& f : fs) {
+        clear_overflow_indicator();
+        const Real39 want = f.twin(x);
+        const bool ind = overflow_indicator();
+        const auto got = h.call(f.name, {Harness::real(x)});
+        ASSERT_EQ(got.stop, StopReason::Halt) << f.name;
+        ASSERT_EQ(got.value, want) << f.name << "(" << octal_words(x) << " = " << x.to_long_double()
+                                   << ") got " << octal_words(got.value) << " want " << octal_words(want);
+        ASSERT_EQ(got.indicator, ind) << f.name << " " << octal_words(x);
+      }
+    }
+    const Real39 b = uni(0.01L, 100), y = uni(-5, 5);
+    ASSERT_EQ(h.call("POWER", {Harness::real(b), Harness::real(y)}).value, pow(b, y)) << octal_words(b) << " " << octal_words(y);
+    const auto i1 = static_cast<std::int32_t>(g() % 20) + 1, j1 = static_cast<std::int32_t>(g() % 6);
+    ASSERT_EQ(h.call("POWER", {Harness::integer(i1), Harness::integer(j1)}).a, from_signed(ipow(i1, j1))) << i1 << "**" << j1;
+  }
+}
+
 }  // namespace
 }  // namespace sds::fortran
