@@ -108,7 +108,7 @@ class Gen {
   int gen_ = 0;
   std::map<std::pair<int, std::string>, std::string> consts_;  // (kind, value) -> label
   std::vector<Line> pool_;
-  int temp_top_ = 0, temp_max_ = 0;
+  int temp_max_ = 0;
   std::set<std::string> pops_used_;
   std::map<const Symbol*, std::string> names_;
   std::string entry_;
@@ -137,13 +137,32 @@ class Gen {
   std::string sf_slot(const Expr& e) const;
   std::string sf_link(const Symbol* f) const;
 
-  int alloc_temp(int words) {
-    int t = temp_top_;
-    temp_top_ += words;
-    temp_max_ = std::max(temp_max_, temp_top_);
-    return t;
+  // Temporaries: first fit in the unit's temporary area; the ones of an expression are
+  // released in reverse order (free_temp), subscript ones (keep) at the statement's end.
+  int alloc_temp(int words, bool keep = false) {
+    int at = 0;
+    for (;; ++at) {
+      bool fits = true;
+      for (int i = at; i < at + words && fits; ++i)
+        fits = i >= static_cast<int>(used_.size()) || !used_[static_cast<std::size_t>(i)];
+      if (fits) break;
+    }
+    if (static_cast<int>(used_.size()) < at + words) used_.resize(static_cast<std::size_t>(at + words), false);
+    for (int i = at; i < at + words; ++i) used_[static_cast<std::size_t>(i)] = true;
+    if (!keep) stack_.push_back({at, words});
+    temp_max_ = std::max(temp_max_, at + words);
+    return at;
   }
-  void free_temp(int words) { temp_top_ -= words; }
+  void free_temp(int words) {
+    while (words > 0 && !stack_.empty()) {
+      auto [at, n] = stack_.back();
+      stack_.pop_back();
+      for (int i = at; i < at + n; ++i) used_[static_cast<std::size_t>(i)] = false;
+      words -= n;
+    }
+  }
+  std::vector<bool> used_;
+  std::vector<std::pair<int, int>> stack_;
   std::string temp(int t) const { return p_ + "T" + (t ? "+" + std::to_string(t) : ""); }
 
   std::string int_k(std::int32_t v) {
@@ -185,6 +204,10 @@ class Gen {
   void load_int(const Expr& e);
   void load_real(const Expr& e);
   void apply(char op, const Operand& o, Type mode);
+  struct Term { const Expr* e; bool neg; };
+  void flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out);
+  void flatten_product(const Expr& e, bool div, std::vector<Term>& out);
+  void chain(const std::vector<Term>& terms, bool sum, Type mode);
   void power(const Expr& e);
   struct Arg { Operand o; Type type; };
   void call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out, int& temp_words);
@@ -233,7 +256,10 @@ void Gen::index_to_x(const Expr& e, std::vector<Line>& out, int adjust) {
   std::vector<Line> saved;
   saved.swap(code_);
   load_int(*lin);
-  emit("CAX", "", "subscript to X");
+  // the original goes through a temporary (U(I)=U(I+1) is 7 words in its map)
+  int t = alloc_temp(1, true);
+  emit("STA", temp(t), "subscript");
+  emit("LDX", temp(t));
   saved.swap(code_);
   for (Line& l : saved) out.push_back(std::move(l));
 }
@@ -343,6 +369,98 @@ std::optional<Operand> Gen::operand(const Expr& e, Type ctx, bool allow_clobber)
   }
 }
 
+// A chain of + and - (or, for reals, * and /) is compiled as the original did
+// (fortran2.md §3.4 "operand order may be rearranged"; sizes checked against the memo's
+// INTRKPMC label map, golden S4): the complex terms are computed from the last to the
+// first, all but the leftmost parked in temporaries; the leftmost stays in the
+// accumulator, the temporaries are combined into it, then the simple terms are applied
+// straight from memory in their written order. A subtracted accumulator is negated (FLN)
+// before the simple terms: X - Y*Z gives  LDP Y; FLM Z; FLN; FLA X.
+void Gen::flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out) {
+  if (e.type == mode && e.kind == Expr::Kind::Bin && (e.op == '+' || e.op == '-')) {
+    flatten_sum(*e.lhs, neg, mode, out);
+    flatten_sum(*e.rhs, e.op == '-' ? !neg : neg, mode, out);
+    return;
+  }
+  if (e.type == mode && e.kind == Expr::Kind::Neg) {
+    flatten_sum(*e.lhs, !neg, mode, out);
+    return;
+  }
+  out.push_back({&e, neg});
+}
+
+void Gen::flatten_product(const Expr& e, bool div, std::vector<Term>& out) {
+  if (e.type == Type::Real && e.kind == Expr::Kind::Bin && (e.op == '*' || (e.op == '/' && !div))) {
+    flatten_product(*e.lhs, div, out);
+    if (e.op == '*') flatten_product(*e.rhs, div, out);
+    else out.push_back({e.rhs.get(), true});
+    return;
+  }
+  out.push_back({&e, div});
+}
+
+void Gen::chain(const std::vector<Term>& terms, bool sum, Type mode) {
+  std::vector<bool> simple(terms.size());
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    const Expr& x = *terms[i].e;
+    // an integer subexpression in a real chain is computed and floated first
+    simple[i] = direct(x, mode) && !(mode == Type::Real && x.type == Type::Int && x.kind != Expr::Kind::Int &&
+                                     x.kind != Expr::Kind::Ref);
+  }
+  // the accumulator term: the leftmost complex one that may sit in A:B (a divisor may not)
+  int acc = -1;
+  for (std::size_t i = 0; i < terms.size(); ++i)
+    if (!simple[i] && (sum || !terms[i].neg)) {
+      acc = static_cast<int>(i);
+      break;
+    }
+  const int w = mode == Type::Real ? 2 : 1;
+  std::vector<std::pair<std::size_t, int>> parked;  // term, temporary
+  for (std::size_t k = terms.size(); k-- > 0;) {
+    if (simple[k] || static_cast<int>(k) == acc) continue;
+    load(*terms[k].e, mode);
+    int t = alloc_temp(w);
+    emit(mode == Type::Real ? "STD" : "STA", temp(t), "temporary");
+    parked.push_back({k, t});
+  }
+  bool acc_neg = false;
+  std::size_t first_simple = terms.size();
+  if (acc >= 0) {
+    load(*terms[static_cast<std::size_t>(acc)].e, mode);
+    acc_neg = sum && terms[static_cast<std::size_t>(acc)].neg;
+  } else {
+    for (std::size_t i = 0; i < terms.size(); ++i)
+      if (simple[i]) {
+        first_simple = i;
+        break;
+      }
+    load(*terms[first_simple].e, mode);
+    acc_neg = terms[first_simple].neg;  // a product chain starts with a multiplier
+  }
+  auto op_for = [&](bool neg) -> char {
+    if (sum) return neg == acc_neg ? '+' : '-';
+    return neg ? '/' : '*';
+  };
+  // temporaries in written order
+  std::sort(parked.begin(), parked.end());
+  for (const auto& [k, t] : parked) {
+    Operand to;
+    to.addr = temp(t);
+    to.type = mode;
+    apply(op_for(terms[k].neg), to, mode);
+  }
+  for (std::size_t i = parked.size(); i-- > 0;) free_temp(w);
+  if (acc_neg) {
+    emit(mode == Type::Real ? "FLN" : "CNA", "", "negate");
+    acc_neg = false;
+  }
+  for (std::size_t i = 0; i < terms.size(); ++i) {
+    if (!simple[i] || i == first_simple) continue;
+    auto o = *operand(*terms[i].e, mode, false);
+    apply(sum ? (terms[i].neg ? '-' : '+') : (terms[i].neg ? '/' : '*'), o, mode);
+  }
+}
+
 void Gen::load(const Expr& e, Type want) {
   if (want == Type::Real) {
     load_real(e);
@@ -380,7 +498,14 @@ void Gen::load_int(const Expr& e) {
         power(e);
         return;
       }
-      bool commutative = e.op == '+' || e.op == '*';
+      if (e.op == '+' || e.op == '-') {
+        std::vector<Term> terms;
+        flatten_sum(e, false, Type::Int, terms);
+        chain(terms, true, Type::Int);
+        return;
+      }
+      // integer * and / keep their written order: reordering would change truncation
+      bool commutative = e.op == '*';
       auto r = operand(*e.rhs, Type::Int, false);
       if (r) {
         load_int(*e.lhs);
@@ -440,28 +565,11 @@ void Gen::load_real(const Expr& e) {
         power(e);
         return;
       }
-      bool commutative = e.op == '+' || e.op == '*';
-      auto r = operand(*e.rhs, Type::Real, false);
-      if (r && !(e.rhs->type == Type::Int && e.rhs->kind != Expr::Kind::Int && e.rhs->kind != Expr::Kind::Ref)) {
-        load_real(*e.lhs);
-        apply(e.op, *r, Type::Real);
-        return;
-      }
-      auto l = operand(*e.lhs, Type::Real, false);
-      if (l && commutative) {
-        load_real(*e.rhs);
-        apply(e.op, *l, Type::Real);
-        return;
-      }
-      load_real(*e.rhs);
-      int t = alloc_temp(2);
-      emit("STD", temp(t), "temporary");
-      load_real(*e.lhs);
-      Operand to;
-      to.addr = temp(t);
-      to.type = Type::Real;
-      apply(e.op, to, Type::Real);
-      free_temp(2);
+      std::vector<Term> terms;
+      bool sum = e.op == '+' || e.op == '-';
+      if (sum) flatten_sum(e, false, Type::Real, terms);
+      else flatten_product(e, false, terms);
+      chain(terms, sum, Type::Real);
       return;
     }
     case Expr::Kind::Ref:
@@ -662,7 +770,8 @@ void Gen::stmt_func(const StmtFunc& f) {
 
 void Gen::statement(const Stmt& st) {
   cur_ = &st;
-  temp_top_ = 0;
+  used_.clear();
+  stack_.clear();
   if (st.label && st.kind != K::Format) define(stmt_label(st.label));
   switch (st.kind) {
     case K::Assign: {
@@ -673,7 +782,7 @@ void Gen::statement(const Stmt& st) {
         bool ok = true;
         Operand el = element(t, true, ok);
         emit_lines(el.setup);
-        pre = alloc_temp(1);
+        pre = alloc_temp(1, true);
         emit("STX", temp(pre), "subscript of " + t.name);
       }
       Type vt = st.rhs->type;
@@ -709,29 +818,12 @@ void Gen::statement(const Stmt& st) {
       load(*st.rhs, st.rhs->type);
       // the sign and zero-ness of A decide for integers and (normalised) reals alike
       std::string n1 = stmt_label(st.labels[0]), n2 = stmt_label(st.labels[1]), n3 = stmt_label(st.labels[2]);
-      std::string zero = oct(abi::kConstZero), minus1 = oct(abi::kConstAllOnes);
-      if (n1 == n2 && n2 == n3) {
-        emit("BRU", n1);
-      } else if (n1 == n2) {
-        emit("SKG", zero, "A > 0 ?");
-        emit("BRU", n1);
-        emit("BRU", n3);
-      } else if (n2 == n3) {
-        emit("SKG", minus1, "A >= 0 ?");
-        emit("BRU", n1);
-        emit("BRU", n2);
-      } else if (n1 == n3) {
-        emit("SKA", minus1, "A = 0 ?");
-        emit("BRU", n1);
-        emit("BRU", n2);
-      } else {
-        emit("SKG", zero, "A > 0 ?");
-        emit("BRU", "*+2");
-        emit("BRU", n3, "positive");
-        emit("SKG", minus1, "A = 0 ?");
-        emit("BRU", n1, "negative");
-        emit("BRU", n2, "zero");
-      }
+      // always five words, whatever labels coincide (INTRKPMC's label map, golden S4)
+      emit("SKA", oct(abi::kConstSignBit), "A >= 0 ?");
+      emit("BRU", n1, "negative");
+      emit("SKG", oct(abi::kConstZero), "A > 0 ?");
+      emit("BRU", n2, "zero");
+      emit("BRU", n3, "positive");
       break;
     }
     case K::IfSenseSwitch:
@@ -909,7 +1001,8 @@ CodeGen Gen::run() {
       line.resize(std::max<std::size_t>(16, line.size() + 1), ' ');
       line += x.operand;
     }
-    if (!x.comment.empty()) {
+    // a line without an operand carries no comment: the assembler would read it as one
+    if (!x.comment.empty() && !x.operand.empty()) {
       line.resize(std::max<std::size_t>(34, line.size() + 1), ' ');
       line += x.comment;
     }

@@ -52,6 +52,7 @@ CompileResult compile(std::string_view source, const std::string& filename) {
     } else {
       lay = layout(*sema, 0);
     }
+    d.sort_from(errors_before);
     // listing: every card numbered, errors under their card, then the allocation
     std::vector<Diagnostic> mine(d.list().begin() + static_cast<long>(errors_before), d.list().end());
     int n = 0;

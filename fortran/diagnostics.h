@@ -12,6 +12,7 @@
 // than one error per statement when they are independent.
 #pragma once
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,12 @@ class Diagnostics {
   explicit Diagnostics(std::string file = "<input>") : file_(std::move(file)) {}
   void error(SourcePos pos, std::string message, std::string card = {}) {
     list_.push_back({pos, std::move(message), std::move(card)});
+  }
+  // Orders the errors from `from` on by position (the phases report in their own order).
+  void sort_from(std::size_t from) {
+    std::stable_sort(list_.begin() + static_cast<long>(from), list_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+      return a.pos.line != b.pos.line ? a.pos.line < b.pos.line : a.pos.col < b.pos.col;
+    });
   }
   bool any() const { return !list_.empty(); }
   std::size_t count() const { return list_.size(); }

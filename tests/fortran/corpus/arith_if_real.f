@@ -1,0 +1,12 @@
+C     ARITH IF REAL: one feature, prints  name => value
+      X = 0.
+      IF (X) 20,30,40
+   20 J = 1
+      GO TO 50
+   30 J = 2
+      GO TO 50
+   40 J = 3
+   50 TYPE 10, J
+   10 FORMAT($REALIF => $I5)
+      STOP
+      END
