@@ -73,14 +73,17 @@ PRINT    DATA  0
 IOGO     STA   ERRSLT
          STB   IOLINK
          STX   IODEV
-         CXA
-         ETR   =1
+* input from the keyboard (1), the tape reader (2) and the card reader (4)
+         CLA
          STA   IODIR
          LDA   IODEV
-         SKE   =4
+         SKE   =1
          BRU   *+2
          BRU   IOG0
          SKE   =2
+         BRU   *+2
+         BRU   IOG0
+         SKE   =4
          BRU   IOG1
 IOG0     LDA   =1
          STA   IODIR
@@ -214,15 +217,30 @@ IN3R     LDP   VAL
          BRR   ITEM
 *
 * GETFLD: FLDN characters of the record from INPOS into FLD: at most FW, fewer when a
-* comma (consumed) or the end of the record comes first.
+* comma (consumed) or the end of the record comes first. A comma just after a full field
+* is consumed as well, so `0,1.5` reads as two fields under (I1,F5.0) (our choice; RT63's
+* rule for this case is not known).
 GETFLD   DATA  0
          CLA
          STA   FLDN
 GF1      LDA   FLDN
          SKE   FW
+         BRU   GF1A
+* a full field: a comma right after it is its separator and is consumed too
+         LDA   INPOS
+         SKG   BUFN
          BRU   *+2
          BRR   GETFLD
-         LDA   INPOS
+         SKE   BUFN
+         BRU   *+2
+         BRR   GETFLD
+         LDX   INPOS
+         LDA   BUF,2
+         SKE   =073
+         BRR   GETFLD
+         MIN   INPOS
+         BRR   GETFLD
+GF1A     LDA   INPOS
          SKG   BUFN
          BRU   *+2
          BRR   GETFLD
@@ -431,7 +449,9 @@ RI0A     WIM   RIW
          SKN   RICNT
          BRU   RI0B
          BRU   RI0A
-RI0B     BRM   WAITW
+* one more WIM takes the zero word the channel makes of the end of the card
+RI0B     WIM   RIW
+         BRM   WAITW
          BRR   RECIN
 RINOC    BRM   0401
          DATA  'LCRD'

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <functional>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -107,5 +108,295 @@ TEST(RuntimeIo, TypeIntegerAndFixedAsTheMemo) {
   EXPECT_EQ(r.typed, "I=  3   60.000000\r\n");
 }
 
+
+// A FORMAT in line, as the compiler stores it: BRU around the text, `(`/`)` as `[`/`]`.
+std::string format_at(const std::string& label, const std::string& text) {
+  return label + " BRU " + label + "E\n BCD " + std::to_string(text.size()) + "," + text + "\n" + label +
+         "E HLT\n";
+}
+
+// TYPE with one FORMAT and a list of REAL items: the FORMAT rescans, one value a line.
+std::string type_reals(const std::string& fmt, const std::vector<Real39>& v, bool integer = false) {
+  std::string s = " BRM* 0214\n DATA F1\n";
+  for (std::size_t k = 0; k < v.size(); ++k)
+    s += std::string(integer ? " XIO V+" : " FIO V+") + std::to_string(integer ? k : 2 * k) + "\n";
+  s += " BRM* 0223\n HLT\n" + format_at("F1", fmt) + "V";
+  for (const Real39& x : v) {
+    if (integer) s += " DATA " + std::to_string(fix(x)) + "\n";
+    else s += real_data(x);
+  }
+  return s;
+}
+
+std::vector<Real39> sample_values() {
+  std::vector<Real39> v = {Real39(0.0), Real39(0.3), Real39(-0.3), Real39(60.0), Real39(150.0),
+                           Real39(1.0e-5), Real39(0.5), Real39(-1.0), Real39(99999.99995),
+                           Real39(0.00004999), Real39(123456.789), Real39(-7.25)};
+  unsigned seed = 12345;
+  for (int k = 0; k < 60; ++k) {
+    seed = seed * 1103515245u + 12345u;
+    const double m = static_cast<double>(seed >> 8) / 16777216.0;
+    const int e = static_cast<int>((seed >> 3) % 15) - 7;
+    double x = m;
+    for (int j = 0; j < (e < 0 ? -e : e); ++j) x = e < 0 ? x / 10 : x * 10;
+    v.push_back(Real39((seed & 1) ? -x : x));
+  }
+  return v;
+}
+
+std::string expected_lines(const std::vector<Real39>& v, const std::function<std::string(Real39)>& f) {
+  std::string s;
+  for (const Real39& x : v) s += f(x) + "\r\n";
+  return s;
+}
+
+TEST(RuntimeIo, FixedOutputIsDigitExactWithTheTwin) {
+  const auto v = sample_values();
+  IoRun r(type_reals("[F16.6]", v));
+  ASSERT_EQ(r.stop.reason, StopReason::Halt) << r.stop.message << r.err.str();
+  EXPECT_EQ(r.typed, expected_lines(v, [](Real39 x) { return format_f(x, 16, 6); }));
+  IoRun r2(type_reals("[F10.4]", v));
+  EXPECT_EQ(r2.typed, expected_lines(v, [](Real39 x) { return format_f(x, 10, 4); }));
+}
+
+TEST(RuntimeIo, ExponentOutputIsDigitExactWithTheTwin) {
+  auto v = sample_values();
+  v.push_back(Real39(1.0e30));
+  v.push_back(Real39(-2.5e-40));
+  v.push_back(Real39(9.9999999999));
+  IoRun r(type_reals("[E16.7]", v));
+  ASSERT_EQ(r.stop.reason, StopReason::Halt) << r.stop.message << r.err.str();
+  EXPECT_EQ(r.typed, expected_lines(v, [](Real39 x) { return format_e(x, 16, 7); }));
+}
+
+TEST(RuntimeIo, IntegerOutputIsDigitExactWithTheTwin) {
+  std::vector<Real39> v = {Real39(0), Real39(7), Real39(-7), Real39(1000000), Real39(8388607),
+                           Real39(-8388607), Real39(12345), Real39(-100)};
+  IoRun r(type_reals("[I9]", v, true));
+  ASSERT_EQ(r.stop.reason, StopReason::Halt) << r.stop.message;
+  EXPECT_EQ(r.typed, expected_lines(v, [](Real39 x) { return format_i(fix(x), 9); }));
+  IoRun narrow(type_reals("[I3]", {Real39(12345)}, true));
+  EXPECT_EQ(narrow.typed, "123\r\n");  // too wide: the leftmost w characters (fortran2.md §11 #1)
+}
+
+TEST(RuntimeIo, TextSlashGroupsAndRescanAsTheMemo) {
+  // (/$2/$7F10.4): an empty line first, then `2/` and the seven values (memo App. E).
+  std::vector<Real39> v = {Real39(150.0), Real39(0.3), Real39(1.0), Real39(2.0), Real39(3.0),
+                           Real39(4.0), Real39(5.0)};
+  IoRun r(type_reals("[/$2/$7F10.4]", v));
+  std::string want = "\r\n2/";
+  for (const Real39& x : v) want += format_f(x, 10, 4);
+  EXPECT_EQ(r.typed, want + "\r\n");
+  // Nested groups, H text, X, and a rescan from the last outer group.
+  IoRun g(type_reals("[3HAB=,2[I2,1X],$;$]", {Real39(1), Real39(2), Real39(3), Real39(4)}, true));
+  EXPECT_EQ(g.typed, "AB= 1  2 ;\r\n 3  4 ;\r\n");
+  // Parentheses inside $...$ are stored as [ ] by the compiler and print so.
+  IoRun t(type_reals("[$X[1]=$F6.2]", {Real39(2.5)}));
+  EXPECT_EQ(t.typed, "X[1]=  2.50\r\n");
+}
+
+TEST(RuntimeIo, StopTypesStopAndRunRestartsThroughLocationOne) {
+  IoRun r(" BRM* 0203\n");
+  EXPECT_EQ(r.stop.reason, StopReason::Halt);
+  EXPECT_EQ(r.typed, "\r\n*STOP*\r\n");
+  r.resume();  // RUN: location 1 -> SYSINI types LOADING COMPLETE and halts
+  EXPECT_EQ(r.typed, "\r\n*STOP*\r\nLOADING COMPLETE\r\n");
+  EXPECT_EQ(r.stop.reason, StopReason::Halt);
+}
+
+std::string accept_ix(const std::string& fmt, const std::string& slot = "0207") {
+  return " DEF I,X\n BRM* " + slot + "\n DATA F1\n XIO I\n FIO X\n BRM* 0223\n HLT\n" + format_at("F1", fmt) +
+         "I DATA 077\nX DATA 077,077\n";
+}
+
+TEST(RuntimeIo, AcceptCommaEndsAFieldEarly) {
+  IoRun r(accept_ix("[I3,F12.6]"), "3,150.,\r");
+  ASSERT_EQ(r.stop.reason, StopReason::Halt) << r.stop.message;
+  EXPECT_EQ(r.cell("I"), 3u);
+  const Real39 want = *parse_real("150.");
+  EXPECT_EQ(r.m.cpu().memory().read(r.link.entries.at("X")), want.lo());
+  EXPECT_EQ(r.m.cpu().memory().read(r.link.entries.at("X") + 1), want.hi());
+  EXPECT_EQ(r.typed, "3,150.,\r\n");  // the keyboard's own copy
+}
+
+TEST(RuntimeIo, AcceptCarriageReturnZeroesTheRemainingItems) {
+  IoRun r(accept_ix("[I3,F12.6]"), "-42\r");
+  EXPECT_EQ(r.cell("I"), static_cast<Word>(-42) & kWordMask);
+  EXPECT_EQ(r.m.cpu().memory().read(r.link.entries.at("X") + 1), 0u);
+}
+
+TEST(RuntimeIo, DecimalInputIsBitExactWithTheTwin) {
+  const char* fields[] = {"1.0E-5", "3.14159265358", "-2.5E3", "1.5-3", "  7 5 . 2 5", "0.1",
+                          "123456789012345", "6.02E23", "-0.000001", "1E+2"};
+  for (const char* f : fields) {
+    IoRun r(accept_ix("[I1,F20.0]"), std::string("0,") + f + "\r");
+    // the first field (I) is `0`, the second is the number
+    const Real39 want = *parse_real(f);
+    const Word a = r.link.entries.at("X");
+    EXPECT_EQ(r.m.cpu().memory().read(a), want.lo()) << f;
+    EXPECT_EQ(r.m.cpu().memory().read(a + 1), want.hi()) << f;
+  }
+  // F12.2 with no point: two implied decimals
+  IoRun r(accept_ix("[I1,F12.2]"), "1,12345\r");
+  const Real39 want = *parse_real("12345", 2);
+  EXPECT_EQ(r.m.cpu().memory().read(r.link.entries.at("X") + 1), want.hi());
+}
+
+TEST(RuntimeIo, MalformedNumberAtTheTypewriterNamesTheRoutineAndHalts) {
+  IoRun r(accept_ix("[I3,F12.6]"), "3X,1.0\r");
+  EXPECT_EQ(r.stop.reason, StopReason::Halt);
+  EXPECT_NE(r.typed.find("ERR ICHR 207SYS"), std::string::npos) << r.typed;
+  IoRun e(accept_ix("[I3,F12.6]"), "1,1.0E\r");
+  EXPECT_NE(e.typed.find("ERR ICHR 207SYS"), std::string::npos) << e.typed;
+}
+
+TEST(RuntimeIo, ListLongerThanAFormatWithoutFieldsAndBadFormatCharacters) {
+  IoRun r(type_reals("[$ONLY TEXT$]", {Real39(1.0)}));
+  EXPECT_NE(r.typed.find("ERR EIOL 214SYS"), std::string::npos) << r.typed;
+  EXPECT_EQ(r.stop.reason, StopReason::Halt);
+  IoRun f(type_reals("[F10.4,Q]", {Real39(1.0), Real39(2.0)}));
+  EXPECT_NE(f.typed.find("ERR FCHR 214SYS"), std::string::npos) << f.typed;
+}
+
+TEST(RuntimeIo, SenseLightsAreSoftwareAndTestingTurnsThemOff) {
+  const std::string prog =
+      " DEF R1,R2,R3\n LDA =3\n BRM* 0227\n LDA =3\n BRM* 0205\n BRU ON1\n BRU OFF1\n"
+      "ON1 MIN R1\nOFF1 LDA =3\n BRM* 0205\n BRU ON2\n BRU OFF2\nON2 MIN R2\nOFF2 LDA =24\n BRM* 0227\n"
+      " LDA =0\n BRM* 0227\n LDA =24\n BRM* 0205\n BRU ON3\n BRU OFF3\nON3 MIN R3\nOFF3 HLT\n"
+      "R1 DATA 0\nR2 DATA 0\nR3 DATA 0\n";
+  IoRun r(prog);
+  EXPECT_EQ(r.cell("R1"), 1u);  // light 3 was on
+  EXPECT_EQ(r.cell("R2"), 0u);  // ... and the test turned it off
+  EXPECT_EQ(r.cell("R3"), 0u);  // SENSE LIGHT 0 cleared light 24
+  EXPECT_EQ(r.m.cpu().memory().read(075), 0u);
+  IoRun bad(" LDA =25\n BRM* 0227\n HLT\n");
+  EXPECT_NE(bad.typed.find("ERR SNLT"), std::string::npos);
+}
+
+TEST(RuntimeIo, SenseSwitchReadsTheBreakpointSwitches) {
+  const std::string prog = " DEF R\n LDA =2\n BRM* 0204\n BRU SET\n BRU RESET\nSET LDA =1\n STA R\n HLT\n"
+                           "RESET LDA =2\n STA R\n HLT\nR DATA 0\n";
+  {
+    IoRun r(prog);
+    EXPECT_EQ(r.cell("R"), 2u);  // switch 2 reset
+  }
+  {
+    IoRun r(prog, {}, 0);
+    r.m.cpu().set_breakpoint_switch(2, true);
+    r.resume();
+    EXPECT_EQ(r.cell("R"), 1u);  // switch 2 set
+  }
+  IoRun r(" LDA =5\n BRM* 0204\n BRU *+1\n BRU *+1\n HLT\n");
+  EXPECT_NE(r.typed.find("ERR IFSS"), std::string::npos);
+}
+
+TEST(RuntimeIo, ComputedGoToAndItsIndexCheck) {
+  const std::string prog = " DEF R\n LDA =2\n BRM* 0206\n DATA 3\n BRU L1\n BRU L2\n BRU L3\n"
+                           "L1 LDA =1\n BRU OUT\nL2 LDA =2\n BRU OUT\nL3 LDA =3\nOUT STA R\n HLT\nR DATA 0\n";
+  IoRun r(prog);
+  EXPECT_EQ(r.cell("R"), 2u);
+  IoRun bad(" LDA =4\n BRM* 0206\n DATA 2\n BRU *+1\n BRU *+1\n HLT\n");
+  EXPECT_NE(bad.typed.find("ERR CGTO"), std::string::npos);
+}
+
+TEST(RuntimeIo, ArgumentsPrologueAndChecks) {
+  // CALL S(X, I): FFA X; XNA I; BRM S. S: BRM* 0201; FSD SX; XSD SI; BRM* 0202; LDA* SI ...
+  const std::string prog =
+      " DEF R\n FFA X\n XNA I\n BRM S\n HLT\nS DATA 0\n BRM* 0201\n FSD SX\n XSD SI\n BRM* 0202\n"
+      " LDA* SI\n STA R\n BRR S\nSX BSS 2\nSI BSS 2\nR DATA 0\nI DATA 17\nX DATA 1,020000000\n";
+  IoRun r(prog);
+  EXPECT_EQ(r.cell("R"), 17u);
+  EXPECT_EQ(r.typed, "");
+  IoRun bad(" XFA I\n BRM S\n HLT\nS DATA 0\n BRM* 0201\n FSD SX\n BRM* 0202\n BRR S\nSX BSS 2\nI DATA 1\n");
+  EXPECT_NE(bad.typed.find("ERR ARGM"), std::string::npos) << bad.typed;
+  IoRun many(" XFA I\n XNA I\n BRM S\n HLT\nS DATA 0\n BRM* 0201\n XSD SX\n BRM* 0202\n BRR S\nSX BSS 2\nI DATA 1\n");
+  EXPECT_NE(many.typed.find("ERR ARGN"), std::string::npos) << many.typed;
+}
+
+TEST(RuntimeIo, DoWithAStepAndAssignedGoTo) {
+  // DO 10 J=1,10,3: S = S + J  ->  J = 1, 4, 7, 10: S = 22
+  const std::string prog =
+      " DEF S\n LDA =1\n STA J\nBODY LDA S\n ADD J\n STA S\n LDA =3\n DOX =10\n DATA J\n BRU EXIT\n"
+      " BRU BODY\nEXIT ALX M\n BRU THERE\n AGX M\n HLT\nTHERE LDA =5\n ADD S\n STA S\n HLT\nS DATA 0\nJ DATA 0\nM DATA 0\n";
+  IoRun r(prog);
+  EXPECT_EQ(r.cell("S"), 27u);
+}
+
+TEST(RuntimeIo, ReadCardsAndReadingPastTheLastCard) {
+  const std::string prog = " DEF I,X\n BRM* 0216\n DATA F1\n XIO I\n FIO X\n BRM* 0223\n HLT\n"
+                           " BRM* 0216\n DATA F1\n XIO I\n FIO X\n BRM* 0223\n HLT\n" +
+                           format_at("F1", "[I4,F8.2]") + "I DATA 0\nX DATA 0,0\n";
+  IoRun r(prog);  // no cards: the first READ reports the empty hopper
+  EXPECT_NE(r.typed.find("ERR LCRD 216SYS"), std::string::npos) << r.typed;
+  r.m.card_reader().attach_cards(io::text_to_cards("  12  3.5   \n", "deck"), {"deck"});
+  r.resume();  // the operator loaded the card and pressed RUN
+  EXPECT_EQ(r.stop.reason, StopReason::Halt) << r.stop.message;
+  EXPECT_EQ(r.cell("I"), 12u);
+  const Real39 want = *parse_real("3.5", 2);
+  EXPECT_EQ(r.m.cpu().memory().read(r.link.entries.at("X") + 1), want.hi());
+  r.resume();  // the second READ: past the last card
+  EXPECT_NE(r.typed.rfind("ERR LCRD 216SYS"), r.typed.find("ERR LCRD 216SYS")) << r.typed;
+}
+
+TEST(RuntimeIo, PrintHonoursColumnOneAndPunchTapeEndsWithCarriageReturn) {
+  const std::string dir = std::string(SDS_BINARY_DIR) + "/rtio_";
+  {
+    IoRun r(" BRM* 0211\n DATA F1\n XIO I\n BRM* 0223\n HLT\n" + format_at("F1", "[$0N=$I3]") + "I DATA 5\n",
+            {}, 0);
+    std::string err;
+    ASSERT_TRUE(r.m.printer().attach(dir + "lpt.txt", err)) << err;
+    r.resume();
+    r.m.finish();
+    EXPECT_EQ(slurp(dir + "lpt.txt"), "\nN=  5\n");
+  }
+  {
+    IoRun r(" BRM* 0213\n DATA F1\n XIO I\n BRM* 0223\n HLT\n" + format_at("F1", "[I3]") + "I DATA 42\n", {}, 0);
+    std::string err;
+    ASSERT_TRUE(r.m.tape_punch().attach(dir + "ptp.bin", err)) << err;
+    r.resume();
+    r.m.finish();
+    const std::string t = slurp(dir + "ptp.bin");
+    ASSERT_EQ(t.size(), 4u) << r.stop.message << r.err.str() << r.typed;
+    // blank 060, 4, 2, CR 052 with odd parity in 0100
+    const unsigned want[] = {060, 04, 02, 052};
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(static_cast<unsigned char>(t[k]) & 077u, want[k]);
+  }
+}
+
+TEST(RuntimeIo, AcceptTapeReadsARecordUpToCarriageReturn) {
+  IoRun r(accept_ix("[I3,F12.6]", "0210"), {}, 0);
+  std::vector<std::uint8_t> tape;
+  auto frame = [](unsigned c) {
+    unsigned p = 0;
+    for (unsigned b = c; b; b >>= 1) p ^= b & 1;
+    return static_cast<std::uint8_t>(c | (p ? 0 : 0100));
+  };
+  for (int k = 0; k < 5; ++k) tape.push_back(0);
+  for (unsigned c : {07u, 073u, 02u, 033u, 05u, 052u}) tape.push_back(frame(c));  // 7,2.5 CR
+  for (int k = 0; k < 5; ++k) tape.push_back(0);
+  r.m.tape_reader().attach_bytes(tape, "t.ptp");
+  r.resume();
+  EXPECT_EQ(r.cell("I"), 7u);
+  EXPECT_EQ(r.m.cpu().memory().read(r.link.entries.at("X") + 1), parse_real("2.5")->hi());
+}
+
+TEST(RuntimeIo, WholeArrayInAList) {
+  IoRun r(" BRM* 0214\n DATA F1\n LDX =0\n XFA A\n XNA =3\n BRM* 0233\n BRM* 0223\n HLT\n" + format_at("F1", "[3I3]") +
+          "A DATA 1,2,3\n");
+  EXPECT_EQ(r.typed, "  1  2  3\r\n");
+}
+
+TEST(RuntimeIo, EmulatedTimeOfATypicalTypeStatement) {
+  // The memo's breakpoint typeout: about 45 characters, "3-4 seconds" (memo §5.1).
+  IoRun r(" BRM* 0214\n DATA F1\n XIO I\n FIO X\n FIO X\n FIO X\n BRM* 0223\n HLT\n" +
+          format_at("F1", "[$I=$I3,$  X=$F12.6,$  Y=$F12.6,$  Z=$E14.6]") + "I DATA 3\nX" + real_data(Real39(60.0)));
+  EXPECT_EQ(r.typed, "I=  3  X=   60.000000  Y=   60.000000  Z=  0.600000E 02\r\n");
+  const double s = r.seconds;
+  std::printf("TYPE of 2 items, %zu characters: %.3f s emulated (%llu instructions)\n", r.typed.size(), s,
+              static_cast<unsigned long long>(r.m.cpu().instructions()));
+  RecordProperty("type_seconds", std::to_string(s));
+  EXPECT_GT(s, 0.5);
+  EXPECT_LT(s, 8.0);
+}
 }  // namespace
 }  // namespace sds::fortran
