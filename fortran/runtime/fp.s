@@ -8,7 +8,7 @@
 * RUNTIME_TEST.CPP COMPARES THE TWO ON 100,000 RANDOM OPERAND PAIRS PER POP.
 * REAL = 2 WORDS, LOW WORD (15 FRACTION BITS + EXPONENT IN BITS 15-23) AT THE LOWER
 * ADDRESS, A:B = HIGH:LOW (FORTRAN2.MD 4.2). POP NUMBERS FROM FORTRAN/RUNTIME_ABI.H
-* (FORTRAN2.MD 4.3). ENTRY: LOCATION 0 HOLDS THE MARK, EAX* 0 GIVES THE OPERAND
+* (FORTRAN2.MD 4.3), ALSO DPS/DPA/DPM (DOUBLE-LENGTH FIXED POINT). ENTRY: LOCATION 0 HOLDS THE MARK, EAX* 0 GIVES THE OPERAND
 * ADDRESS; THE REAL-OPERAND POPS DOUBLE X FIRST (2-WORD ELEMENTS). EVERY HANDLER
 * RETURNS THROUGH EXIT: X RESTORED, OV RESET, BRR 0. THE CODE IS RELOCATABLE; THE
 * POP VECTOR WORDS AND THE OVERFLOW INDICATOR (017) ARE ABSOLUTE (FORTRAN2.MD 5.5).
@@ -80,6 +80,60 @@ XDV1     LDA    T1
          CLB
          RSH    23
          DIV    0,2
+         BRU    EXIT
+* DOUBLE-LENGTH FIXED POINT (CONVERSIONS): A:B = 48-BIT INTEGER, HIGH IN A; THE MEMORY
+* OPERAND HAS ITS LOW WORD FIRST, AS A REAL. DPA ADDS, DPS SUBTRACTS (BOTH MODULO 2**48),
+* DPM FORMS THE EXACT 48-BIT PRODUCT OF THE INTEGERS A AND M.
+DPAH     STX    SAVX
+         STA    XH
+         STB    XL
+         EAX*   0
+         LDA    1,2
+         STA    YH
+         LDA    0,2
+         STA    YL
+         BRU    DPADD
+DPSH     STX    SAVX
+         STA    XH
+         STB    XL
+         EAX*   0
+         LDA    0,2
+         SKE    K0
+         BRU    DPS1
+         STA    YL
+         LDA    1,2
+         CNA
+         STA    YH
+         BRU    DPADD
+DPS1     CNA
+         STA    YL
+         LDA    1,2
+         EOR    K7777777
+         STA    YH
+DPADD    LDA    XL
+         ADD    YL
+         STA    RL
+         LDA    XH
+         ADD    YH
+         STA    RH
+         SKN    XL
+         BRU    DP5
+         SKN    YL
+         BRU    DP6
+         BRU    DPCY
+DP5      SKN    YL
+         BRU    DPOUT
+DP6      SKN    RL
+         BRU    DPCY
+         BRU    DPOUT
+DPCY     MIN    RH
+DPOUT    LDA    RH
+         LDB    RL
+         BRU    EXIT
+DPMH     STX    SAVX
+         EAX*   0
+         MUL    0,2
+         RSH    1
          BRU    EXIT
 * REAL OPERAND INTO YH/YL, X INTO A:B AT XH/XL
 FLAH     BRM    GETY
@@ -549,4 +603,8 @@ OVIND    DATA   0
          BRU    FLDH
          AORG   0147
          BRU    FLNH
+         AORG   0153
+         BRU    DPSH
+         BRU    DPAH
+         BRU    DPMH
          END

@@ -55,7 +55,7 @@ std::string show(Real39 v) { return octal_words(v); }
 TEST(Runtime, AssemblesAndFillsThePopVector) {
   Harness h;
   for (const char* name : {"FLA", "FLS", "FLM", "FLD", "FLN", "LDP", "STD", "LTF", "LTX", "XST", "FST", "FTA",
-                           "FTS", "FTM", "FTD", "XMP", "XDV"}) {
+                           "FTS", "FTM", "FTD", "XMP", "XDV", "DPS", "DPA", "DPM"}) {
     const Word vec = h.cell(abi::find_pop(name)->code);
     EXPECT_EQ(vec >> 15, 01u) << name << ": POP vector word is not a BRU: " << octal(vec);
   }
@@ -136,6 +136,21 @@ TEST(RuntimeProperty, HundredThousandPairsPerPopMatchTheTwin) {
                                  << " want " << show(want);
       ASSERT_EQ(got.indicator, overflow_indicator()) << name << " x=" << show(x) << " y=" << show(y);
     }
+  }
+  std::mt19937_64 d(48);
+  for (int i = 0; i < n; ++i) {
+    // DPA/DPS/DPM: 48-bit integers (A high), memory low word first; modulo 2^48.
+    const std::uint64_t m48 = (std::uint64_t{1} << 48) - 1;
+    const std::uint64_t u = (i % 7 == 0) ? (d() & 077777777) : d() & m48, v = (i % 5 == 0) ? (d() & 077777777) << 24 : d() & m48;
+    const std::vector<Word> mem{static_cast<Word>(v & 077777777), static_cast<Word>(v >> 24)};
+    auto r = h.pop("DPA", Real39::from_words(static_cast<Word>(u & 077777777), static_cast<Word>(u >> 24)), mem);
+    ASSERT_EQ((std::uint64_t{r.a} << 24) | r.b, (u + v) & m48) << std::oct << u << " + " << v;
+    r = h.pop("DPS", Real39::from_words(static_cast<Word>(u & 077777777), static_cast<Word>(u >> 24)), mem);
+    ASSERT_EQ((std::uint64_t{r.a} << 24) | r.b, (u - v) & m48) << std::oct << u << " - " << v;
+    const std::int32_t p1 = static_cast<std::int32_t>(d() & 077777777) - (1 << 23), p2 = static_cast<std::int32_t>(d() % 2000001) - 1000000;
+    r = h.pop("DPM", Real39(), std::vector<Word>{from_signed(p2)}, 0, false, Harness::kOperand, from_signed(p1));
+    ASSERT_EQ((std::uint64_t{r.a} << 24) | r.b, static_cast<std::uint64_t>(static_cast<std::int64_t>(p1) * p2) & m48)
+        << p1 << " * " << p2;
   }
   for (int i = 0; i < n; ++i) {
     const Real39 x = g.real();
