@@ -20,12 +20,22 @@
 *
          IDENT  FP
 * ------------------------------------------------------------ HANDLERS
-LDPH     BRM    REALEA
+LDPH     STX    SAVX
+         CXA
+         STA    T1
+         ADD    T1
+         CAX
+         EAX*   0
          LDA    1,2
          LDB    0,2
          BRU    EXIT
 STDH     STA    XH
-         BRM    REALEA
+         STX    SAVX
+         CXA
+         STA    T1
+         ADD    T1
+         CAX
+         EAX*   0
          LDA    XH
          STA    1,2
          STB    0,2
@@ -136,15 +146,49 @@ DPMH     STX    SAVX
          RSH    1
          BRU    EXIT
 * REAL OPERAND INTO YH/YL, X INTO A:B AT XH/XL
-FLAH     BRM    GETY
+* (GETY AND REALEA WRITTEN IN LINE IN THE FREQUENT POPS: 8 CYCLES LESS EACH)
+FLAH     STA    XH
+         STB    XL
+         STX    SAVX
+         CXA
+         STA    T1
+         ADD    T1
+         CAX
+         EAX*   0
+         LDA    1,2
+         STA    YH
+         LDA    0,2
+         STA    YL
          BRU    FADD
+FLMH     STA    XH
+         STB    XL
+         STX    SAVX
+         CXA
+         STA    T1
+         ADD    T1
+         CAX
+         EAX*   0
+         LDA    1,2
+         STA    YH
+         LDA    0,2
+         STA    YL
+         BRU    FMUL
+FLDH     STA    XH
+         STB    XL
+         STX    SAVX
+         CXA
+         STA    T1
+         ADD    T1
+         CAX
+         EAX*   0
+         LDA    1,2
+         STA    YH
+         LDA    0,2
+         STA    YL
+         BRU    FDIV
 FLSH     BRM    GETY
          BRM    NEGY
          BRU    FADD
-FLMH     BRM    GETY
-         BRU    FMUL
-FLDH     BRM    GETY
-         BRU    FDIV
 * INTEGER OPERAND, FLOATED INTO YH/YL
 FTAH     BRM    GETI
          BRU    FADD
