@@ -15,14 +15,18 @@
 // than compiled, so a change of code generation is not caught here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <functional>
+#include <set>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "emulator/machine.h"
+#include "fortran/compiler.h"
 #include "fortran/float39.h"
 #include "loader/assembler.h"
 #include "loader/image.h"
@@ -397,6 +401,114 @@ TEST(RuntimeIo, EmulatedTimeOfATypicalTypeStatement) {
   RecordProperty("type_seconds", std::to_string(s));
   EXPECT_GT(s, 0.5);
   EXPECT_LT(s, 8.0);
+}
+
+// ---------------------------------------------------------------- the compiler's corpus
+// Every tests/fortran/corpus/*.f compiled by fortran/compiler.h, linked with the whole
+// run-time (stmt io fmt conv fp math), run on the Machine; the typewriter's text before
+// *STOP* must be the program's .out. PAUSE halts are continued (RUN) as an operator would.
+struct CorpusRun {
+  std::string typed, error;
+  bool ran = false;
+};
+
+CorpusRun run_fortran(const std::string& source, const std::string& name) {
+  CorpusRun cr;
+  auto c = compile(source, name);
+  if (!c.ok()) {
+    cr.error = "compile: " + c.diagnostics.format();
+    return cr;
+  }
+  std::vector<loader::ObjectUnit> units;
+  const std::string& text = c.assembly;
+  std::size_t at = 0;
+  while ((at = text.find("IDENT", at)) != std::string::npos) {
+    std::size_t line_start = text.rfind('\n', at);
+    line_start = line_start == std::string::npos ? 0 : line_start + 1;
+    std::size_t next = text.find("IDENT", at + 5);
+    std::size_t next_start = next == std::string::npos ? text.size() : text.rfind('\n', next) + 1;
+    auto a = loader::assemble(text.substr(line_start, next_start - line_start), name + ".s");
+    if (!a.ok()) {
+      cr.error = "assemble: " + a.errors();
+      return cr;
+    }
+    units.push_back(*a.unit);
+    at = next == std::string::npos ? text.size() : next;
+  }
+  for (const char* f : {"stmt.s", "io.s", "fmt.s", "conv.s", "fp.s", "math.s"}) {
+    const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + f;
+    auto r = loader::assemble(slurp(path), path);
+    if (!r.ok()) {
+      cr.error = r.errors();
+      return cr;
+    }
+    units.push_back(*r.unit);
+  }
+  auto l = loader::link(units, {});
+  if (!l.ok()) {
+    cr.error = "link: " + l.errors.front();
+    return cr;
+  }
+  std::ostringstream out, err;
+  Machine m(out, err);
+  m.set_echo_typewriter(false);
+  loader::load_image(l.image, m.cpu());
+  for (int halts = 0; halts < 20; ++halts) {
+    Stop st = m.cpu().run(20000000);
+    m.sync();
+    cr.typed = m.typewriter().printed();
+    if (cr.typed.find("*STOP*") != std::string::npos) break;
+    if (st.reason != StopReason::Halt) {
+      cr.error = "stopped: " + st.message + " at " + std::to_string(st.p) + " " + err.str();
+      return cr;
+    }
+  }
+  cr.ran = true;
+  return cr;
+}
+
+std::string normalise(std::string s) {
+  std::string o;
+  for (char c : s)
+    if (c != '\r') o += c;
+  const std::size_t st = o.find("\n*STOP*");
+  if (st != std::string::npos) o.erase(st);
+  while (!o.empty() && o.back() == '\n') o.pop_back();
+  while (!o.empty() && o.front() == '\n') o.erase(0, 1);
+  return o;
+}
+
+TEST(RuntimeCorpus, CompiledProgramsTypeTheirExpectedOutput) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(SDS_SOURCE_DIR) / "tests/fortran/corpus";
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".f") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  // Programs whose failure is known and lies outside the run-time (each with its cause);
+  // the test fails when one of them starts to pass, so the list stays true.
+  //  - array_argument.f: the compiler emits `LDP* V+1,2` for a dummy array element, so X
+  //    is added at the POP word and again through the slot's index tag (fortran2.md §5.3
+  //    wants `LDP* V+1`, the tag alone).
+  const std::set<std::string> known = {"array_argument.f"};
+  int pass = 0;
+  std::set<std::string> failed;
+  std::string report;
+  for (const fs::path& f : files) {
+    fs::path out = f;
+    out.replace_extension(".out");
+    CorpusRun r = run_fortran(slurp(f.string()), f.filename().string());
+    const std::string want = normalise(slurp(out.string()));
+    if (r.ran && normalise(r.typed) == want) {
+      ++pass;
+    } else {
+      failed.insert(f.filename().string());
+      report += f.filename().string() + ": " + (r.error.empty() ? "typed\n" + normalise(r.typed) + "\nwanted\n" + want : r.error) + "\n";
+    }
+  }
+  std::printf("corpus: %d of %zu programs type their expected output\n%s", pass, files.size(), report.c_str());
+  EXPECT_GE(files.size(), 40u);
+  EXPECT_EQ(failed, known) << report;
 }
 }  // namespace
 }  // namespace sds::fortran
