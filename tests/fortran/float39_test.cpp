@@ -9,7 +9,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "emulator/cpu.h"
 #include "fortran/float39.h"
@@ -280,21 +283,51 @@ TEST(Accuracy, Table) {
   std::mt19937_64 g(1965);
   const int n = 20000;
   std::vector<Acc> rows = {
-      sweep("SQRT", [](Real39 x) { return sqrt(x); }, [](long double x) { return std::sqrt(x); }, 1e-6L, 1e6L, n, g),
-      sweep("EXP", [](Real39 x) { return exp(x); }, [](long double x) { return std::exp(x); }, -80.0L, 80.0L, n, g),
-      sweep("ALOG", [](Real39 x) { return log(x); }, [](long double x) { return std::log(x); }, 1e-6L, 1e6L, n, g),
-      sweep("ALOG near 1", [](Real39 x) { return log(x); }, [](long double x) { return std::log(x); }, 0.5L, 2.0L, n, g),
-      sweep("SIN", [](Real39 x) { return sin(x); }, [](long double x) { return std::sin(x); }, -10.0L, 10.0L, n, g),
-      sweep("COS", [](Real39 x) { return cos(x); }, [](long double x) { return std::cos(x); }, -10.0L, 10.0L, n, g),
-      sweep("ATAN", [](Real39 x) { return atan(x); }, [](long double x) { return std::atan(x); }, -50.0L, 50.0L, n, g),
+      sweep("SQRT (1E-6..1E6)", [](Real39 x) { return sqrt(x); }, [](long double x) { return std::sqrt(x); }, 1e-6L, 1e6L, n, g),
+      sweep("EXP (-80..80)", [](Real39 x) { return exp(x); }, [](long double x) { return std::exp(x); }, -80.0L, 80.0L, n, g),
+      sweep("ALOG (1E-6..1E6)", [](Real39 x) { return log(x); }, [](long double x) { return std::log(x); }, 1e-6L, 1e6L, n, g),
+      sweep("ALOG (0.5..2)", [](Real39 x) { return log(x); }, [](long double x) { return std::log(x); }, 0.5L, 2.0L, n, g),
+      sweep("SIN (-10..10)", [](Real39 x) { return sin(x); }, [](long double x) { return std::sin(x); }, -10.0L, 10.0L, n, g),
+      sweep("COS (-10..10)", [](Real39 x) { return cos(x); }, [](long double x) { return std::cos(x); }, -10.0L, 10.0L, n, g),
+      sweep("ATAN (-50..50)", [](Real39 x) { return atan(x); }, [](long double x) { return std::atan(x); }, -50.0L, 50.0L, n, g),
       sweep("** (x in .1..10, y = 1.4)", [](Real39 x) { return pow(x, Real39(1.4)); },
             [](long double x) { return std::pow(x, Real39(1.4).to_long_double()); }, 0.1L, 10.0L, n, g),
-      sweep("decimal in (E format, 11 digits)",
-            [](Real39 x) { return *parse_real(format_e(x, 20, 11)); }, [](long double x) { return x; }, 1e-30L,
-            1e30L, n, g),
   };
-  std::printf("| function | range | max error (units of bit 39) | at x |\n|---|---|---|---|\n");
-  for (const Acc& a : rows) std::printf("| %s | | %.2f | %.6Lg |\n", a.name, a.worst, a.at);
+  // Decimal input: random 11-digit mantissas with exponents E-30..E30, against strtold.
+  {
+    Acc a{"decimal input (11 digits, E-30..E30)", 0, 0};
+    for (int i = 0; i < n; ++i) {
+      char buf[40];
+      std::snprintf(buf, sizeof buf, "0.%011lluE%+03d", static_cast<unsigned long long>(g() % 100000000000ULL),
+                    static_cast<int>(g() % 61) - 30);
+      const long double exact = std::strtold(buf, nullptr);
+      if (exact == 0) continue;
+      const double err = static_cast<double>(std::fabs((parse_real(buf)->to_long_double() - exact) / ulp_of(exact)));
+      if (err > a.worst) a.worst = err, a.at = exact;
+    }
+    rows.push_back(a);
+  }
+  // Decimal output: E20.11 of random values; the printed number against the value, in
+  // units of bit 39 beyond the half-unit of the 11th digit that rounding allows.
+  {
+    Acc a{"decimal output (E20.11, beyond the digit rounding)", 0, 0};
+    std::uniform_real_distribution<long double> u(-30.0L, 30.0L);
+    for (int i = 0; i < n; ++i) {
+      const Real39 x = Real39::from_long_double(std::pow(10.0L, u(g)));
+      std::string s = format_e(x, 20, 11);
+      if (s[s.find('E') + 1] == ' ') s[s.find('E') + 1] = '+';  // strtold wants a sign
+      const long double printed = std::strtold(s.c_str(), nullptr), v = x.to_long_double();
+      int e10 = 0;
+      std::sscanf(s.c_str() + s.find('E') + 1, "%d", &e10);
+      const long double allowed = 0.5L * std::pow(10.0L, e10 - 11);
+      const long double beyond = std::max(0.0L, std::fabs(printed - v) - allowed);
+      const double err = static_cast<double>(beyond / ulp_of(v));
+      if (err > a.worst) a.worst = err, a.at = v;
+    }
+    rows.push_back(a);
+  }
+  std::printf("| function | max error (units of bit 39) | at x |\n|---|---|---|\n");
+  for (const Acc& a : rows) std::printf("| %s | %.2f | %.6Lg |\n", a.name, a.worst, a.at);
   for (const Acc& a : rows) EXPECT_LT(a.worst, 64.0) << a.name;
 }
 
