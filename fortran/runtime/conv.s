@@ -10,6 +10,9 @@
 * ... 10**64 over the bits of n, starting from 1.0; the digits of FLOOR(t) come from
 * hi = FIX(t / 10**6) and lo = FIX(t - FLOAT(hi) * 10**6).
 *
+* The scale factor nP multiplies an F output value by 10**n (-nP divides) before the
+* conversion; E output and input ignore it.
+*
 * Known inaccuracies: an F number beyond 8.8E12 prints as w asterisks; a field too narrow
 * keeps its leftmost w characters (RT63 STIFOK); an E exponent beyond 99 types ERR OEXP
 * and prints its last two digits; A output/input carries 4 characters a word.
@@ -40,7 +43,24 @@ FOUT     DATA  0
          LDP   FX
          FLN
          STD   FX
-FO1      LDA   FD
+* nP: the value times 10**n (fortran2.md 3.5), n as the FORMAT last set it
+FO1      LDA   FSCALE
+         SKE   =0
+         BRU   FO1A
+         BRU   FO1C
+FO1A     SKN   FSCALE
+         BRU   FO1B
+         CNA
+         BRM   POW10
+         STD   FT
+         LDP   FX
+         FLD   FT
+         STD   FX
+         BRU   FO1C
+FO1B     BRM   POW10
+         FLM   FX
+         STD   FX
+FO1C     LDA   FD
          BRM   POW10
          FLM   FX
          FLA   HALF

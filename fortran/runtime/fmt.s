@@ -15,8 +15,8 @@
 * emitting them.
 *
 * Known inaccuracies: on input, H/$ text is skipped, not stored back into the FORMAT
-* (RT63 fills it from the record); the scale factor nP is parsed and kept in FSCALE but
-* no conversion applies it yet.
+* (RT63 fills it from the record); the scale factor nP (FSCALE) is applied by F output
+* only (conv.s).
          IDENT FMT
          DEF   FMTBEG,FMTNXT,FMTRES,FBASE,FW,FD,FSCALE,FANY
          REF   FMTOUT,FMTSKP,IODIR,RECSEP

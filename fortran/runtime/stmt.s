@@ -16,8 +16,13 @@
 * every sequence here is a reconstruction; SYSINI restarts the main program through the
 * cell MAINGO, which the loader (or the test) must set -- 0 means "no restart, halt";
 * an out-of-range computed GO TO index types ERR CGTO and halts (RT63's continuation
-* after the message is not known); DOF (floating DO) is not written yet.
+* after the message is not known). DOF uses fp.s's LDP FLA FLS STD (the only POPs this
+* file calls).
          IDENT STMT
+LDP      POPD  0125
+STD      POPD  0107
+FLA      POPD  0131
+FLS      POPD  0135
          DEF   SYSINI,MAINGO,STOP,ERRTYP,ERRSLT,TYPMSG,TYPBUF,MSGBUF,MSGN
 *
 *
@@ -411,6 +416,52 @@ DOLIM    DATA  0
 DOMARK   DATA  0
 DOA      DATA  0
 *
+* DOF: the same with REAL index, step (A:B) and limit, through the floating POPs.
+DOFP     STB   DFSTEP
+         STA   DFSTEP+1
+         LDA   0
+         STA   DOMARK
+         STX   DFX
+         LDA   DFX
+         ADD   DFX
+         CAX
+         EAX*  0
+         STX   DFLIM
+         LDX   DFX
+         LDA   DFLIM
+         ETR   =037777
+         STA   DFLIM
+         LDA   DOMARK
+         ETR   =037777
+         ADD   =1
+         STA   DOA
+         LDA*  DOA
+         ETR   =037777
+         STA   DOA
+         LDP*  DOA
+         FLA   DFSTEP
+         STD*  DOA
+         FLS*  DFLIM
+         STA   DFD
+         SKN   DFSTEP+1
+         BRU   DFPOS
+* negative step: go on while index - limit >= 0
+         SKN   DFD
+         BRU   DOBODY
+         BRU   DOEXIT
+* positive step: go on while index - limit <= 0
+DFPOS    SKN   DFD
+         BRU   *+2
+         BRU   DOBODY
+         LDA   DFD
+         SKE   =0
+         BRU   DOEXIT
+         BRU   DOBODY
+DFSTEP   BSS   2
+DFLIM    DATA  0
+DFX      DATA  0
+DFD      DATA  0
+*
 * ---- ASSIGN / assigned GO TO (5.4): ALX M; BRU label stores the label; AGX M jumps there.
 ALXP     LDA   0
          STA   ALMARK
@@ -506,6 +557,7 @@ RELEND   EQU   *
          BRU   FSDP
          AORG  0110
          BRU   DOXP
+         BRU   DOFP
          AORG  0112
          BRU   AGXP
          BRU   AGFP

@@ -396,11 +396,60 @@ TEST(RuntimeIo, EmulatedTimeOfATypicalTypeStatement) {
           format_at("F1", "[$I=$I3,$  X=$F12.6,$  Y=$F12.6,$  Z=$E14.6]") + "I DATA 3\nX" + real_data(Real39(60.0)));
   EXPECT_EQ(r.typed, "I=  3  X=   60.000000  Y=   60.000000  Z=  0.600000E 02\r\n");
   const double s = r.seconds;
-  std::printf("TYPE of 2 items, %zu characters: %.3f s emulated (%llu instructions)\n", r.typed.size(), s,
+  // the same statement with an infinitely fast typewriter: the run-time's own time
+  IoRun fast(" BRM* 0214\n DATA F1\n XIO I\n FIO X\n FIO X\n FIO X\n BRM* 0223\n HLT\n" +
+                 format_at("F1", "[$I=$I3,$  X=$F12.6,$  Y=$F12.6,$  Z=$E14.6]") + "I DATA 3\nX" +
+                 real_data(Real39(60.0)),
+             {}, 0);
+  fast.m.typewriter().char_seconds = 0;
+  fast.resume();
+  std::printf("  of which the run-time's conversions and scanning: %.3f s (%llu instructions)\n",
+              fast.m.cpu().seconds(), static_cast<unsigned long long>(fast.m.cpu().instructions()));
+  RecordProperty("type_compute_seconds", std::to_string(fast.m.cpu().seconds()));
+  EXPECT_GT(fast.m.cpu().seconds(), 0.01);
+  EXPECT_LT(fast.m.cpu().seconds(), s);
+  std::printf("TYPE of 4 items (I3, 2 F12.6, E14.6), %zu characters: %.3f s emulated (%llu instructions)\n", r.typed.size(), s,
               static_cast<unsigned long long>(r.m.cpu().instructions()));
   RecordProperty("type_seconds", std::to_string(s));
   EXPECT_GT(s, 0.5);
   EXPECT_LT(s, 8.0);
+}
+
+TEST(RuntimeIo, FloatingDoAndScaleFactor) {
+  // DOF: X = 0.5, 1.25, 2.0 (step 0.75, limit 2.0): three passes, N = 3, X = 2.75 after.
+  std::string prog = " DEF N\n LDP X0\n STD X\nBODY MIN N\n LDP ST\n DOF LIM\n DATA X\n BRU EXIT\n BRU BODY\n"
+                     "EXIT BRM* 0214\n DATA F1\n FIO X\n BRM* 0223\n HLT\n" +
+                     format_at("F1", "[F6.2,2PF9.2,-1PF7.3]") + "N DATA 0\nX BSS 2\nX0" + real_data(Real39(0.5)) +
+                     "ST" + real_data(Real39(0.75)) + "LIM" + real_data(Real39(2.0));
+  prog = "DOF POPD 0111\nLDP POPD 0125\nSTD POPD 0107\n" + prog;
+  IoRun r(prog);
+  EXPECT_EQ(r.cell("N"), 3u);
+  EXPECT_EQ(r.typed, "  2.75\r\n");
+  // 2P multiplies by 100 on F output, -1P divides by 10
+  IoRun p(type_reals("[F6.2,2PF9.2,-1PF7.3]", {Real39(1.5), Real39(1.5), Real39(1.5)}));
+  EXPECT_EQ(p.typed, "  1.50   150.00  0.150\r\n");
+}
+
+TEST(RuntimeIo, PunchWritesEightyColumnCards) {
+  const std::string path = std::string(SDS_BINARY_DIR) + "/rtio_cp.cbn";
+  IoRun r(" BRM* 0212\n DATA F1\n XIO I\n FIO X\n BRM* 0223\n HLT\n" + format_at("F1", "[I4,F8.2]") +
+              "I DATA 12\nX" + real_data(Real39(3.5)),
+          {}, 0);
+  std::string err;
+  ASSERT_TRUE(r.m.card_punch().attach(path, err)) << err;
+  r.resume();
+  r.m.finish();
+  EXPECT_EQ(r.stop.reason, StopReason::Halt) << r.stop.message << r.err.str();
+  auto cards = io::read_deck(path);
+  ASSERT_EQ(cards.size(), 1u);
+  // read back through the card reader and READ (I4,F8.2)
+  IoRun back(" DEF I,X\n BRM* 0216\n DATA F1\n XIO I\n FIO X\n BRM* 0223\n HLT\n" + format_at("F1", "[I4,F8.2]") +
+                 "I DATA 0\nX DATA 0,0\n",
+             {}, 0);
+  back.m.card_reader().attach_cards(cards, {"punched"});
+  back.resume();
+  EXPECT_EQ(back.cell("I"), 12u);
+  EXPECT_EQ(back.m.cpu().memory().read(back.link.entries.at("X") + 1), Real39(3.5).hi());
 }
 
 // ---------------------------------------------------------------- the compiler's corpus
