@@ -186,8 +186,19 @@ FLDH     STA    XH
          LDA    0,2
          STA    YL
          BRU    FDIV
-FLSH     BRM    GETY
-         BRM    NEGY
+FLSH     STA    XH
+         STB    XL
+         STX    SAVX
+         CXA
+         STA    T1
+         ADD    T1
+         CAX
+         EAX*   0
+         LDA    1,2
+         LDB    0,2
+         BRM    NEGAB
+         STA    YH
+         STB    YL
          BRU    FADD
 * INTEGER OPERAND, FLOATED INTO YH/YL
 FTAH     BRM    GETI
@@ -472,14 +483,10 @@ NORM     DATA   0
          BRU    NM1
          CLB
          BRR    NORM
-NM1      STA    NT
-         CBA
-         ETR    K7777700
-         CAB
-         LDA    NT
-         SKE    K4000000
+* B'S EXPONENT FIELD NEED NOT BE CLEARED: LDE BELOW REPLACES EXACTLY THOSE 9 BITS
+NM1      SKE    K4000000
          BRU    NM2
-         SKB    K7777777
+         SKB    K7777700
          BRU    NM2
          CXA
          ADD    K1

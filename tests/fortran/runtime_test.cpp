@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <sstream>
 
 #include "tests/fortran/runtime_harness.h"
 
@@ -58,6 +59,25 @@ TEST(Runtime, AssemblesAndFillsThePopVector) {
                            "FTS", "FTM", "FTD", "XMP", "XDV", "DPS", "DPA", "DPM"}) {
     const Word vec = h.cell(abi::find_pop(name)->code);
     EXPECT_EQ(vec >> 15, 01u) << name << ": POP vector word is not a BRU: " << octal(vec);
+  }
+}
+
+// runtime_abi.h is the one list of POP numbers: every POPD in the arithmetic half agrees.
+TEST(Runtime, PopDeclarationsAgreeWithRuntimeAbi) {
+  for (const char* f : {"fp.s", "math.s"}) {
+    std::istringstream in(test::read_source(std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + f));
+    std::string line;
+    int n = 0;
+    while (std::getline(in, line)) {
+      std::istringstream w(line);
+      std::string name, op, code;
+      if (line.empty() || line[0] == '*' || line[0] == ' ' || !(w >> name >> op >> code) || op != "POPD") continue;
+      const abi::Pop* p = abi::find_pop(name);
+      ASSERT_NE(p, nullptr) << f << ": " << name << " is not in runtime_abi.h";
+      EXPECT_EQ(std::stoul(code, nullptr, 8), p->code) << f << ": " << line;
+      ++n;
+    }
+    if (std::string(f) == "math.s") EXPECT_GT(n, 10);
   }
 }
 
