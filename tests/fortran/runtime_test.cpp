@@ -77,7 +77,9 @@ TEST(Runtime, PopDeclarationsAgreeWithRuntimeAbi) {
       EXPECT_EQ(std::stoul(code, nullptr, 8), p->code) << f << ": " << line;
       ++n;
     }
-    if (std::string(f) == "math.s") EXPECT_GT(n, 10);
+    if (std::string(f) == "math.s") {
+      EXPECT_GT(n, 10);
+    }
   }
 }
 
