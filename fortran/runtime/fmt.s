@@ -11,15 +11,16 @@
 * ignored; anything else types ERR FCHR and halts. At the end of the FORMAT the caller
 * ends the record and calls FMTRES, which restarts at the last outer-level group (with
 * its repeat count) or, without one, at the beginning -- the FORTRAN II rule.
-* Input: H and $ fields and X skip characters of the record (FMTSKP) instead of
-* emitting them.
+* Input: X skips characters of the record (FMTSKP); H and $ fields take theirs.
 *
-* Known inaccuracies: on input, H/$ text is skipped, not stored back into the FORMAT
-* (RT63 fills it from the record); the scale factor nP (FSCALE) is applied by F output
+* On input, H and $ text is replaced by the record's characters (RT63 DLRIN), so a
+* FORMAT read by ACCEPT types the operator's text when it is used for output.
+*
+* Known inaccuracies: the scale factor nP (FSCALE) is applied by F output
 * only (conv.s).
          IDENT FMT
          DEF   FMTBEG,FMTNXT,FMTRES,FBASE,FW,FD,FSCALE,FANY
-         REF   FMTOUT,FMTSKP,IODIR,RECSEP
+         REF   FMTOUT,FMTSKP,FMTIN,IODIR,RECSEP
 *
 * FMTBEG: FBASE = address of the first text word. Checks the opening `[`.
 FMTBEG   DATA  0
@@ -174,8 +175,8 @@ FNC3A    BRM   GETFC
          LDA   CH
          BRM   FMTOUT
          BRU   FNC3A
-FNC3B    LDA   =1
-         BRM   FMTSKP
+FNC3B    BRM   FMTIN
+         BRM   PUTFC
          BRU   FNC3A
 FNC4     SKE   =030
          BRU   FNC5
@@ -193,8 +194,8 @@ FNC4A    LDA   NUM
          LDA   CH
          BRM   FMTOUT
          BRU   FNC4A
-FNC4B    LDA   =1
-         BRM   FMTSKP
+FNC4B    BRM   FMTIN
+         BRM   PUTFC
          BRU   FNC4A
 FNC5     SKE   =067
          BRU   FNC6
@@ -317,6 +318,43 @@ GF2      LDA   GFW
          STA   GFW
          MIN   GFK
          BRU   GF1
+* PUTFC: A = a character stored over the FORMAT character just read (at FPOS - 1): H and
+* $ fields on input take their text from the record, so a later output shows it.
+PUTFC    DATA  0
+         STA   PFC
+         LDA   FPOS
+         SUB   =1
+         STA   PFP
+         RSH   2
+         ADD   FBASE
+         STA   GFA
+         LDA   PFP
+         ETR   =3
+         STA   GFK
+         LDA   =077
+         STA   PFM
+PF1      LDA   GFK
+         SKE   =3
+         BRU   PF2
+         LDA   PFM
+         EOR   =077777777
+         ETR*  GFA
+         MRG   PFC
+         STA*  GFA
+         BRR   PUTFC
+PF2      LDA   PFM
+         CLB
+         LSH   6
+         STA   PFM
+         LDA   PFC
+         CLB
+         LSH   6
+         STA   PFC
+         MIN   GFK
+         BRU   PF1
+PFC      DATA  0
+PFP      DATA  0
+PFM      DATA  0
 UNGET    DATA  0
          LDA   FPOS
          SUB   =1

@@ -23,7 +23,7 @@
 * takes a card; an I field given a REAL item (or F/E an INTEGER) converts the value
 * instead of printing garbage.
          IDENT IO
-         DEF   IODIR,FMTOUT,FMTSKP,RECSEP,BUF,BUFN,INPOS,IOREAL,FLD,FLDN
+         DEF   IODIR,FMTOUT,FMTSKP,FMTIN,RECSEP,BUF,BUFN,INPOS,IOREAL,FLD,FLDN
          REF   FMTBEG,FMTNXT,FMTRES,FBASE,FW,FD,FANY,ERRSLT,TYPBUF
          REF   FOUT,EOUT,IOUT,RIN,IIN,AOUT,AIN
 LDP      POPD  0125
@@ -259,12 +259,13 @@ GF2      LDX   FLDN
          BRU   GF1
 *
 * ---- 223SYS: end of the list -----------------------------------------------------------
-* Output: the text up to the next data field (or the end of the FORMAT), then the record.
+* The FORMAT up to the next data field (or its end): output emits its text, then the
+* record; input fills its H and $ text from the record.
 ENDLST   DATA  0
+         BRM   FMTNXT
          LDA   IODIR
          SKE   =0
          BRU   EL1
-         BRM   FMTNXT
          BRM   RECOUT
 EL1      CLA
          STA   ERRSLT
@@ -315,6 +316,21 @@ FMTOUT   DATA  0
          STA   BUF,2
          MIN   BUFN
          BRR   FMTOUT
+* FMTIN: A = the next character of the input record (060 past its end), INPOS + 1.
+FMTIN    DATA  0
+         LDA   INPOS
+         SKG   BUFN
+         BRU   *+2
+         BRU   FI2
+         SKE   BUFN
+         BRU   FI1
+FI2      MIN   INPOS
+         LDA   =060
+         BRR   FMTIN
+FI1      LDX   INPOS
+         LDA   BUF,2
+         MIN   INPOS
+         BRR   FMTIN
 * FMTSKP: A = n characters of the input record skipped (X, H and $ on input).
 FMTSKP   DATA  0
          ADD   INPOS

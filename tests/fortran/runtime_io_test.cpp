@@ -430,6 +430,13 @@ TEST(RuntimeIo, FloatingDoAndScaleFactor) {
   EXPECT_EQ(p.typed, "  1.50   150.00  0.150\r\n");
 }
 
+TEST(RuntimeIo, AcceptFillsHollerithTextOfTheFormat) {
+  // ACCEPT 10 / TYPE 10 with 10 FORMAT ($.....$,3HABC): the operator's text is typed back.
+  IoRun r(" BRM* 0207\n DATA F1\n BRM* 0223\n BRM* 0214\n DATA F1\n BRM* 0223\n HLT\n" +
+          format_at("F1", "[$.....$,3HABC]"), "HELLO X\r");
+  EXPECT_EQ(r.typed, "HELLO X\r\nHELLO X \r\n");
+}
+
 TEST(RuntimeIo, PunchWritesEightyColumnCards) {
   const std::string path = std::string(SDS_BINARY_DIR) + "/rtio_cp.cbn";
   IoRun r(" BRM* 0212\n DATA F1\n XIO I\n FIO X\n BRM* 0223\n HLT\n" + format_at("F1", "[I4,F8.2]") +
