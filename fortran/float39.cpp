@@ -3,7 +3,7 @@
 // fortran/runtime/fp.s.
 //
 //   flm(Real39(1.5), Real39(2.5)) == Real39(3.75)   // exact: no bits lost
-//   fld(Real39(1.0), Real39(3.0)).words() == {037252525, 025252525}  (truncated 1/3)
+//   fld(Real39(1.0), Real39(3.0)).words() == {025252777, 025252525}  (truncated 1/3)
 //
 // Known inaccuracies: see float39.h.
 #include "fortran/float39.h"

@@ -1,9 +1,10 @@
 // float39.h — the SDS 920 FORTRAN II REAL, bit-exact twin of the run-time's POPs.
 //
-//   Real39 x = 1.5;                       // words {00000001, 30000000}: low (exponent) first
-//   Real39 y = Real39::from_words(00000002, 24000000);   // 2.5
-//   (x * y).words()  == {00000003, 36000000}             // 3.75, truncated like FLM
-//   parse_real("1.0E-5")->hi == 024761326                // fortran2.md §4.2, truncated
+//   Real39 x = 1.5;                       // words {01, 030000000}: low (exponent) first
+//   Real39 y = Real39::from_words(02, 024000000);         // 2.5
+//   (x * y).words()  == {00000002, 036000000}            // 3.75 (exact, so no bits lost)
+//   parse_real("1.0E-5")->hi() == 024761326              // fortran2.md §4.2, truncated
+//   (Real39(1.0) / Real39(3.0)).words() == {025252777, 025252525}  // truncated 1/3
 //   format_f(Real39(60.0), 12, 6)  == "   60.000000"     // the memo's typeouts (App. E)
 //   format_f(Real39(0.3), 10, 4)   == "    0.3000"
 //
