@@ -24,17 +24,20 @@
 //     cleared, i.e. truncation towards -inf); f == -1.0 -> -0.5, e += 1; e > 255 ->
 //     OVERFLOW (indicator 017 set, result = largest magnitude with the sign of f:
 //     F = +-(1 - 2^-38), E = 255); e < -256 -> 0 (underflow, silent).
-//   FLA  x + y: a zero operand returns the other. Let ex >= ey (swap), d = ex - ey;
-//     d > 38 -> x. Otherwise both 48-bit forms are halved (RSH 1, exact: 9 spare bits),
-//     y's is shifted right d more (arithmetic, the bits leaving bit 38 are dropped), the
-//     two are added double-length (carry from the low words), NORMALISE(sum, ex + 1).
-//     Net effect: s = fx + floor(fy / 2^d), exact, then normalised with truncation.
+//   FLA  x + y: a zero operand returns the other. Let ex >= ey (swap), d = min(ex-ey,
+//     48). Both 48-bit forms are halved (RSH 1, exact: 9 spare bits), y's is shifted
+//     right d more (RSH: what leaves bit 47 is lost, a negative y leaves ones), the two
+//     are added double-length (carry from the low words by sign tests: the 920 has no
+//     carry), NORMALISE(sum, ex + 1). Net effect: the sum to 2^-47 of x's scale, then
+//     truncated once, so cancellation (m - 1.0) is exact.
 //   FLS  x - y = x + FLN(y).
 //   FLN  -x: exact (39-bit two's complement); a normalised value stays normalised.
 //   FLM  x * y: on magnitudes, sign applied at the end (truncation towards zero).
 //     xh, yh = high words; xl, yl = low fraction bits as positive words (bits 1-15).
 //     P = MUL(xh,yh) + 2*(A(MUL(xh,yl)) + A(MUL(xl,yh)))   (A() = the high word of the
 //     920's product; the AL*ML product is dropped), NORMALISE(P, ex + ey), negate.
+//     (fp.s forms the halved P = xh*yh + A(..) + A(..) with NORMALISE(., ex + ey + 1):
+//     the same bits, as P is even.)
 //   FLD  x / y: y == 0 -> OVERFLOW (the memo divides by a zero PERIOD and goes on);
 //     x == 0 -> 0. On magnitudes: N = 48-bit form of x halved; q,r = DIV(N, yh);
 //     t = r - A(MUL(q, yl)), in (-2^23, 2^23); q2 = DIV((t:0)/2, yh) (halved so that DIV
@@ -60,7 +63,8 @@
 //  - the exact instruction sequences of RT63 were not available; these algorithms follow
 //    its description (truncation, no AL*ML term, Q + (R-Q*ML)/MH) but may differ in the
 //    last bit from the 1965 code; add truncates towards -inf, mul/div towards zero;
-//  - FLA returns the larger operand unchanged when the exponents differ by more than 38;
+//  - FLA of x and a tiny negative y (exponents 39..511 apart) gives x less one unit
+//    (the truncated sum), not x;
 //  - the function algorithms (Newton SQRT, Cody-Waite reduction + Taylor polynomials)
 //    are ours, not Digitek's; accuracy: see the table in README.md;
 //  - SQRT of a negative, ALOG of x <= 0 set the overflow indicator (SQRT uses |x|,
