@@ -366,6 +366,9 @@ RO1      SKE   =3
          BRU   RODONE
 RO2      SKE   =5
          BRU   RO3
+* the punch ready (CPT, SKS 014046); else ERR CARD, and RUN tries again
+RO2P     SKS   014046
+         BRU   RO2N
          BRM   PAD80
          LDA   =-12
          STA   ROROW
@@ -377,7 +380,10 @@ RO2A     EOM   02046
          SKN   ROROW
          BRU   RODONE
          BRU   RO2A
-RO3      LDA   BUF
+* the printer on line (SKS 012060); else ERR PRNT, and RUN tries again
+RO3      SKS   012060
+         BRU   RO3N
+         LDA   BUF
          SKE   =1
          BRU   RO3A
          EOM   011460
@@ -399,6 +405,12 @@ RO3E     TOPW
 RODONE   CLA
          STA   BUFN
          BRR   RECOUT
+RO2N     BRM   0401
+         DATA  'CARD'
+         BRU   RO2P
+RO3N     BRM   0401
+         DATA  'PRNT'
+         BRU   RO3
 ROROW    DATA  0
 *
 * OUTBUF: BUF(0..BUFN-1) on the connected output unit; OUTBF1 from column 2 (printer).

@@ -314,12 +314,22 @@ AP2      LDA   APX
 AP3      EAX*  0
          STX   APA
          LDX   APX
-         LDA   APA
+* more actuals than the table holds (072): ERR SIZE, the argument is dropped
+         LDA   015
+         SUB   071
+         ADD   =1
+         SKG   APMAX
+         BRU   AP4
+         BRM   0401
+         DATA  'SIZE'
+         BRR   0
+AP4      LDA   APA
          ETR   =037777
          MRG   APFLAG
          STA*  015
          MIN   015
          BRR   0
+APMAX    EQU   072
 APFLAG   DATA  0
 APX      DATA  0
 APA      DATA  0

@@ -68,7 +68,7 @@ struct IoRun {
     }
     std::string src = " IDENT MAIN\nXIO POPD 0120\nFIO POPD 0121\nFFA POPD 0115\nXFA POPD 0114\n"
                       "XNA POPD 0116\nFNA POPD 0117\nXSD POPD 0100\nFSD POPD 0101\nDOX POPD 0110\n"
-                      "AGX POPD 0112\nALX POPD 0150\nSTART NOP\n" +
+                      "AGX POPD 0112\nALX POPD 0150\n DEF START\nSTART NOP\n" +
                       program + " END START\n";
     auto r = loader::assemble(src, "test.s");
     if (!r.ok()) throw std::runtime_error(r.errors());
@@ -206,6 +206,27 @@ TEST(RuntimeIo, StopTypesStopAndRunRestartsThroughLocationOne) {
   r.resume();  // RUN: location 1 -> SYSINI types LOADING COMPLETE and halts
   EXPECT_EQ(r.typed, "\r\n*STOP*\r\nLOADING COMPLETE\r\n");
   EXPECT_EQ(r.stop.reason, StopReason::Halt);
+  // with MAINGO set (the loader's job), the next RUN starts the main program again
+  r.m.cpu().memory().write(r.link.entries.at("MAINGO"), r.link.entries.at("START"));
+  r.resume();
+  EXPECT_EQ(r.typed, "\r\n*STOP*\r\nLOADING COMPLETE\r\n\r\n*STOP*\r\n");
+}
+
+TEST(RuntimeIo, DevicesNotReadyAndTooManyArguments) {
+  // PRINT with no paper: ERR PRNT 211SYS, halt; RUN after attaching prints the line.
+  const std::string dir = std::string(SDS_BINARY_DIR) + "/rtio_";
+  IoRun r(" BRM* 0211\n DATA F1\n BRM* 0223\n HLT\n" + format_at("F1", "[$ OK$]"));
+  EXPECT_NE(r.typed.find("ERR PRNT 211SYS"), std::string::npos) << r.typed << r.stop.message;
+  std::string err;
+  ASSERT_TRUE(r.m.printer().attach(dir + "lpt2.txt", err)) << err;
+  r.resume();
+  r.m.finish();
+  EXPECT_EQ(slurp(dir + "lpt2.txt"), "OK\n");
+  // 21 actual arguments: the table at 071/072 holds 20
+  std::string many = " XFA I\n";
+  for (int k = 0; k < 20; ++k) many += " XNA I\n";
+  IoRun a(many + " HLT\nI DATA 0\n");
+  EXPECT_NE(a.typed.find("ERR SIZE"), std::string::npos) << a.typed;
 }
 
 std::string accept_ix(const std::string& fmt, const std::string& slot = "0207") {
