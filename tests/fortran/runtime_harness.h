@@ -77,7 +77,7 @@ class Harness {
     const abi::Pop* p = abi::find_pop(name);
     if (!p) throw std::runtime_error(std::string(name) + ": no such POP");
     for (std::size_t i = 0; i < operand.size(); ++i) cpu_.memory().write(kOperand + static_cast<Word>(i), operand[i]);
-    cpu_.memory().write(kProgram, (p->code << 15) | (indexed ? kIndexBit : 0) | (addr & kAddrMask));
+    cpu_.memory().write(kProgram, (p->code << 15) | (indexed ? kIndexBit : 0) | (addr & (kAddrMask | kIndirectBit)));
     cpu_.memory().write(kProgram + 1, 0);  // HLT
     cpu_.memory().write(abi::kOverflowFlag, 0);
     Registers& r = cpu_.regs();

@@ -140,6 +140,27 @@ TEST(Runtime, IndexedRealOperandDoublesXAndKeepsIt) {
   EXPECT_EQ(r.value, Real39(3.0));
 }
 
+// Dummy arguments (fortran2.md §5.3): `FLM* slot` goes through the slot's word 0 (the
+// actual's address); `FLA* slot+1` with X = i through word 1 (address + index tag), the
+// tag's X doubled for 2-word elements.
+TEST(Runtime, IndirectOperandsAsDummyArgumentsUseThem) {
+  Harness h;
+  const Word slot = Harness::kOperand + 040, actual = Harness::kOperand + 0100;
+  auto& m = h.cpu().memory();
+  m.write(slot, actual);
+  m.write(slot + 1, actual | kIndexBit);
+  for (Word k = 0; k < 8; ++k) m.write(actual + k, 0);
+  m.write(actual, Real39(2.5).lo());
+  m.write(actual + 1, Real39(2.5).hi());
+  m.write(actual + 6, Real39(0.5).lo());
+  m.write(actual + 7, Real39(0.5).hi());
+  auto r = h.pop("FLM", Real39(1.5), std::vector<Word>{}, 0, false, slot | kIndirectBit);
+  EXPECT_EQ(r.value, Real39(3.75));
+  r = h.pop("FLA", Real39(1.0), std::vector<Word>{}, 3, false, (slot + 1) | kIndirectBit);
+  EXPECT_EQ(r.value, Real39(1.5)) << "element 3 of the actual array (X doubled at the tagged level)";
+  EXPECT_EQ(r.x, 3u);
+}
+
 // The property test: identical bits (A, B and the indicator) for every pair.
 TEST(RuntimeProperty, HundredThousandPairsPerPopMatchTheTwin) {
   Harness h;
