@@ -14,6 +14,7 @@ void add_asm_command(CLI::App& app);    // cmd_asm.cpp: assembler (loader/assemb
 void add_link_command(CLI::App& app);   // cmd_link.cpp: linking loader and memory map
 void add_disasm_command(CLI::App& app); // cmd_disasm.cpp: objects, images, card decks
 void add_run_command(CLI::App& app);    // cmd_run.cpp: run a linked image until it halts
+void add_fortran_command(CLI::App& app);  // cmd_fortran.cpp: FORTRAN II compiler (fortran/compiler.h)
 
 // Exit status for a subcommand: set by the command's callback.
 int& exit_status();

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   sds::app::add_link_command(app);
   sds::app::add_disasm_command(app);
   sds::app::add_run_command(app);
+  sds::app::add_fortran_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
