@@ -441,35 +441,55 @@ MAGS     DATA   0
          LDA    XH
          EOR    YH
          STA    SGN
-         LDA    XH
-         SKA    K4000000
-         BRU    MG1
-         BRU    MG2
-MG1      LDB    XL
-         BRM    NEGAB
-         STA    XH
-         STB    XL
-MG2      LDA    YH
-         SKA    K4000000
-         BRU    MG3
-         BRU    MG4
-MG3      LDB    YL
-         BRM    NEGAB
-         STA    YH
-         STB    YL
-MG4      LDB    XL
+         LDB    XL
          STE
          STX    EX
-         STB    XL
-         LDB    YL
-         STE
-         STX    EY
-         STB    YL
-         LDA    XL
+         LDA    XH
+         SKA    K4000000
+         BRU    MGXN
+         CBA
+         BRU    MGXL
+* X NEGATIVE: THE 39-BIT NEGATION IN LINE (LOW FRACTION 0: HIGH = -HIGH; ELSE
+* LOW = -LOW, HIGH = NOT HIGH)
+MGXN     CBA
+         SKE    K0
+         BRU    MGXN2
+         LDA    XH
+         CNA
+         STA    XH
+         CLA
+         BRU    MGXL
+MGXN2    LDA    XH
+         EOR    K7777777
+         STA    XH
+         CBA
+         CNA
+MGXL     STA    XL
          RSH    1
          ETR    K3777740
          STA    XLP
-         LDA    YL
+         LDB    YL
+         STE
+         STX    EY
+         LDA    YH
+         SKA    K4000000
+         BRU    MGYN
+         CBA
+         BRU    MGYL
+MGYN     CBA
+         SKE    K0
+         BRU    MGYN2
+         LDA    YH
+         CNA
+         STA    YH
+         CLA
+         BRU    MGYL
+MGYN2    LDA    YH
+         EOR    K7777777
+         STA    YH
+         CBA
+         CNA
+MGYL     STA    YL
          RSH    1
          ETR    K3777740
          STA    YLP
