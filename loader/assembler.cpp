@@ -181,10 +181,15 @@ class Assembler {
     if (c.i >= c.s.size()) return fail(c, "missing term");
     const char ch = c.s[c.i];
     if (ch == '+' || ch == '-') {
-      ++c.i;
+      const std::size_t at = c.i++;
       Value v = term(c, here, here_abs);
       if (ch == '-') {
-        if (v.kind != Kind::Abs && v.known) return fail(c, "cannot negate a " + std::string(kind_name(v.kind)) + " value");
+        if (v.kind != Kind::Abs && v.known) {
+          c.i = at;
+          Value e = fail(c, "cannot negate a " + std::string(kind_name(v.kind)) + " value");
+          c.i = c.s.size();
+          return e;
+        }
         v.v = -v.v;
       }
       return v;
@@ -406,8 +411,10 @@ class Assembler {
   bool pass1_abs(Line& l, std::int64_t& out, std::int64_t lo, std::int64_t hi, const char* what) {
     Value v = soft_expr(l, l.operand, l.operand_col, here(), abs_);
     if (!v.known) {
-      Value e = expr(l, l.operand, l.operand_col, here(), abs_);  // report why
-      if (e.known) error(l, l.operand_col, std::string(what) + " must be known when it is first read");
+      const std::size_t before = diags_.size();
+      expr(l, l.operand, l.operand_col, here(), abs_);  // syntax errors, if any
+      diags_.resize(before);
+      error(l, l.operand_col, std::string(what) + " must be known when it is first read (no forward references)");
       return false;
     }
     if (v.kind != Kind::Abs) {

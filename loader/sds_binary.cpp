@@ -214,7 +214,9 @@ DeckReadResult read_standard_binary(const std::vector<std::uint8_t>& bytes, cons
       fail(card_no, "record type " + std::to_string(rec.type) + " is not handled");
     }
   }
-  if (any) fail(card_no, "deck ends without an end record");
+  // The library closes with a lone DEF record (777SYS, fortran2.md §5.5): a marker.
+  if (any && unit.words.empty() && unit.refs.empty() && unit.defs.size() == 1) r.end_marker = unit.defs[0].name;
+  else if (any) fail(card_no, "deck ends without an end record");
   return r;
 }
 

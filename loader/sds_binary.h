@@ -56,6 +56,7 @@ struct DeckReadResult {
   std::vector<BinaryRecord> records;  // every standard binary record, checksum verified
   std::vector<std::string> catalog;   // catalog / text cards, one line each
   int other_cards = 0;                // bootstrap cards and the like
+  std::string end_marker;             // a closing DEF-only record (the library's 777SYS)
   std::vector<std::string> errors;    // "file: card N: message"
 };
 DeckReadResult read_standard_binary(const std::vector<std::uint8_t>& bytes, const std::string& filename);

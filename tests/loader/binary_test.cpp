@@ -1,0 +1,1 @@
+// binary_test.cpp — placeholder filled below

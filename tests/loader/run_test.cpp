@@ -1,0 +1,1 @@
+// run_test.cpp — placeholder filled below
