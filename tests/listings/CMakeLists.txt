@@ -7,9 +7,9 @@ if(TARGET sds_fortran)
     SOURCES compile_test.cpp
     LIBS sds_fortran)
 endif()
-# DMATH1/FMATH1 run on the emulated 920 with the project's run-time (fortran/runtime).
+# DMATH1/FMATH1 and DACON run on the emulated 920 with the project's run-time (fortran/runtime).
 if(TARGET sds_loader AND TARGET sds_fortran)
   sds_add_test(test_listings_dmath1
-    SOURCES dmath1_test.cpp
+    SOURCES dmath1_test.cpp dacon_test.cpp
     LIBS sds_fortran sds_loader)
 endif()
