@@ -287,22 +287,21 @@ FA3      SKG    K60
          BRU    FA4
          LDA    K60
 FA4      CAX
-         LDA    YH
-         LDB    YL
-         RSH    1,2
-         STA    SH
-         STB    SL
          LDA    XH
          LDB    XL
          RSH    1
          STA    RH
          STB    PL
+         LDA    YH
+         LDB    YL
+         RSH    1,2
 * DOUBLE-LENGTH SUM: LOW WORDS UNSIGNED, CARRY INTO THE HIGH SUM (THE HALVED HIGH
 * WORDS CANNOT OVERFLOW)
-         ADD    SH
+         STB    SL
+         ADD    RH
          STA    RH
-         LDA    PL
-         ADD    SL
+         CBA
+         ADD    PL
          STA    RL
          SKN    PL
          BRU    FA5
@@ -315,10 +314,9 @@ FA6      SKN    RL
          BRU    FACY
          BRU    FANORM
 FACY     MIN    RH
-FANORM   LDA    EX
-         ADD    K1
-         STA    T1
-         LDX    T1
+* X = EX + 1 (BRX *+1 ADDS ONE AND GOES ON EITHER WAY)
+FANORM   LDX    EX
+         BRX    *+1
          LDA    RH
          LDB    RL
          BRM    NORM
@@ -609,7 +607,6 @@ YH       DATA   0
 YL       DATA   0
 EX       DATA   0
 EY       DATA   0
-SH       DATA   0
 SL       DATA   0
 PL       DATA   0
 RH       DATA   0
