@@ -278,9 +278,11 @@ Operand Gen::element(const Expr& e, bool allow_clobber, bool& ok) {
   const int w = s->elem_words();
   bool simple = e.args.size() == 1 && subscript_simple(*e.args[0]);
   if (s->dummy) {
-    // the slot's second word holds the actual address with the index tag (§5.3)
+    // the slot's second word holds the actual address with the index tag (§5.3): the
+    // instruction goes indirect through it unindexed, X applies at the tagged word
     o.addr = name(s) + "+1";
     o.indirect = true;
+    o.indexed = false;
     if (simple) {
       const Expr& sub = *e.args[0];
       if (sub.kind == Expr::Kind::Int) {

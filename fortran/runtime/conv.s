@@ -850,6 +850,7 @@ AI3      LDX   FI
          MIN   FI
 AI4      STA   ID
          LDA   IV
+         CLB
          LSH   6
          ADD   ID
          STA   IV

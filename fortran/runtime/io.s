@@ -11,7 +11,8 @@
 * EOM 02001; ACCEPT TAPE 0210 paper-tape reader EOM 02004; PUNCH TAPE 0213 punch EOM 02044;
 * READ 0216 card reader EOM 02006; PUNCH 0212 card punch EOM 02046; PRINT 0211 line
 * printer EOM 02060. One character a word on all of them. Records: output ends with CR
-* (052) on the typewriter and the tape punch (fortran2.md 11 #5); the printer takes
+* (052) on the typewriter and the tape punch (fortran2.md 11 #5; the punch's first
+* record of a run gets 12 blank leader frames); the printer takes
 * column 1 as carriage control (blank = next line, 0 = skip a line, 1 = new page); a card
 * is 80 columns (060 blanks). Input: the keyboard and the tape reader read up to the CR,
 * a card 80 columns; in a field a comma ends the field early, the end of the record ends
@@ -355,10 +356,18 @@ RECOUT   DATA  0
          LDB   BUFN
          BRM   TYPBUF
          BRU   RODONE
+* the tape punch: 12 blank leader frames before the first record of the run (11 #5)
 RO1      SKE   =3
          BRU   RO2
-         EOM   02044
-         BRM   OUTBUF
+         LDA   LEADER
+         SKE   =0
+         BRU   RO1B
+         LDA   =1
+         STA   LEADER
+         EOM   00044
+         BRU   RO1C
+RO1B     EOM   02044
+RO1C     BRM   OUTBUF
          LDA   =052
          BRM   OUTCH
          TOPW
@@ -412,6 +421,7 @@ RO3N     BRM   0401
          DATA  'PRNT'
          BRU   RO3
 ROROW    DATA  0
+LEADER   DATA  0
 *
 * OUTBUF: BUF(0..BUFN-1) on the connected output unit; OUTBF1 from column 2 (printer).
 OUTBUF   DATA  0

@@ -381,10 +381,15 @@ TEST(RuntimeIo, PrintHonoursColumnOneAndPunchTapeEndsWithCarriageReturn) {
     r.resume();
     r.m.finish();
     const std::string t = slurp(dir + "ptp.bin");
-    ASSERT_EQ(t.size(), 4u) << r.stop.message << r.err.str() << r.typed;
-    // blank 060, 4, 2, CR 052 with odd parity in 0100
+    ASSERT_EQ(t.size(), 16u) << r.stop.message << r.err.str() << r.typed;
+    // 12 blank leader frames, then blank 060, 4, 2, CR 052 with odd parity in 0100
+    for (int k = 0; k < 12; ++k) EXPECT_EQ(t[k], 0);
     const unsigned want[] = {060, 04, 02, 052};
-    for (int k = 0; k < 4; ++k) EXPECT_EQ(static_cast<unsigned char>(t[k]) & 077u, want[k]);
+    for (int k = 0; k < 4; ++k) {
+      const unsigned f = static_cast<unsigned char>(t[12 + k]);
+      EXPECT_EQ(f & 077u, want[k]);
+      EXPECT_EQ(__builtin_popcount(f) % 2, 1) << "odd parity";
+    }
   }
 }
 
@@ -456,6 +461,20 @@ TEST(RuntimeIo, AcceptFillsHollerithTextOfTheFormat) {
   IoRun r(" BRM* 0207\n DATA F1\n BRM* 0223\n BRM* 0214\n DATA F1\n BRM* 0223\n HLT\n" +
           format_at("F1", "[$.....$,3HABC]"), "HELLO X\r");
   EXPECT_EQ(r.typed, "HELLO X\r\nHELLO X \r\n");
+}
+
+TEST(RuntimeIo, AlphanumericFieldsAndABadCard) {
+  IoRun a(" DEF W\n BRM* 0207\n DATA F1\n XIO W\n BRM* 0223\n BRM* 0214\n DATA F1\n XIO W\n BRM* 0223\n HLT\n" +
+              format_at("F1", "[A3]") + "W DATA 0\n",
+          "XY\r");
+  EXPECT_EQ(a.cell("W"), (067u << 18) | (070u << 12) | (060u << 6) | 060u);  // X Y blank blank
+  EXPECT_EQ(a.typed, "XY\r\nXY \r\n");
+  // a malformed number on a card names READ's routine
+  IoRun r(" BRM* 0216\n DATA F1\n XIO I\n BRM* 0223\n HLT\n" + format_at("F1", "[I4]") + "I DATA 0\n", {}, 0);
+  r.m.card_reader().attach_cards(io::text_to_cards(" 1Z2\n", "bad"), {"bad"});
+  r.resume();
+  EXPECT_NE(r.typed.find("ERR ICHR 216SYS"), std::string::npos) << r.typed;
+  EXPECT_EQ(r.stop.reason, StopReason::Halt);
 }
 
 TEST(RuntimeIo, PunchWritesEightyColumnCards) {
@@ -562,12 +581,6 @@ TEST(RuntimeCorpus, CompiledProgramsTypeTheirExpectedOutput) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".f") files.push_back(e.path());
   std::sort(files.begin(), files.end());
-  // Programs whose failure is known and lies outside the run-time (each with its cause);
-  // the test fails when one of them starts to pass, so the list stays true.
-  //  - array_argument.f: the compiler emits `LDP* V+1,2` for a dummy array element, so X
-  //    is added at the POP word and again through the slot's index tag (fortran2.md §5.3
-  //    wants `LDP* V+1`, the tag alone).
-  const std::set<std::string> known = {"array_argument.f"};
   int pass = 0;
   std::set<std::string> failed;
   std::string report;
@@ -585,7 +598,7 @@ TEST(RuntimeCorpus, CompiledProgramsTypeTheirExpectedOutput) {
   }
   std::printf("corpus: %d of %zu programs type their expected output\n%s", pass, files.size(), report.c_str());
   EXPECT_GE(files.size(), 40u);
-  EXPECT_EQ(failed, known) << report;
+  EXPECT_TRUE(failed.empty()) << report;
 }
 }  // namespace
 }  // namespace sds::fortran
