@@ -501,7 +501,7 @@ TEST(RuntimeIo, PunchWritesEightyColumnCards) {
 
 // ---------------------------------------------------------------- the compiler's corpus
 // Every tests/fortran/corpus/*.f compiled by fortran/compiler.h, linked with the whole
-// run-time (stmt io fmt conv fp math), run on the Machine; the typewriter's text before
+// run-time (stmt io fmt conv fp math, the math*.s decks as a library), run on the Machine; the typewriter's text before
 // *STOP* must be the program's .out. PAUSE halts are continued (RUN) as an operator would.
 struct CorpusRun {
   std::string typed, error;
@@ -531,7 +531,18 @@ CorpusRun run_fortran(const std::string& source, const std::string& name) {
     units.push_back(*a.unit);
     at = next == std::string::npos ? text.size() : next;
   }
-  for (const char* f : {"stmt.s", "io.s", "fmt.s", "conv.s", "fp.s", "math.s"}) {
+  // The resident units, then the library decks: a math*.s deck with absolute words (a
+  // transfer-vector slot such as 0230) is loaded too, the others are pulled by name.
+  std::vector<std::string> resident = {"stmt.s", "io.s", "fmt.s", "conv.s", "fp.s", "math.s"};
+  std::vector<std::string> decks;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(SDS_SOURCE_DIR) + "/fortran/runtime")) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("math", 0) != 0 || e.path().extension() != ".s" || n == "math.s") continue;
+    (slurp(e.path().string()).find("AORG") != std::string::npos ? resident : decks).push_back(n);
+  }
+  std::sort(decks.begin(), decks.end());
+  std::vector<loader::ObjectUnit> library;
+  for (const std::string& f : resident) {
     const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + f;
     auto r = loader::assemble(slurp(path), path);
     if (!r.ok()) {
@@ -540,7 +551,16 @@ CorpusRun run_fortran(const std::string& source, const std::string& name) {
     }
     units.push_back(*r.unit);
   }
-  auto l = loader::link(units, {});
+  for (const std::string& f : decks) {
+    const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + f;
+    auto r = loader::assemble(slurp(path), path);
+    if (!r.ok()) {
+      cr.error = r.errors();
+      return cr;
+    }
+    library.push_back(*r.unit);
+  }
+  auto l = loader::link(units, library);
   if (!l.ok()) {
     cr.error = "link: " + l.errors.front();
     return cr;
