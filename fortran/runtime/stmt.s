@@ -12,6 +12,10 @@
 * SENSE LIGHT (227SYS), computed GO TO (206SYS), prologue 201SYS and argument check
 * 202SYS, and the message typer at 0401 (BRM 0401 + a 4-character word: ERR xxxx).
 *
+* Magnetic tape (REWIND 0215, READ TAPE 0217, READ INPUT TAPE 0220, WRITE TAPE 0221,
+* WRITE OUTPUT TAPE 0222, BACKSPACE 0225, END FILE 0226) types ERR MTAP and stops: the
+* emulated 920 has no tape units.
+*
 * Known inaccuracies: the 1965 routines are known only by their sizes and messages, so
 * every sequence here is a reconstruction; SYSINI restarts the main program through the
 * cell MAINGO, which the loader (or the test) must set -- 0 means "no restart, halt";
@@ -227,13 +231,18 @@ LBV      DATA  0
 *
 * ---- 205SYS: IF (SENSE LIGHT n) n1,n2 -- tests and turns the light off (3.7) ---------------
 IFSLT    DATA  0
-         BRM   LBIT
+         SKE   =0
+         BRU   ISL0
+         BRM   0401
+         DATA  'IFSL'
+         BRU   ISLOFF
+ISL0     BRM   LBIT
          DATA  'IFSL'
          STA   ISLB
          ETR   075
          SKE   =0
          BRU   ISL1
-         MIN   IFSLT
+ISLOFF   MIN   IFSLT
          BRR   IFSLT
 ISL1     LDA   ISLB
          EOR   =077777777
@@ -292,6 +301,36 @@ CGOK     ADD   CGA
 CGI      DATA  0
 CGA      DATA  0
 CGK      DATA  0
+*
+* ---- magnetic tape (0215 0217-0222 0225 0226): this 920 has none (the memo's had none)
+* READ/WRITE (INPUT/OUTPUT) TAPE, REWIND, BACKSPACE, END FILE type ERR MTAP nnnSYS and
+* stop for good: the list that follows cannot be served.
+MT215    DATA  0
+         LDA   =0215
+         BRU   NOMT
+MT217    DATA  0
+         LDA   =0217
+         BRU   NOMT
+MT220    DATA  0
+         LDA   =0220
+         BRU   NOMT
+MT221    DATA  0
+         LDA   =0221
+         BRU   NOMT
+MT222    DATA  0
+         LDA   =0222
+         BRU   NOMT
+MT225    DATA  0
+         LDA   =0225
+         BRU   NOMT
+MT226    DATA  0
+         LDA   =0226
+         BRU   NOMT
+NOMT     STA   ERRSLT
+         BRM   0401
+         DATA  'MTAP'
+NOMT1    HLT
+         BRU   NOMT1
 *
 * ---- argument passing (5.3): XFA/FFA first actual, XNA/FNA next; the callee's 201SYS,
 * XSD/FSD dummies and 202SYS. A table word = address (+ 01000000 when REAL).
@@ -560,7 +599,16 @@ RELEND   EQU   *
          BRU   IFSSW
          BRU   IFSLT
          BRU   CGOTO
-         AORG  0227
+         AORG  0215
+         BRU   MT215
+         AORG  0217
+         BRU   MT217
+         BRU   MT220
+         BRU   MT221
+         BRU   MT222
+         AORG  0225
+         BRU   MT225
+         BRU   MT226
          BRU   SLIGHT
          AORG  0100
          BRU   XSDP

@@ -296,6 +296,15 @@ TEST(RuntimeIo, SenseLightsAreSoftwareAndTestingTurnsThemOff) {
   EXPECT_EQ(r.m.cpu().memory().read(075), 0u);
   IoRun bad(" LDA =25\n BRM* 0227\n HLT\n");
   EXPECT_NE(bad.typed.find("ERR SNLT"), std::string::npos);
+  IoRun zero(" LDA =0\n BRM* 0205\n BRU *+1\n BRU *+1\n HLT\n");
+  EXPECT_NE(zero.typed.find("ERR IFSL"), std::string::npos);
+  // magnetic tape: none on this machine
+  IoRun tape(" LDA =3\n BRM* 0220\n DATA 0\n BRM* 0223\n HLT\n");
+  EXPECT_NE(tape.typed.find("ERR MTAP 220SYS"), std::string::npos) << tape.typed;
+  tape.resume();
+  EXPECT_EQ(tape.stop.reason, StopReason::Halt);
+  EXPECT_NE(tape.m.cpu().regs().p, 0u);
+  EXPECT_EQ(tape.typed.find("LOADING"), std::string::npos);
 }
 
 TEST(RuntimeIo, SenseSwitchReadsTheBreakpointSwitches) {
