@@ -45,7 +45,7 @@ void print_row(Row& r, const char* brochure) {
 }
 
 void timing_table() {
-  Harness h{{"fp.s", "stmt.s", "math.s"}};
+  Harness h{sds::fortran::test::arithmetic_units()};
   const double us = h.cpu().config().cycle_us;
   std::mt19937_64 g(920);
   const int n = 2000;

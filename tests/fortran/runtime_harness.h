@@ -40,6 +40,14 @@ struct PopResult {
   StopReason stop = StopReason::None;
 };
 
+// The arithmetic half of the run-time: the POPs, the library functions (one deck each,
+// as the 1965 library) and their helpers; stmt.s provides 201SYS/202SYS and FSD/XSD.
+inline std::vector<std::string> arithmetic_units() {
+  return {"fp.s",       "stmt.s",     "math.s",     "mathsqrt.s", "mathexp.s",  "mathlog.s",
+          "mathsin.s",  "mathatan.s", "mathabs.s",  "mathiabs.s", "mathfloat.s", "mathifix.s",
+          "mathmod.s",  "mathsign.s", "mathisgn.s", "mathpow.s"};
+}
+
 class Harness {
  public:
   static constexpr Word kProgram = 016000;  // POP word, then HLT

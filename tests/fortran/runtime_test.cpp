@@ -9,6 +9,7 @@
 // Known inaccuracies: the indicator is compared as set/not set, not by its value.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <sstream>
 
@@ -64,7 +65,8 @@ TEST(Runtime, AssemblesAndFillsThePopVector) {
 
 // runtime_abi.h is the one list of POP numbers: every POPD in the arithmetic half agrees.
 TEST(Runtime, PopDeclarationsAgreeWithRuntimeAbi) {
-  for (const char* f : {"fp.s", "math.s"}) {
+  for (const std::string& f : test::arithmetic_units()) {
+    if (f == "stmt.s") continue;
     std::istringstream in(test::read_source(std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + f));
     std::string line;
     int n = 0;
@@ -77,7 +79,7 @@ TEST(Runtime, PopDeclarationsAgreeWithRuntimeAbi) {
       EXPECT_EQ(std::stoul(code, nullptr, 8), p->code) << f << ": " << line;
       ++n;
     }
-    if (std::string(f) == "math.s") {
+    if (f == "mathsqrt.s") {
       EXPECT_GT(n, 10);
     }
   }
@@ -230,8 +232,40 @@ TEST(RuntimeProperty, HundredThousandPairsPerPopMatchTheTwin) {
 // callee's 201SYS/FSD/202SYS from stmt.s) against the twin's functions.
 class Library : public ::testing::Test {
  protected:
-  Harness h{{"fp.s", "stmt.s", "math.s"}};
+  Harness h{test::arithmetic_units()};
 };
+
+// One deck per function, as the 1965 library: a program that calls SQRT pulls SQRT and
+// the helpers, not EXP or ATAN.
+TEST(LibraryDecks, TheLinkerPullsOnlyWhatIsCalled) {
+  std::vector<loader::ObjectUnit> units, library;
+  auto add = [](std::vector<loader::ObjectUnit>& v, const std::string& f) {
+    const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + f;
+    auto r = loader::assemble(test::read_source(path), path);
+    ASSERT_TRUE(r.ok()) << r.errors();
+    v.push_back(*r.unit);
+  };
+  auto m = loader::assemble(" IDENT MAIN\n REF SQRT\nFFA POPD 0115\nSTART FFA X\n BRM SQRT\n HLT\nX DATA 3,020000000\n END START\n",
+                            "main.s");
+  ASSERT_TRUE(m.ok()) << m.errors();
+  units.push_back(*m.unit);
+  add(units, "fp.s");
+  add(units, "stmt.s");
+  for (const std::string& f : test::arithmetic_units())
+    if (f.rfind("math", 0) == 0) add(library, f);
+  const loader::LinkResult l = loader::link(units, library);
+  ASSERT_TRUE(l.ok()) << (l.errors.empty() ? "" : l.errors[0]);
+  std::vector<std::string> names;
+  for (const auto& u : l.units) names.push_back(u.name);
+  EXPECT_NE(std::find(names.begin(), names.end(), "SQRT"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "MATH"), names.end());
+  EXPECT_EQ(std::find(names.begin(), names.end(), "EXP"), names.end());
+  EXPECT_EQ(std::find(names.begin(), names.end(), "ATAN"), names.end());
+  Cpu cpu;
+  loader::load_image(l.image, cpu);
+  cpu.run(100000);
+  EXPECT_EQ(Real39::from_words(cpu.regs().b, cpu.regs().a), Real39(2.0)) << "SQRT(4.0)";
+}
 
 TEST_F(Library, KnownValues) {
   EXPECT_EQ(h.call("SQRT", {Harness::real(Real39(4.0))}).value, Real39(2.0));

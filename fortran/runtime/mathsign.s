@@ -1,0 +1,46 @@
+* MATHSIGN.S -- SIGN, SIGNF: ABS(A) WITH THE SIGN OF B.  SIGN(3.0,-1.0) = -3.0.
+*
+* KNOWN INACCURACIES: THE ALGORITHM IS OURS, NOT DIGITEK'S (THE 1965 DECK WAS NOT
+* DISASSEMBLED), SO ITS SIZE AND TIME DIFFER FROM THE MEMO'S MAP; IT IS THE SEQUENCE OF
+* POPS OF ITS TWIN IN FORTRAN/FLOAT39.CPP (SAME CONSTANT WORDS, SAME ORDER), WHICH
+* TESTS/FORTRAN/RUNTIME_TEST.CPP CHECKS BIT FOR BIT. ACCURACY: README.MD.
+         IDENT  SIGN
+         DEF    SIGN,SIGNF
+XSD      POPD   0100
+FSD      POPD   0101
+XST      POPD   0104
+STD      POPD   0107
+LTF      POPD   0122
+LTX      POPD   0123
+LDP      POPD   0125
+FLA      POPD   0131
+FLS      POPD   0135
+FLM      POPD   0141
+FLD      POPD   0145
+FLN      POPD   0147
+XMP      POPD   0140
+XDV      POPD   0144
+* SIGN(A,B) = ABS(A) WITH THE SIGN OF B
+SIGN     DATA   0
+         BRM*   0201
+         FSD    ARG
+         FSD    ARG2
+         BRM*   0202
+         LDA    ARG2
+         ADD    K1
+         STA    T1
+         LDP*   ARG
+         SKA    K4000000
+         FLN    0
+         SKN*   T1
+         BRR    SIGN
+         FLN    0
+         BRR    SIGN
+SIGNF    EQU    SIGN
+* ------------------------------------------------------------ CONSTANTS AND CELLS
+ARG      BSS    2
+ARG2     BSS    2
+T1       DATA   0
+K1       DATA   1
+K4000000 DATA   040000000
+         END
