@@ -69,6 +69,10 @@
 //    are ours, not Digitek's; accuracy: see the table in README.md;
 //  - SQRT of a negative, ALOG of x <= 0 set the overflow indicator (SQRT uses |x|,
 //    ALOG returns the most negative value); SIN/COS lose accuracy for |x| > 51000;
+//  - operands are assumed normalised (every POP leaves them so; a word pair from an
+//    EQUIVALENCEd integer is not): an unnormalised divisor makes the 920's DIV overflow
+//    in fp.s, which the twin does not model;
+//  - F output of a value whose scaled form |x|*10^d exceeds 8.8E12 prints asterisks;
 //  - a field too narrow for a number keeps its leftmost w characters (§11 #1);
 //    an E exponent beyond 99 reports OEXP and prints its last two digits.
 #pragma once
