@@ -108,7 +108,6 @@ class Gen {
   int gen_ = 0;
   std::map<std::pair<int, std::string>, std::string> consts_;  // (kind, value) -> label
   std::vector<Line> pool_;
-  int temp_max_ = 0;
   std::set<std::string> pops_used_;
   std::map<const Symbol*, std::string> names_;
   std::string entry_;
@@ -137,33 +136,61 @@ class Gen {
   std::string sf_slot(const Expr& e) const;
   std::string sf_link(const Symbol* f) const;
 
-  // Temporaries: first fit in the unit's temporary area; the ones of an expression are
-  // released in reverse order (free_temp), subscript ones (keep) at the statement's end.
-  int alloc_temp(int words, bool keep = false) {
-    int at = 0;
-    for (;; ++at) {
-      bool fits = true;
-      for (int i = at; i < at + words && fits; ++i)
-        fits = i >= static_cast<int>(used_.size()) || !used_[static_cast<std::size_t>(i)];
-      if (fits) break;
+  // Temporaries: first fit, released in reverse order (free_temp counts words: 2 per
+  // real, 1 per integer), subscript ones (keep) at the statement's end. Reals and
+  // integers have separate areas and an integer temporary takes a 2-word slot; a unit
+  // that uses ** reserves 4 more words. That rule reproduces the original's temporary
+  // areas for all six units we could check (goldens S1, S2, S4 and the memo's main
+  // program: 2, 0, 6, 6, 0, 0 and 8 words); its reason is not known (fortran2.md §5.1).
+  struct Pool {
+    std::vector<bool> used;
+    int max = 0;
+    int take(int words) {
+      int at = 0;
+      for (;; ++at) {
+        bool fits = true;
+        for (int i = at; i < at + words && fits; ++i)
+          fits = i >= static_cast<int>(used.size()) || !used[static_cast<std::size_t>(i)];
+        if (fits) break;
+      }
+      if (static_cast<int>(used.size()) < at + words) used.resize(static_cast<std::size_t>(at + words), false);
+      for (int i = at; i < at + words; ++i) used[static_cast<std::size_t>(i)] = true;
+      max = std::max(max, at + words);
+      return at;
     }
-    if (static_cast<int>(used_.size()) < at + words) used_.resize(static_cast<std::size_t>(at + words), false);
-    for (int i = at; i < at + words; ++i) used_[static_cast<std::size_t>(i)] = true;
-    if (!keep) stack_.push_back({at, words});
-    temp_max_ = std::max(temp_max_, at + words);
-    return at;
+    void give(int at, int words) {
+      for (int i = at; i < at + words; ++i) used[static_cast<std::size_t>(i)] = false;
+    }
+  };
+  static constexpr int kIntHandle = 100000;  // temp(t) >= this: the integer area
+  Pool real_pool_, int_pool_;
+  bool uses_power_ = false;
+  struct Held { bool integer; int at; };
+  std::vector<Held> stack_;
+  int alloc_temp(int words, bool keep = false) {
+    bool integer = words == 1;
+    int at = integer ? int_pool_.take(2) : real_pool_.take(2);
+    if (!keep) stack_.push_back({integer, at});
+    return integer ? kIntHandle + at : at;
   }
   void free_temp(int words) {
     while (words > 0 && !stack_.empty()) {
-      auto [at, n] = stack_.back();
+      Held h = stack_.back();
       stack_.pop_back();
-      for (int i = at; i < at + n; ++i) used_[static_cast<std::size_t>(i)] = false;
-      words -= n;
+      (h.integer ? int_pool_ : real_pool_).give(h.at, 2);
+      words -= h.integer ? 1 : 2;
     }
   }
-  std::vector<bool> used_;
-  std::vector<std::pair<int, int>> stack_;
-  std::string temp(int t) const { return p_ + "T" + (t ? "+" + std::to_string(t) : ""); }
+  void reset_temps() {
+    real_pool_.used.clear();
+    int_pool_.used.clear();
+    stack_.clear();
+  }
+  int temp_words() const { return real_pool_.max + int_pool_.max + (uses_power_ ? 4 : 0); }
+  std::string temp(int t) const {
+    if (t >= kIntHandle) return p_ + "TI" + (t > kIntHandle ? "+" + std::to_string(t - kIntHandle) : "");
+    return p_ + "T" + (t ? "+" + std::to_string(t) : "");
+  }
 
   std::string int_k(std::int32_t v) {
     auto key = std::make_pair(0, std::to_string(v));
@@ -588,6 +615,7 @@ void Gen::load_real(const Expr& e) {
 // x**y: always 230SYS through slot 0230 (fortran2.md §3.4): FFA x; FNA y; BRM* 0230.
 // In a real expression an integer exponent (or base) is passed as a real.
 void Gen::power(const Expr& e) {
+  uses_power_ = true;
   Type mode = e.type;
   std::vector<Arg> args;
   int temps = 0;
@@ -772,8 +800,7 @@ void Gen::stmt_func(const StmtFunc& f) {
 
 void Gen::statement(const Stmt& st) {
   cur_ = &st;
-  used_.clear();
-  stack_.clear();
+  reset_temps();
   if (st.label && st.kind != K::Format) define(stmt_label(st.label));
   switch (st.kind) {
     case K::Assign: {
@@ -940,8 +967,8 @@ CodeGen Gen::run() {
   cur_ = nullptr;
 
   CodeGen out;
-  out.temp_words = temp_max_;
-  out.layout = layout(s_, temp_max_);
+  out.temp_words = temp_words();
+  out.layout = layout(s_, out.temp_words);
   const Layout& l = out.layout;
 
   // assemble the unit text
@@ -974,7 +1001,8 @@ CodeGen Gen::run() {
   for (std::size_t i = 0; i < s_.externals.size(); ++i)
     add(i ? "" : base(), "DATA", s_.externals[i]->name, "transfer vector: " + s_.externals[i]->name, 1);
   if (s_.externals.empty()) add(base(), "EQU", "*", "", 0);
-  add(p_ + "T", "EQU", base() + "+" + std::to_string(l.tv), "temporaries", 0);
+  add(p_ + "T", "EQU", base() + "+" + std::to_string(l.tv), "temporaries: reals", 0);
+  add(p_ + "TI", "EQU", base() + "+" + std::to_string(l.tv + real_pool_.max), "temporaries: integers", 0);
   for (const auto& [sym, a] : l.addr) add(name(sym), "EQU", base() + "+" + std::to_string(a), sym->name, 0);
   for (const StmtFunc& f : s_.stmt_funcs)
     for (std::size_t i = 0; i < f.dummies.size(); ++i) {
@@ -988,8 +1016,12 @@ CodeGen Gen::run() {
 
   int words = 0, code_words = 0;
   bool in_data = false;
+  const std::string lab = p_ + "L";
   for (const Line& x : u) {
     if (x.label == base()) in_data = true;
+    if (x.label.rfind(lab, 0) == 0 && x.label.size() > lab.size() &&
+        x.label.find_first_not_of("0123456789", lab.size()) == std::string::npos)
+      out.labels[std::stoi(x.label.substr(lab.size()))] = words;
     words += x.words;
     if (!in_data) code_words += x.words;
   }

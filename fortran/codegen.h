@@ -3,7 +3,7 @@
 //   CodeGen out = generate(sema, diags);
 //   "      K = Y"          ->  LDP  Y  /  XST  K                   (fortran2.md §5.4)
 //   "      A(I) = X*Y"     ->  LDP  X  /  FLM  Y  /  LDX  I  /  STD  A-2,2
-//   "      SENSE LIGHT 3"  ->  LDA  ZZK1  /  BRM*  0203+024     (ZZK1 DATA 3; BRM* 0227)
+//   "      SENSE LIGHT 3"  ->  LDA  ZZK1  /  BRM*  0227      (ZZK1  DATA 3, the pool)
 //   out.layout.addr[U] == 020, out.words == whole unit incl. the 8-word header
 //
 // The unit is laid out as §5.1: link word, name, the five BASE pointers, the entry, the
@@ -18,11 +18,16 @@
 // temporary, then the left one, then `op temporary` — the order the original shows for
 // `SQRT(A(4))+ABS(-2.)`. Temporaries are reused from statement to statement.
 //
-// Known inaccuracies: the original's exact choice of operand order and temporaries is
-// only partly known, so code sizes (not semantics) can differ from the 1965 compiler's;
-// arithmetic IF uses SKG against the run-time's constants 023 and 026.
+// Checked against the original: unit sizes and every statement label's address in the
+// 1966 loader's map for INTRKPMC (465 words), ACCEL (151), hello (18) and the goldens'
+// helper units; the memo's main program gets the memo's 8 temporaries.
+// Known inaccuracies: the size rule of the temporary area is inferred from those units
+// (see alloc_temp); the exact instructions of arithmetic IF (SKA 025 / SKG 023, five
+// words as the original) and of chains with several complex terms are reconstructions
+// of the same length, not copies; integer * and / are never reordered.
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "fortran/diagnostics.h"
@@ -36,6 +41,7 @@ struct CodeGen {
   int temp_words = 0;
   int code_words = 0;     // header + code + constants (origin to BASE-1)
   int words = 0;          // the whole unit (origin to LAST)
+  std::map<int, int> labels;  // statement number -> words from the origin (loader label map)
 };
 
 CodeGen generate(const Sema& sema, Diagnostics& diags);

@@ -49,6 +49,7 @@ CompileResult compile(std::string_view source, const std::string& filename) {
       cu.temp_words = cg.temp_words;
       cu.words = cg.words;
       cu.code_words = cg.code_words;
+      cu.labels = cg.labels;
     } else {
       lay = layout(*sema, 0);
     }

@@ -17,6 +17,7 @@
 // layout (form feeds, the blank lines of the typewriter run) is not reproduced.
 #pragma once
 
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -40,6 +41,7 @@ struct CompiledUnit {
   int temp_words = 0;
   int words = 0;                               // unit size incl. the 8-word header
   int code_words = 0;                          // origin to BASE-1
+  std::map<int, int> labels;                   // statement number -> words from the origin
 };
 
 struct CompileResult {

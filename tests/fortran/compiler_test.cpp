@@ -6,7 +6,7 @@
 // Golden allocation tests parse the original compiler's typewriter output (golden S1, S2,
 // S4 typewriter.txt) at run time and compare it with our listing of the same sources.
 // Known inaccuracies: the corpus' expected outputs (corpus/*.out) are checked here only
-// for presence; running them needs the run-time and the typewriter device.
+// for presence; tests/fortran/runtime_io_test.cpp runs them on the emulator.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -403,24 +403,87 @@ TEST(FortranGolden, S4MemoSubprogramsAndHelpers) {
   auto g = golden_units(slurp(shared + "/sds-software/golden/S4-intrkpmc-accel/typewriter.txt"));
   ASSERT_EQ(g.size(), 4u);
   const char* files[] = {"intrkpmc.f", "accel.f", "drvmain.f", "fmath1.f"};
-  // origin to BASE-1 of each unit in the original loader's map (golden S4 typewriter:
-  // BASE - ORIGIN): INTRKPMC 04013-03232, ACCEL 04363-04153, $$$$$$$$ 03230-03206,
-  // FMATH1 05323-05302 — header, code, FORMATs and constants, word for word.
-  const int code_words[] = {0561, 0210, 022, 021};
-  // Temporaries the original reserved (U at 020 after 2 TV words and 8 slot words, ACCEL
-  // at 015 after 1 TV word and 6 slot words). Ours are fewer: the original's rule for
-  // the size of the temporary area is not known (see fortran/codegen.h).
-  const int original_temps[] = {6, 6, 0, 0};
   for (int i = 0; i < 4; ++i) {
     auto r = must_compile(slurp(shared + "/sds-software/programs/" + files[i]), files[i]);
     ASSERT_EQ(r.units.size(), 1u);
-    GoldenUnit want = g[static_cast<std::size_t>(i)];
-    GoldenUnit got = ours(r.units[0]);
-    EXPECT_EQ(r.units[0].code_words, code_words[i]) << files[i];
-    EXPECT_LE(r.units[0].temp_words, original_temps[i]) << files[i];
-    got.program = shifted(got.program, original_temps[i] - r.units[0].temp_words);
-    expect_same(want, got, files[i]);
+    expect_same(g[static_cast<std::size_t>(i)], ours(r.units[0]), files[i]);
   }
+}
+
+namespace {
+// The original loader's map (golden S4/S3 typewriter): "NAME ENTRY ORIGIN LAST SIZE/10
+// COMMON BASE" and, above each unit's line, its label map "=  label  address".
+struct MapUnit { unsigned origin = 0, last = 0, base = 0; std::map<int, unsigned> labels; };
+std::map<std::string, MapUnit> loader_map(const std::string& text) {
+  std::map<std::string, MapUnit> out;
+  std::map<int, unsigned> pending;
+  std::istringstream in(text);
+  std::string line;
+  std::regex lab("^=\\s+(\\d+)\\s+([0-7]{5})\\s*$");
+  std::regex unit("^([A-Z0-9$]{1,8})\\s+([0-7]{5})\\s+([0-7]{5})\\s+([0-7]{5})\\s+\\d+(\\s+[0-7]{5})?\\s+([0-7]{5})\\s*$");
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, m, lab)) {
+      pending[std::stoi(m[1])] = static_cast<unsigned>(std::stoul(m[2], nullptr, 8));
+    } else if (std::regex_match(line, m, unit)) {
+      MapUnit u;
+      u.origin = static_cast<unsigned>(std::stoul(m[3], nullptr, 8));
+      u.last = static_cast<unsigned>(std::stoul(m[4], nullptr, 8));
+      u.base = static_cast<unsigned>(std::stoul(m[6], nullptr, 8));
+      u.labels = pending;
+      pending.clear();
+      out[m[1]] = u;
+    }
+  }
+  return out;
+}
+
+void expect_map(const MapUnit& want, const CompiledUnit& got, const std::string& what) {
+  EXPECT_EQ(static_cast<unsigned>(got.words), want.last - want.origin + 1) << what << " size";
+  EXPECT_EQ(static_cast<unsigned>(got.code_words), want.base - want.origin) << what << " BASE - ORIGIN";
+  for (const auto& [label, addr] : want.labels) {
+    auto it = got.labels.find(label);
+    ASSERT_NE(it, got.labels.end()) << what << " label " << label;
+    EXPECT_EQ(static_cast<unsigned>(it->second), addr - want.origin) << what << " label " << label;
+  }
+}
+}  // namespace
+
+TEST(FortranGolden, S4UnitSizesAndLabelAddressesAsTheOriginalLoaderMap) {
+  std::string shared = SDS_SHARED_DIR;
+  auto map = loader_map(slurp(shared + "/sds-software/golden/S4-intrkpmc-accel/typewriter.txt"));
+  ASSERT_EQ(map.count("INTRKPMC"), 1u);
+  ASSERT_EQ(map.count("ACCEL"), 1u);
+  EXPECT_EQ(map["INTRKPMC"].labels.size(), 11u);
+  auto intr = must_compile(slurp(shared + "/sds-software/programs/intrkpmc.f"));
+  auto acc = must_compile(slurp(shared + "/sds-software/programs/accel.f"));
+  auto drv = must_compile(slurp(shared + "/sds-software/programs/drvmain.f"));
+  auto fm = must_compile(slurp(shared + "/sds-software/programs/fmath1.f"));
+  expect_map(map["INTRKPMC"], intr.units[0], "INTRKPMC");
+  expect_map(map["ACCEL"], acc.units[0], "ACCEL");
+  expect_map(map["$$$$$$$$"], drv.units[0], "driver");
+  expect_map(map["FMATH1"], fm.units[0], "FMATH1");
+  EXPECT_EQ(intr.units[0].words, 465);  // the memo's map (fortran2.md §1)
+  EXPECT_EQ(acc.units[0].words, 151);
+}
+
+TEST(FortranGolden, S3HelloSizeAndLabel) {
+  std::string shared = SDS_SHARED_DIR;
+  auto map = loader_map(slurp(shared + "/sds-software/golden/S3-load-run-hello/typewriter.txt"));
+  ASSERT_EQ(map.count("$$$$$$$$"), 1u);
+  auto r = must_compile(slurp(shared + "/sds-software/decks/fortran/hello.f"));
+  expect_map(map["$$$$$$$$"], r.units[0], "hello");
+}
+
+TEST(FortranGolden, MemoMainProgramGetsTheMemosTemporaries) {
+  // fortran2.md §5.1: the memo's main has 10 externals and 8 temporaries, CS at 00022
+  auto r = must_compile(slurp(std::string(SDS_SOURCE_DIR) + "/listings/main.f"), "main.f");
+  ASSERT_EQ(r.units.size(), 1u);
+  EXPECT_EQ(r.units[0].subprograms.size(), 10u);
+  EXPECT_EQ(r.units[0].temp_words, 8);
+  ASSERT_FALSE(r.units[0].program.empty());
+  EXPECT_EQ(r.units[0].program[0].name, "CS");
+  EXPECT_EQ(r.units[0].program[0].address, 022u);
 }
 
 // ---------------------------------------------------------------- diagnostics
