@@ -198,6 +198,23 @@ TEST(Float39, FormatLikeTheMemo) {
   EXPECT_EQ(format_i(12345, 3), "123");  // too narrow: the leftmost w characters
 }
 
+// The memo's App. E: the data cards (as punched) read by the run-time and typed back in
+// F12.6 (the parameter typeout) give exactly the memo's digits.
+TEST(Float39, MemoAppendixEParameterTypeout) {
+  const std::pair<const char*, const char*> rows[] = {
+      {"60.", "60.000000"},     {"3.27", "3.270000"},   {"4.48", "4.480000"},     {"300.0", "300.000000"},
+      {"19.7", "19.700000"},    {"14.12", "14.120000"}, {"14.7", "14.700000"},    {"1.4", "1.400000"},
+      {"1.33", "1.330000"},     {"1.35", "1.350000"},   {".00005", "0.000050"},   {"70.0", "70.000000"},
+      {"293.0", "293.000000"},  {"1500.0", "1500.000000"}, {"0.0", "0.000000"},  {"7.4315", "7.431500"},
+      {"63.455", "63.455000"},  {"9.621", "9.621000"},  {"6.257", "6.257000"},    {"5.921", "5.921000"},
+      {"5.25", "5.250000"},     {"6912.0", "6912.000000"}};
+  for (const auto& [card, typed] : rows) {
+    const std::string out = format_f(*parse_real(card), 12, 6);
+    EXPECT_EQ(out.substr(out.find_first_not_of(' ')), typed) << card;
+    EXPECT_EQ(out.size(), 12u);
+  }
+}
+
 TEST(Float39, InputConversion) {
   EXPECT_EQ(*parse_real("150."), Real39(150.0));
   EXPECT_EQ(*parse_real(" -2.5 "), Real39(-2.5));
