@@ -4,6 +4,7 @@ add_library(sds_emulator
   disasm.cpp
   console.cpp
   machine.cpp
+  operator.cpp
   io/charset.cpp
   io/io_system.cpp
   io/devices.cpp

@@ -328,6 +328,7 @@ std::string Console::stop_message(const Stop& s) const {
 }
 
 Stop Console::run_machine(std::uint64_t max_instructions) {
+  for (auto& f : run_hooks_) f();
   g_running = &cpu_;
   auto old = std::signal(SIGINT, on_sigint);
   Stop s = cpu_.run(max_instructions);

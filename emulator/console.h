@@ -57,6 +57,8 @@ class Console {
   // Called after every run of the machine, before the stop message; a hook returning
   // false suppresses the message (an EXPECT match stops silently, as in SIMH).
   void on_stop(std::function<bool(const Stop&)> f) { stop_hooks_.push_back(std::move(f)); }
+  // Called just before the machine starts running (go, c, step, boot).
+  void on_run(std::function<void()> f) { run_hooks_.push_back(std::move(f)); }
 
   // Runs the CPU (P already set) and prints the stop message; used by go/c/step/boot.
   Stop run_machine(std::uint64_t max_instructions = UINT64_MAX);
@@ -88,6 +90,7 @@ class Console {
   std::map<std::string, Handler> show_;
   std::vector<std::function<void()>> reset_hooks_;
   std::vector<std::function<bool(const Stop&)>> stop_hooks_;
+  std::vector<std::function<void()>> run_hooks_;
   std::string where_;  // "file:line" of the line being executed, for messages
   bool exited_ = false;
 };

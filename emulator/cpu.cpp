@@ -125,12 +125,17 @@ Word Cpu::mark(Word loc) const {
 
 Cpu::Exec Cpu::io_wait(const IoStatus& st, Word loc) {
   switch (st.kind) {
-    case IoStatus::Done: return Exec::Next;
+    case IoStatus::Done:
+      // A device may ask for a stop (the console's EXPECT matched a typed character):
+      // honour it at once, not at the end of the run loop's chunk.
+      if (interrupt_requested_) return stop(StopReason::Interrupted, r_.p);
+      return Exec::Next;
     case IoStatus::Wait:
       // Interlocked buffer instruction: the CPU stands still until the device is ready,
       // then executes the instruction again.
       cycles_ = std::max(cycles_, st.until);
       r_.p = loc;
+      if (interrupt_requested_) return stop(StopReason::Interrupted, loc);
       return Exec::Next;
     case IoStatus::Stall: return stop(StopReason::IoStall, loc, st.message);
     case IoStatus::Error: return stop(StopReason::IoError, loc, st.message);

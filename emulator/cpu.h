@@ -39,7 +39,10 @@ namespace sds {
 struct CpuConfig {
   Model model = k920;
   double cycle_us = 8.0;             // 920: 8.0 (derived, sds920-timing.md §2); 930: 1.75
-  bool carry_into_x0 = false;        // ADD/SUB put the carry in X bit 0 (930, SIMH)
+  // ADD/SUB put the carry in X bit 0 (930, SIMH). On for the 920 too: the Digitek
+  // 920/930 FORTRAN II compiler (sds-software S1-S4) miscompiles without it ("NUMBER"
+  // errors on valid FORMATs), and with it every golden run matches in 920 mode.
+  bool carry_into_x0 = true;
   bool em_bits_in_marks = false;     // BRM/POP marks carry EM3/EM2 = 03200000 (930, SIMH)
   bool unassigned_stops = true;      // false: treat an unassigned opcode as NOP
   int indirect_limit = 32;           // levels before "Nested indirects exceed limit"

@@ -51,7 +51,10 @@ std::string disassemble(Word w, Model model) {
   switch (in->form) {
     case Form::Fixed: return s;
     case Form::NoAddress:
-      if (body & kAddrMask) s += " " + oct(body & kAddrMask);
+      // SIMH shows the address and the tag when there are any: "NOP 0,2", "NOP 1003,2"
+      // (the FORTRAN loader's and run-time's halts in the sds-software goldens).
+      if ((body & kAddrMask) || (body & kIndexBit)) s += " " + oct(body & kAddrMask);
+      if (body & kIndexBit) s += ",2";
       return s;
     case Form::Io:
     case Form::RegChange:

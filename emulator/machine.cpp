@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <csignal>
 #include <ostream>
 
 namespace sds {
@@ -118,10 +119,17 @@ Machine::Machine(std::ostream& out, std::ostream& err, CpuConfig cfg)
   c.add_show_handler("CHAN", [this](const auto&) { out_ << io_.describe_w() << '\n'; return std::string(); });
   c.add_show_handler("DAC", [this](const auto&) { out_ << dac_.describe() << '\n'; return std::string(); });
   c.on_reset([this] { io_.reset(); });
+  // While the machine stood halted, the typewriter or printer finished the word in W
+  // (the operator takes longer to press RUN than the typewriter to end its line). A
+  // reset or boot discards W instead, as SIMH's reset does.
+  c.on_run([this] {
+    io_.release();
+    io_.drain_output(cpu_.cycles());
+  });
   c.on_stop([this](const Stop&) {
-    sync();
     const bool quiet = expect_fired_;
     expect_fired_ = false;
+    sync();
     return !quiet;
   });
 }
@@ -152,6 +160,7 @@ void Machine::expect_check(const std::string& s) {
     if (--expect_left_ == 0) {
       expect_fired_ = true;
       expect_window_.clear();
+      io_.hold();
       cpu_.interrupt();
       return;
     }
@@ -235,7 +244,13 @@ std::string Machine::cmd_detach(const std::vector<std::string>& w) {
 // at 0-4, start at 1; the first word read from the device goes to 2 and is executed.
 std::string Machine::cmd_boot(const std::vector<std::string>& w) {
   if (w.size() != 2) return w.size() < 2 ? "Missing argument" : "Too many arguments";
-  const std::string dev = lower(w[1]);
+  if (std::string e = fill(w[1]); !e.empty()) return e;
+  console_->run_machine();
+  return {};
+}
+
+std::string Machine::fill(const std::string& device) {
+  const std::string dev = lower(device);
   Word eom = 0;
   if (dev == "cr") {
     if (!cr_.attached()) return "CR: not attached (att cr FILE first)";
@@ -255,8 +270,33 @@ std::string Machine::cmd_boot(const std::vector<std::string>& w) {
   m.write(3, 003200002);  // WIM 2
   m.write(4, 000100002);  // BRU 2
   cpu_.regs().p = 1;
-  console_->run_machine();
   return {};
+}
+
+namespace {
+Cpu* g_machine_running = nullptr;
+extern "C" void machine_on_sigint(int) {
+  if (g_machine_running) g_machine_running->interrupt();
+}
+}  // namespace
+
+Stop Machine::run(Cycle cycle_limit, std::uint64_t max_instructions) {
+  io_.release();
+  io_.drain_output(cpu_.cycles());
+  g_machine_running = &cpu_;
+  auto old = std::signal(SIGINT, machine_on_sigint);
+  Stop s = cpu_.run(max_instructions, cycle_limit);
+  std::signal(SIGINT, old);
+  g_machine_running = nullptr;
+  sync();
+  return s;
+}
+
+void Machine::expect(const std::string& text, unsigned count) {
+  expect_text_ = text;
+  expect_left_ = text.empty() ? 0 : count;
+  expect_window_.clear();
+  expect_fired_ = false;
 }
 
 std::string Machine::set_device(const std::vector<std::string>& w) {

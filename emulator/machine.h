@@ -64,6 +64,16 @@ class Machine {
   void sync();
   // Completes and closes everything (also done by the destructor).
   void finish();
+  // FILL from "cr" or "ptr" without running: the five words at 0-4, P = 1. Returns an
+  // error text or "".
+  std::string fill(const std::string& device);
+  // Runs the CPU (P already set) until it stops or the clock reaches `cycle_limit`
+  // (0 = no limit), with the same device handling as the console's go/c; prints no
+  // stop message. SIGINT stops it.
+  Stop run(Cycle cycle_limit = 0, std::uint64_t max_instructions = UINT64_MAX);
+  // Stop (silently) after the typewriter has printed `text` `count` times.
+  void expect(const std::string& text, unsigned count = 1);
+  bool expect_fired() const { return expect_fired_; }
 
  private:
   std::string cmd_attach(const std::vector<std::string>& w);

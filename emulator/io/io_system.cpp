@@ -67,6 +67,7 @@ void IoSystem::reset() {
   w_ = WState{};
   alerted_ = nullptr;
   room_since_ = 0;
+  held_ = false;
   for (Device* d : devices_) d->reset();
 }
 
@@ -79,6 +80,7 @@ void IoSystem::finish_all() {
 
 // Moves characters between W and the connected device, in time order, up to `now`.
 void IoSystem::advance(Cycle now) {
+  if (held_) return;
   for (int guard = 0; dev_ && guard < 1000000; ++guard) {
     if (!connected_output()) {
       if (w_.count > w_.cpw) return;  // W full: the device waits for the WIM
@@ -131,6 +133,16 @@ void IoSystem::advance(Cycle now) {
       }
     }
   }
+}
+
+Cycle IoSystem::drain_output(Cycle now) {
+  advance(now);
+  Cycle t = now;
+  for (int guard = 0; guard < 64 && dev_ && connected_output() && w_.count > 0; ++guard) {
+    t = std::max(t, next_transfer(t, nullptr));
+    advance(t);
+  }
+  return t;
 }
 
 Cycle IoSystem::next_transfer(Cycle now, std::string* why) {

@@ -118,6 +118,14 @@ class IoSystem final : public IoBus {
 
   // Bring the channel and every device up to cycle `now`.
   void advance(Cycle now);
+  // The machine has stopped: an output device finishes the word(s) in W (the operator
+  // takes longer to press RUN than the typewriter takes to finish its line), and a
+  // pending TOP disconnects. Input is left as it is. Returns the cycle reached.
+  Cycle drain_output(Cycle now);
+  // Freeze the channel where it is (the console stops the machine on an EXPECT match:
+  // nothing more may be typed); release() when the machine runs again.
+  void hold() { held_ = true; }
+  void release() { held_ = false; }
   // Power-on/console reset: W disconnected and empty, devices idle.
   void reset();
   void flush_all();
@@ -155,6 +163,7 @@ class IoSystem final : public IoBus {
   WState w_;
   Cycle room_since_ = 0;   // input: W empty since; output: data in W since
   Device* alerted_ = nullptr;
+  bool held_ = false;
   std::function<void(const std::string&)> notice_;
 };
 

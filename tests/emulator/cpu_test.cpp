@@ -102,7 +102,10 @@ TEST_F(CpuFixture, AddSubtractOverflowAndCarryIntoX0) {
   EXPECT_EQ(r.a, 3u);
 }
 
-TEST_F(CpuFixture, The920KeepsXOnAdd) {
+// The 920 carries into X bit 0 as the 930 does: the Digitek 920/930 FORTRAN II
+// compiler depends on it (sds-software golden runs S1-S4 give "NUMBER" errors on valid
+// source without it, and match SIMH byte for byte with it; tests/io/golden_test.cpp).
+TEST_F(CpuFixture, The920CarriesIntoXBit0LikeThe930) {
   Cpu c;  // 920
   c.regs().a = 077777777;
   c.memory().write(0200, 1);
@@ -110,7 +113,16 @@ TEST_F(CpuFixture, The920KeepsXOnAdd) {
   c.regs().p = 0100;
   c.step(1);
   EXPECT_EQ(c.regs().a, 0u);
-  EXPECT_EQ(c.regs().x, 0u);
+  EXPECT_EQ(c.regs().x, 040000000u);
+  CpuConfig keep = CpuConfig::sds920();
+  keep.carry_into_x0 = false;  // the other reading of sds920.md §4.2, still selectable
+  Cpu d(keep);
+  d.regs().a = 077777777;
+  d.memory().write(0200, 1);
+  d.memory().write(0100, 05500200);
+  d.regs().p = 0100;
+  d.step(1);
+  EXPECT_EQ(d.regs().x, 0u);
 }
 
 TEST_F(CpuFixture, MemoryIncrementAddAndReduce) {
