@@ -43,8 +43,10 @@ int run_start(const ModelArgs& a, bool idp) {
   if (a.weight > 0) deck.W = a.weight;
   RunOptions o;
   o.cycles = a.cycles ? a.cycles : (idp ? 1 : 400);
-  o.typeouts = a.typeouts;
-  o.echo = a.typeouts ? &std::cout : nullptr;
+  // `idp` is the memo's typed procedure: it always types (switches 2 and 3 set).
+  const bool typeouts = a.typeouts || idp;
+  o.typeouts = typeouts;
+  o.echo = typeouts ? &std::cout : nullptr;
   o.integrator = a.integrator == "adaptive" ? Integrator::kAdaptive : Integrator::kPmc;
   Trace trace;
   if (!a.plots.empty()) o.on_step = trace.recorder();
@@ -70,7 +72,7 @@ int run_start(const ModelArgs& a, bool idp) {
     auto files = write_figures(a.plots, r.cycles, trace, idp);
     std::fprintf(stderr, "wrote %zu picture files in %s\n", files.size(), a.plots.c_str());
   }
-  if (!a.typeouts) {
+  if (!typeouts) {
     std::printf("%-6s %9s %9s %9s %9s %9s %9s %9s\n", "cycle", "y_idp", "y_odp", "rpm", "pdel", "tnew", "ghp", "pb_odp");
     size_t n = r.cycles.size();
     for (size_t i = n > 5 ? n - 5 : 0; i < n; ++i) {
@@ -147,8 +149,8 @@ void add_model_command(CLI::App& app) {
       for (double h : {1e-4, 5e-5, 2.5e-5, 1.25e-5}) {
         auto r = run_appendix_f(f, h, f_cycles, f_halve);
         for (const auto& c : r.cycles)
-          std::printf("%10.2e %6d %8ld %14.3e %14.3e %12.3f %12.4f\n", h, c.cycle, r.steps, c.typed_error, c.vertex_error,
-                      c.pmax, c.centre_speed);
+          std::printf("%10.2e %6d %8ld %14.3e %14.3e %12.3f %12s\n", h, c.cycle, r.steps, c.typed_error, c.vertex_error,
+                      c.pmax, c.centre_speed > 0 ? std::to_string(c.centre_speed).c_str() : "-");
       }
       exit_status() = 0;
     } catch (const std::exception& ex) {

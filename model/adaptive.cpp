@@ -15,7 +15,7 @@ namespace sds::model {
 namespace {
 
 // Dormand & Prince (1980) RK5(4)7M tableau.
-constexpr double c2 = 1.0 / 5, c3 = 3.0 / 10, c4 = 4.0 / 5, c5 = 8.0 / 9;
+// (The nodes c2..c5 = 1/5, 3/10, 4/5, 8/9 are not needed: the ODE is autonomous.)
 constexpr double a21 = 1.0 / 5;
 constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
 constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;

@@ -48,7 +48,7 @@ std::vector<CycleError> pmc_error_per_cycle(const Deck& deck, int cycles, double
     e.rpm = a.rpm;
     e.d_y_idp = a.y_idp - b.y_idp;
     e.d_y_odp = a.y_odp - b.y_odp;
-    e.d_period = a.x_odp - b.x_odp;  // time of the ODP (both start from the same X)
+    e.d_time = a.x_odp - b.x_odp;  // time of the ODP (both start from the same X)
     e.d_pdel = a.pdel - b.pdel;
     e.d_pb_odp = a.pb_odp - b.pb_odp;
     out.push_back(e);
@@ -61,7 +61,7 @@ void write_errors_csv(std::ostream& out, const std::vector<CycleError>& errs) {
   char buf[256];
   for (const auto& e : errs) {
     std::snprintf(buf, sizeof buf, "%d,%.6f,%.6f,%.3f,%.3e,%.3e,%.3e,%.3e,%.3e\n", e.cycle, e.y_idp, e.y_odp, e.rpm,
-                  e.d_y_idp, e.d_y_odp, e.d_period, e.d_pdel, e.d_pb_odp);
+                  e.d_y_idp, e.d_y_odp, e.d_time, e.d_pdel, e.d_pb_odp);
     out << buf;
   }
 }

@@ -29,7 +29,7 @@ void write_cycles_csv(std::ostream& out, const std::vector<CycleRecord>& cycles)
 struct CycleError {
   int cycle = 0;
   double y_idp = 0, y_odp = 0, rpm = 0;          // the PMC program's values
-  double d_y_idp = 0, d_y_odp = 0, d_period = 0, d_pdel = 0, d_pb_odp = 0;  // PMC − adaptive
+  double d_y_idp = 0, d_y_odp = 0, d_time = 0, d_pdel = 0, d_pb_odp = 0;  // PMC − adaptive
 };
 
 std::vector<CycleError> pmc_error_per_cycle(const Deck& deck, int cycles, double rtol = 1e-11);

@@ -134,3 +134,34 @@ TEST(TranscriptWeight, TheCardsW23point7DoesNotGiveTheTypedAcceleration) {
 
 }  // namespace
 }  // namespace sds::model
+
+#if defined(SDS_MODEL_HAVE_FLOAT39) && SDS_MODEL_HAVE_FLOAT39
+#include "model/number39.h"
+namespace sds::model {
+namespace {
+TEST(TranscriptFloat39, TheSds39BitArithmeticTypesTheSameDigits) {
+  // The same procedure in the SDS 920's REAL (fortran/float39.h). Every typed digit is
+  // the memo's, except ODP PB: 143.2962 here (double: 143.2963, memo: 143.2960) — A19
+  // still resists; 39-bit truncation moves it one unit towards the memo.
+  RunOptions o;
+  o.typeouts = true;
+  auto r = run_idp_start<sds::fortran::Real39>(appendix_e_deck(), o);
+  EXPECT_EQ(fields(find_line(r.paper, "2/")),
+            (std::vector<std::string>{"2/", "150.0000", "150.0000", "60.0000", "0.3000", "1.3337", "337.7682", "21.5102"}));
+  EXPECT_EQ(fields(find_line(r.paper, "P/")), (std::vector<std::string>{"P/", "0.000050", "0.300", "0.524", "10472.3",
+                                                                         "60.000", "14.120", "150.000", "0.000050"}));
+  EXPECT_EQ(fields(find_line(r.paper, "COMP OUTL")),
+            (std::vector<std::string>{"COMP", "OUTL", "2.1188", "97.9233", "24.3533", "150.0000"}));
+  auto odp = fields(find_line(r.paper, "ODP"));
+  ASSERT_EQ(odp.size(), 4u);
+  EXPECT_EQ(odp[1], "3.1312");
+  EXPECT_EQ(odp[2], "-0.1079");
+  EXPECT_NEAR(std::stod(odp[3]), 143.2960, 0.0005);
+  EXPECT_EQ(find_line(r.paper, " 1666 RPM"), " 1666 RPM");
+  bool d0 = false;
+  for (const auto& l : r.paper) d0 = d0 || l == "  725.16990";
+  EXPECT_TRUE(d0);
+}
+}  // namespace
+}  // namespace sds::model
+#endif
