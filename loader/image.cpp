@@ -165,8 +165,10 @@ ImageReadResult read_tape(const std::vector<std::uint8_t>& bytes, const std::str
   ImageReadResult r;
   std::size_t i = 0;
   while (i < bytes.size() && bytes[i] == 0) ++i;  // leader
+  // The words after the leader: the 8 bootstrap words, then as many as word 11 says.
   std::vector<Word> w;
-  for (; i + 4 <= bytes.size(); i += 4) {
+  std::size_t want = 8;
+  for (; i + 4 <= bytes.size() && w.size() < want; i += 4) {
     Word v = 0;
     for (int k = 0; k < 4; ++k) {
       const std::uint8_t b = bytes[i + static_cast<std::size_t>(k)];
@@ -177,6 +179,7 @@ ImageReadResult read_tape(const std::vector<std::uint8_t>& bytes, const std::str
       v = (v << 6) | (b & 077);
     }
     w.push_back(v);
+    if (w.size() == 8) want = 8 + (negate(w[7]) & kAddrMask);
   }
   if (w.size() < 8 || w[0] != (op("WIM", 012) | kIndexBit) || w[1] != op("BRX", 2)) {
     r.error = filename + ": not a bootstrap tape (sds920.md §9.2)";
