@@ -177,3 +177,22 @@ TEST(Channel, RefusesWhatTheHardwareCannotDo) {
   EXPECT_EQ(s.reason, StopReason::IoError);
   EXPECT_NE(s.message.find("no device with unit 13"), std::string::npos) << s.message;
 }
+
+// The memo's breakpoint typeout (~45 characters) took 3-4 s with the computation: at
+// 12.5 char/s the typing alone is 44 x 80 ms = 3.52 s.
+TEST(Channel, AFortyFiveCharacterTypeoutTakesThreeAndAHalfSeconds) {
+  Rig r;
+  r.d("100 EOM 2041");
+  r.d("101 LDX 300");
+  r.d("102 MIW 200");
+  r.d("103 BRX 102");
+  r.d("104 EOM 14000");
+  r.d("105 SKS 21000");
+  r.d("106 BRU 105");
+  r.d("107 HLT");
+  r.d("200 02000000");  // '2'
+  r.d("300 77777723");  // -45
+  r.go(0100);
+  EXPECT_EQ(r.m.typewriter().printed(), std::string(45, '2'));
+  EXPECT_NEAR(r.m.cpu().seconds(), 3.52, 0.001);
+}
