@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <regex>
 #include <set>
 #include <fstream>
 #include <sstream>
@@ -628,6 +629,61 @@ TEST(RuntimeCorpus, CompiledProgramsTypeTheirExpectedOutput) {
   std::printf("corpus: %d of %zu programs type their expected output\n%s", pass, files.size(), report.c_str());
   EXPECT_GE(files.size(), 40u);
   EXPECT_TRUE(failed.empty()) << report;
+}
+
+// Every FORMAT of the memo's program (listings/*.f) drives a TYPE of twelve values
+// without a run-time error, and types all its $...$ text (parentheses as brackets).
+TEST(RuntimeCorpus, EveryFormatOfTheMemosProgramRuns) {
+  namespace fs = std::filesystem;
+  int n = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(SDS_SOURCE_DIR) / "listings")) {
+    if (e.path().extension() != ".f") continue;
+    std::istringstream in(slurp(e.path().string()));
+    std::vector<std::string> cards;
+    for (std::string c; std::getline(in, c);) cards.push_back(c);
+    auto body = [](const std::string& c) {
+      std::string b = c.size() > 6 ? c.substr(6, 66) : "";
+      while (!b.empty() && b.back() == ' ') b.pop_back();
+      return b;
+    };
+    for (std::size_t k = 0; k < cards.size(); ++k) {
+      const std::string& card = cards[k];
+      if (card.empty() || card[0] == 'C' || card.size() < 7) continue;
+      std::string stmt = body(card);
+      const std::size_t f = stmt.find("FORMAT(");
+      if (f == std::string::npos) continue;
+      stmt = stmt.substr(f);
+      for (std::size_t j = k + 1; j < cards.size() && cards[j].size() > 6 && cards[j][0] != 'C' &&
+                                  cards[j][5] != ' ' && cards[j][5] != '0';
+           ++j)
+        stmt += body(cards[j]);
+      ++n;
+      // a FORMAT with no data field (text only) is typed with an empty list, as the memo does
+      std::string outside;
+      bool in_text = false;
+      for (char c : stmt) {
+        if (c == '$') in_text = !in_text;
+        else if (!in_text) outside += c;
+      }
+      const bool fields = std::regex_search(outside, std::regex("[FEIA][0-9]"));
+      const std::string src =
+          "      DIMENSION V(12)\n      DO 1 I=1,12\n    1 V(I)=FLOAT(I)*1.5\n" +
+          std::string(fields ? "      TYPE 10,(V(I),I=1,12)\n" : "      TYPE 10\n") + "   10 " + stmt.substr(0, 66) + "\n" +
+          (stmt.size() > 66 ? "     1" + stmt.substr(66) + "\n" : std::string()) + "      STOP\n      END\n";
+      CorpusRun r = run_fortran(src, e.path().filename().string() + " " + stmt);
+      EXPECT_TRUE(r.ran) << stmt << "\n" << r.error;
+      EXPECT_EQ(r.typed.find("ERR"), std::string::npos) << stmt << "\n" << r.typed;
+      for (std::size_t a = stmt.find('$'); a != std::string::npos; a = stmt.find('$', a + 1)) {
+        const std::size_t b = stmt.find('$', a + 1);
+        if (b == std::string::npos) break;
+        std::string text = stmt.substr(a + 1, b - a - 1);
+        for (char& c : text) c = c == '(' ? '[' : c == ')' ? ']' : c;
+        EXPECT_NE(r.typed.find(text), std::string::npos) << stmt << "\n" << r.typed;
+        a = b;
+      }
+    }
+  }
+  EXPECT_GE(n, 30);
 }
 }  // namespace
 }  // namespace sds::fortran
