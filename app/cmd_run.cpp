@@ -12,6 +12,7 @@
 #include "app/commands.h"
 #include "app/loader_files.h"
 #include "emulator/console.h"
+#include "emulator/machine.h"
 #include "loader/console_load.h"
 
 namespace sds::app {
@@ -31,7 +32,9 @@ void add_run_command(CLI::App& app) {
       std::cerr << r.error << "\n";
       return;
     }
-    Cpu cpu(model == "930" ? CpuConfig::sds930() : CpuConfig::sds920());
+    // The whole machine, so a program that types reaches the typewriter (stdout).
+    Machine machine(std::cout, std::cerr, model == "930" ? CpuConfig::sds930() : CpuConfig::sds920());
+    Cpu& cpu = machine.cpu();
     loader::load_image(*r.image, cpu);
     if (!start.empty()) {
       auto s = parse_octal(start);
@@ -44,10 +47,10 @@ void add_run_command(CLI::App& app) {
       std::cerr << file << ": the image has no start address (END without one); give --start\n";
       return;
     }
-    Console console(cpu, std::cout, std::cerr);
-    Stop s = cpu.run(max_instructions);
+    Stop s = machine.run(0, max_instructions);
+    machine.finish();
     if (s.reason == StopReason::None && cpu.instructions() >= max_instructions) s.reason = StopReason::StepDone;
-    std::cout << console.stop_message(s) << "\n";
+    std::cout << "\n" << machine.console().stop_message(s) << "\n";
     const Registers& g = cpu.regs();
     std::cout << "A: " << octal(g.a) << "  B: " << octal(g.b) << "  X: " << octal(g.x) << "  OV: " << g.ov << "\n";
     std::printf("%llu instructions, %llu memory cycles, %.6f s emulated\n",

@@ -3,6 +3,7 @@
 
 #include "app/commands.h"
 #include "emulator/machine.h"
+#include "loader/console_load.h"
 
 namespace sds::app {
 
@@ -16,6 +17,7 @@ void add_sim_command(CLI::App& app) {
     // The whole machine: CPU, W buffer and peripherals (emulator/machine.h).
     Machine machine(std::cout, std::cerr, model == "930" ? CpuConfig::sds930() : CpuConfig::sds920());
     Console& console = machine.console();
+    loader::add_load_command(console);  // `load FILE`: a linked image or bootstrap tape
     exit_status() = script.empty() ? console.run_interactive(std::cin) : console.run_script(script);
     machine.finish();
   });
