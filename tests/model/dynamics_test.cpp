@@ -8,8 +8,11 @@
 // Known inaccuracies: none.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
+#include "model/analysis.h"
 #include "model/run.h"
 
 namespace sds::model {
@@ -177,6 +180,53 @@ TEST(Errors, ImpossibleParametersGiveAMessageNotACrash) {
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("statement"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace sds::model
+
+namespace sds::model {
+namespace {
+
+TEST(Output, CsvHasTheIssuesColumns) {
+  RunOptions o;
+  o.cycles = 2;
+  auto r = run_odp_start<double>(appendix_e_deck(), o);
+  std::ostringstream s;
+  write_cycles_csv(s, r.cycles);
+  std::string text = s.str();
+  EXPECT_EQ(text.rfind("cycle,y_idp,y_odp,rpm,pdel,tdel,tnew,ghp,sfc,pb_odp,", 0), 0u);
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3);
+  EXPECT_NE(text.find("\n2,"), std::string::npos);
+}
+
+TEST(Output, OdpStartTypesEveryBreakpointKind) {
+  RunOptions o;
+  o.cycles = 2;
+  o.typeouts = true;
+  auto r = run_odp_start<double>(appendix_e_deck(), o);
+  for (const char* k : {"1/", "EX CL ", "PB=PBREF,Y", "IDP", "2/", "3/ ", "COMP OUTL", "EX OP ", "ODP", "COMP INL "}) {
+    bool seen = false;
+    for (const auto& l : r.paper) seen = seen || l.rfind(k, 0) == 0;
+    EXPECT_TRUE(seen) << k;
+  }
+  // cycle 1 has no compressor intake (PC1 = 0, JC = 1 throughout, A10): COMP INL first
+  // appears in cycle 2, after the first RPM line
+  size_t rpm = 0, inl = 0;
+  for (size_t i = 0; i < r.paper.size(); ++i) {
+    if (!rpm && r.paper[i].find(" RPM") != std::string::npos) rpm = i;
+    if (!inl && r.paper[i].rfind("COMP INL", 0) == 0) inl = i;
+  }
+  EXPECT_GT(inl, rpm);
+}
+
+TEST(Output, IdpStartDividesByAZeroPeriod) {
+  // A11: PERIOD = 1.8*X = 0 at the IDP start's 175, so WDEL and SFC are +Inf (double)
+  auto r = run_idp_start<double>(appendix_e_deck(), RunOptions{});
+  ASSERT_EQ(r.cycles.size(), 1u);
+  EXPECT_TRUE(std::isinf(r.cycles[0].wdel));
+  EXPECT_TRUE(std::isinf(r.cycles[0].sfc));
+  EXPECT_NEAR(r.cycles[0].pdel, 21.5102, 5e-5);
 }
 
 }  // namespace
