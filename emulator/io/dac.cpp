@@ -30,15 +30,24 @@ void Plotter::step_to(double t) {
     const double need = dist / speed;
     const double f = std::min(1.0, (t - t_) / need);
     pos_ = f >= 1.0 ? target_ : PlotPoint{pos_.x + dx * f, pos_.y + dy * f};
-    if (down_ && !strokes_.empty()) strokes_.back().push_back(pos_);
+    // The pen moves in a straight line between target changes, so a stroke needs a
+    // point only where the pen arrives or turns (a polling program asks often).
+    if (f >= 1.0) mark();
   }
   t_ = t;
+}
+
+void Plotter::mark() {
+  if (!down_ || strokes_.empty()) return;
+  auto& st = strokes_.back();
+  if (st.empty() || st.back().x != pos_.x || st.back().y != pos_.y) st.push_back(pos_);
 }
 
 void Plotter::advance(double t) {
   if (pen_pending_ && pen_at_ <= t) {
     step_to(pen_at_);
     pen_pending_ = false;
+    mark();  // where the pen lifts
     if (pen_next_ && !down_) strokes_.push_back({pos_});
     down_ = pen_next_;
   }
@@ -47,6 +56,7 @@ void Plotter::advance(double t) {
 
 void Plotter::move_to(double t, double x, double y) {
   advance(t);
+  mark();  // where the pen turns towards the new target
   target_ = {std::clamp(x, 0.0, 1.0), std::clamp(y, 0.0, 1.0)};  // the pen stops at the paper edge
 }
 
@@ -71,7 +81,10 @@ bool Plotter::ready(double t) {
   return !pen_pending_ && pos_.x == target_.x && pos_.y == target_.y;
 }
 
-void Plotter::complete() { advance(ready_time() + 1e-9); }
+void Plotter::complete() {
+  advance(ready_time() + 1e-9);
+  mark();
+}
 
 // ---- D-A converter -----------------------------------------------------------------
 

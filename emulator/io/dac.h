@@ -51,6 +51,7 @@ class Plotter {
 
  private:
   void step_to(double t);
+  void mark();  // add the pen's position to the current stroke (pen down)
   PlotPoint pos_{0, 0}, target_{0, 0};
   double t_ = 0;
   bool down_ = false;

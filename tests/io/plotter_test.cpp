@@ -109,6 +109,11 @@ TEST(DaConverter, ProgramDrawsASquareOnThePlotterPng) {
   // Travel: (0,0) to (0.2,0.2) in 0.1 s, four 6-inch sides at 20 in/s, two pen moves.
   EXPECT_NEAR(m.cpu().seconds(), 0.1 + 0.025 + 4 * 0.3 + 0.025, 0.002);
   ASSERT_EQ(m.dac().plotter().strokes().size(), 1u);
+  // One point a corner, however often the program polled the plotter on the way.
+  const auto& st = m.dac().plotter().strokes()[0];
+  ASSERT_EQ(st.size(), 5u);
+  EXPECT_NEAR(st[2].x, 0.8, 1e-3);
+  EXPECT_NEAR(st[2].y, 0.8, 1e-3);
 
   Pixels px((dir / "square.png").string());  // written at the halt
   ASSERT_TRUE(px.ok());
@@ -138,6 +143,23 @@ TEST(DaConverter, ProgramDrawsASquareOnThePlotterPng) {
   EXPECT_EQ(rows, 10);  // five points, two channels each
   m.finish();
   fs::remove_all(dir);
+}
+
+// A program that does not wait gets rounded corners: the servo turns towards the new
+// target from where it is.
+TEST(DaConverter, ThePenCutsCornersWhenTheProgramDoesNotWait) {
+  io::Plotter p;
+  p.pen(0, true);
+  p.move_to(0.1, 1.0, 0.0);  // pen down since 0.025 s; heads right at 2 full scales/s
+  p.move_to(0.2, 1.0, 1.0);  // at 0.2 s the pen is at x = 0.2 and turns to (1, 1)
+  p.complete();
+  ASSERT_EQ(p.strokes().size(), 1u);
+  const auto& st = p.strokes()[0];
+  ASSERT_EQ(st.size(), 3u);
+  EXPECT_NEAR(st[1].x, 0.2, 1e-9);
+  EXPECT_NEAR(st[1].y, 0.0, 1e-9);
+  EXPECT_NEAR(st[2].x, 1.0, 1e-9);
+  EXPECT_NEAR(st[2].y, 1.0, 1e-9);
 }
 
 TEST(DaConverter, PdfAndErrors) {
