@@ -22,6 +22,8 @@
 
 #include "card_source.h"
 #include "emulator/isa.h"
+#include "emulator/machine.h"
+#include "emulator/operator.h"
 
 namespace fs = std::filesystem;
 using namespace sds::listings_test;
@@ -528,4 +530,12 @@ TEST(Procedures, PlainStepFilesExist) {
   std::string idp = slurp(kListings / "procedures" / "idp-start.txt");
   for (const char* keys : {"3,150.,", "8,3.27,", "40,", "40,725.1699,", "42,3.27,", "8,.30,"})
     EXPECT_NE(idp.find(keys), std::string::npos) << keys;
+}
+
+TEST(Procedures, OdpStartParsesAsAnOperatorProcedure) {
+  // docs/OPERATOR.md: the file is read by the operator tool without an error.
+  std::ostringstream out, err;
+  sds::Machine m(out, err);
+  sds::Operator op(m, out);
+  EXPECT_EQ(op.load((kListings / "procedures" / "odp-start.op").string()), "");
 }
