@@ -29,6 +29,7 @@
 #include "emulator/machine.h"
 #include "fortran/compiler.h"
 #include "fortran/float39.h"
+#include "fortran/runtime_abi.h"
 #include "loader/assembler.h"
 #include "loader/image.h"
 #include "loader/linker.h"
@@ -507,6 +508,48 @@ TEST(RuntimeIo, PunchWritesEightyColumnCards) {
   back.resume();
   EXPECT_EQ(back.cell("I"), 12u);
   EXPECT_EQ(back.m.cpu().memory().read(back.link.entries.at("X") + 1), Real39(3.5).hi());
+}
+
+// The run-time against fortran/runtime_abi.h: every POP and every statement slot the
+// compiler can call is filled (BRU to a handler), and the POPD lines of this half name the
+// codes of the one table.
+TEST(RuntimeIo, EveryPopAndStatementSlotIsFilledAsTheAbiSays) {
+  IoRun r(" HLT\n", {}, 0);
+  const loader::Image& im = r.link.image;
+  for (const abi::Pop& p : abi::kPops) {
+    EXPECT_TRUE(im.loaded[p.code]) << p.name;
+    EXPECT_EQ(im.words[p.code] >> 15, 01u) << p.name << ": not a BRU";
+  }
+  for (std::uint32_t slot : {abi::kSysPrologue, abi::kSysArgCheck, abi::kSysStop, abi::kSysIfSenseSwitch,
+                             abi::kSysIfSenseLight, abi::kSysComputedGoTo, abi::kSysAccept, abi::kSysAcceptTape,
+                             abi::kSysPrint, abi::kSysPunch, abi::kSysPunchTape, abi::kSysType, abi::kSysRewind,
+                             abi::kSysRead, abi::kSysReadTape, abi::kSysReadInputTape, abi::kSysWriteTape,
+                             abi::kSysWriteOutputTape, abi::kSysEndOfList, abi::kSysBackspace, abi::kSysEndFile,
+                             abi::kSysSenseLight, abi::kSysArrayItem}) {
+    EXPECT_TRUE(im.loaded[slot]) << abi::sys_routine_name(slot);
+    EXPECT_EQ(im.words[slot] >> 15, 01u) << abi::sys_routine_name(slot);
+  }
+  for (Word cell : {abi::kRestart, abi::kArgWritePtr, abi::kArgReadPtr, abi::kConstOne, abi::kArgTableBase,
+                    abi::kArgTableSize, abi::kSenseLights, abi::kConstTagBit, abi::kMessageTyper + 1})
+    EXPECT_TRUE(im.loaded[cell]) << std::oct << cell;
+  EXPECT_EQ(im.words[abi::kConstAddrMask], 037777u);
+  EXPECT_EQ(im.words[abi::kConstTagBit], abi::kIndexTag);
+  for (const char* f : {"stmt.s", "io.s", "fmt.s", "conv.s"}) {
+    std::istringstream in(slurp(std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + f));
+    int popds = 0;
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream w(line);
+      std::string name, op, code;
+      if (line.empty() || line[0] == ' ' || line[0] == '*' || !(w >> name >> op >> code) || op != "POPD") continue;
+      ++popds;
+      const abi::Pop* p = abi::find_pop(name);
+      ASSERT_NE(p, nullptr) << f << ": " << name;
+      EXPECT_EQ(std::stoul(code, nullptr, 8), p->code) << f << ": " << name;
+    }
+    if (std::string(f) != "fmt.s") {
+      EXPECT_GT(popds, 0) << f;
+    }
+  }
 }
 
 // ---------------------------------------------------------------- the compiler's corpus
