@@ -320,8 +320,8 @@ std::vector<NameUse> names_in_order(const Unit& u) {
                has_top_level(q, ',')) {
       scan_names(q.substr(2 + digits_at(q, 2).size()), out);
     } else if (starts(q, "ASSIGN")) {
-      std::string d = digits_at(q, 6);
-      scan_names(q.substr(6 + d.size() + 2), out);
+      size_t at = 6 + digits_at(q, 6).size() + 2;  // past "ASSIGN n TO"
+      if (at < q.size()) scan_names(q.substr(at), out);
     } else if (starts(q, "PAUSE") || starts(q, "STOP") || q == "CONTINUE" || q == "RETURN" ||
                starts(q, "SENSELIGHT")) {
     } else {
