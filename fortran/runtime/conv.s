@@ -901,7 +901,7 @@ REX      DATA  0
 RED      DATA  0
 RENEG    DATA  0
 STRN     DATA  0
-STR      BSS   24
+STR      BSS   64
 OUTN     DATA  0
-OUTS     BSS   40
+OUTS     BSS   72
          END

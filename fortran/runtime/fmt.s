@@ -8,7 +8,7 @@
 *
 * Codes: F E I A with w and .d, nX, nH, $text$, /, nP and -nP, repeat counts on fields
 * and on groups (two levels of parentheses inside the outer pair), commas, + and blanks
-* ignored; anything else types ERR FCHR and halts. At the end of the FORMAT the caller
+* ignored; anything else, or w > 132 or d > 60, types ERR FCHR and halts. At the end of the FORMAT the caller
 * ends the record and calls FMTRES, which restarts at the last outer-level group (with
 * its repeat count) or, without one, at the beginning -- the FORTRAN II rule.
 * Input: X skips characters of the record (FMTSKP); H and $ fields take theirs.
@@ -252,7 +252,16 @@ FNFLD    STA   FCODE
          STA   FD
          BRU   FNF2
 FNF1     BRM   UNGET
-FNF2     LDA   =1
+* w beyond a record or d beyond 60 digits: a bad FORMAT (the conversions' buffers)
+FNF2     LDA   FW
+         SKG   =132
+         BRU   *+2
+         BRU   FBAD
+         LDA   FD
+         SKG   =60
+         BRU   *+2
+         BRU   FBAD
+         LDA   =1
          STA   FANY
          LDA   FCODE
          BRR   FMTNXT

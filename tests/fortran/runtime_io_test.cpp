@@ -283,6 +283,11 @@ TEST(RuntimeIo, ListLongerThanAFormatWithoutFieldsAndBadFormatCharacters) {
   EXPECT_EQ(r.stop.reason, StopReason::Halt);
   IoRun f(type_reals("[F10.4,Q]", {Real39(1.0), Real39(2.0)}));
   EXPECT_NE(f.typed.find("ERR FCHR 214SYS"), std::string::npos) << f.typed;
+  IoRun d(type_reals("[F70.61]", {Real39(1.0)}));
+  EXPECT_NE(d.typed.find("ERR FCHR 214SYS"), std::string::npos) << d.typed;
+  // the widest fields still convert as the twin does
+  IoRun w(type_reals("[F80.60,E30.11]", {Real39(-0.3), Real39(-0.3)}));
+  EXPECT_EQ(w.typed, format_f(Real39(-0.3), 80, 60) + format_e(Real39(-0.3), 30, 11) + "\r\n");
 }
 
 TEST(RuntimeIo, SenseLightsAreSoftwareAndTestingTurnsThemOff) {
@@ -445,6 +450,29 @@ TEST(RuntimeIo, EmulatedTimeOfATypicalTypeStatement) {
   RecordProperty("type_compute_seconds", std::to_string(fast.m.cpu().seconds()));
   EXPECT_GT(fast.m.cpu().seconds(), 0.01);
   EXPECT_LT(fast.m.cpu().seconds(), s);
+  // one conversion each, typewriter infinitely fast: (time with n items - time with none) / n
+  auto per_item = [](const std::string& fmt, const std::string& item, const std::string& data) {
+    auto run = [&](int n) {
+      std::string prog = " BRM* 0214\n DATA F1\n";
+      for (int k = 0; k < n; ++k) prog += item;
+      IoRun r(prog + " BRM* 0223\n HLT\n" + format_at("F1", fmt) + data, {}, 0);
+      r.m.typewriter().char_seconds = 0;
+      r.resume();
+      return r.m.cpu().seconds();
+    };
+    return (run(8) - run(0)) / 8;
+  };
+  const std::string x = "X" + real_data(Real39(60.0)) + "I DATA 1666\n";
+  const double f = per_item("[F12.6]", " FIO X\n", x), e = per_item("[E14.6]", " FIO X\n", x),
+               i = per_item("[I5]", " XIO I\n", x);
+  std::printf("  per item on the 920: F12.6 %.1f ms, E14.6 %.1f ms, I5 %.1f ms\n", f * 1e3, e * 1e3, i * 1e3);
+  RecordProperty("f12_6_ms", std::to_string(f * 1e3));
+  EXPECT_GT(e, f);  // E scales by a power of ten first
+  EXPECT_GT(f, i);
+  Word words = 0;
+  for (const auto& u : r.link.units)
+    if (u.name == "STMT" || u.name == "IO" || u.name == "FMT" || u.name == "CONV") words += u.size + u.absolute_words;
+  std::printf("  the I/O and statement half: %u words\n", static_cast<unsigned>(words));
   std::printf("TYPE of 4 items (I3, 2 F12.6, E14.6), %zu characters: %.3f s emulated (%llu instructions)\n", r.typed.size(), s,
               static_cast<unsigned long long>(r.m.cpu().instructions()));
   RecordProperty("type_seconds", std::to_string(s));
