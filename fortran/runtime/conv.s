@@ -499,11 +499,12 @@ DGN      SKR   DK
          BRU   DG1
          BRR   DIGNEG
 *
-* POUT: A = a character of the number being built; FIT: OUTS right-justified in FW
-* (leftmost FW characters when it is longer).
+* POUT: A = a character of the number being built, kept in io.s's input-field buffer FLD
+* (output never needs it); FIT: those characters right-justified in FW (the leftmost FW
+* characters when there are more).
 POUT     DATA  0
          LDX   OUTN
-         STA   OUTS,2
+         STA   FLD,2
          MIN   OUTN
          BRR   POUT
 FIT      DATA  0
@@ -531,7 +532,7 @@ FT3      LDA   FI
          BRU   *+2
          BRR   FIT
          LDX   FI
-         LDA   OUTS,2
+         LDA   FLD,2
          BRM   FMTOUT
          MIN   FI
          BRU   FT3
@@ -903,5 +904,4 @@ RENEG    DATA  0
 STRN     DATA  0
 STR      BSS   64
 OUTN     DATA  0
-OUTS     BSS   72
          END

@@ -112,7 +112,7 @@ TBP      DATA  0
 TBN      DATA  0
 TBW      DATA  0
 MSGN     DATA  0
-MSGBUF   BSS   40
+MSGBUF   BSS   20
 *
 * ---- 0401: ERR xxxx, naming the statement's routine, then a halt ---------------------------
 * Called as BRM 0401 / DATA 'CODE'. Types CR ERR CODE nnnSYS CR (nnn = ERRSLT, the slot
