@@ -13,7 +13,8 @@
 * printer EOM 02060. One character a word on all of them. Records: output ends with CR
 * (052) on the typewriter and the tape punch (fortran2.md 11 #5; the punch's first
 * record of a run gets 12 blank leader frames); the printer takes
-* column 1 as carriage control (blank = next line, 0 = skip a line, 1 = new page); a card
+* column 1 as carriage control (blank = next line, 0 = skip a line, 1 = new page, any
+* other character, + included, as blank); a card
 * is 80 columns (060 blanks). Input: the keyboard and the tape reader read up to the CR,
 * a card 80 columns; in a field a comma ends the field early, the end of the record ends
 * it and every later item reads as 0 (fortran2.md 3.5, 11 #4).
