@@ -269,6 +269,45 @@ TEST(RuntimeIo, DecimalInputIsBitExactWithTheTwin) {
   EXPECT_EQ(r.m.cpu().memory().read(r.link.entries.at("X") + 1), want.hi());
 }
 
+TEST(RuntimeIo, RandomDecimalInputIsBitExactWithTheTwin) {
+  // 120 random numbers, one a record: (F24.0) rescans, so each item reads a new line.
+  unsigned seed = 4242;
+  auto rnd = [&](unsigned n) {
+    seed = seed * 1103515245u + 12345u;
+    return (seed >> 8) % n;
+  };
+  std::vector<std::string> texts;
+  for (int k = 0; k < 120; ++k) {
+    std::string t = rnd(3) == 0 ? "-" : rnd(4) == 0 ? "+" : "";
+    const unsigned digits = 1 + rnd(14), point = rnd(digits + 2);
+    for (unsigned d = 0; d < digits; ++d) {
+      if (d == point) t += '.';
+      t += static_cast<char>('0' + rnd(10));
+    }
+    switch (rnd(4)) {
+      case 0: t += "E" + std::string(rnd(2) ? "-" : "") + std::to_string(rnd(40)); break;
+      case 1: t += std::string(rnd(2) ? "-" : "+") + std::to_string(rnd(12)); break;
+      default: break;
+    }
+    texts.push_back(t);
+  }
+  std::string prog = " DEF V\n BRM* 0207\n DATA F1\n", keys;
+  for (std::size_t k = 0; k < texts.size(); ++k) {
+    prog += " FIO V+" + std::to_string(2 * k) + "\n";
+    keys += texts[k] + "\r";
+  }
+  IoRun r(prog + " BRM* 0223\n HLT\n" + format_at("F1", "[F24.0]") + "V BSS " + std::to_string(2 * texts.size()) + "\n",
+          keys, 20000000);
+  ASSERT_EQ(r.stop.reason, StopReason::Halt) << r.stop.message;
+  const Word v = r.link.entries.at("V");
+  for (std::size_t k = 0; k < texts.size(); ++k) {
+    const Real39 want = *parse_real(texts[k]);
+    EXPECT_EQ(r.m.cpu().memory().read(v + 2 * static_cast<Word>(k)), want.lo()) << texts[k];
+    EXPECT_EQ(r.m.cpu().memory().read(v + 2 * static_cast<Word>(k) + 1), want.hi()) << texts[k];
+  }
+  EXPECT_EQ(r.typed.find("ERR"), std::string::npos) << r.typed;
+}
+
 TEST(RuntimeIo, MalformedNumberAtTheTypewriterNamesTheRoutineAndHalts) {
   IoRun r(accept_ix("[I3,F12.6]"), "3X,1.0\r");
   EXPECT_EQ(r.stop.reason, StopReason::Halt);
