@@ -293,6 +293,9 @@ Stmt StmtParser::parse() {
     return out;
   }
 
+  if (starts("FORMAT(") && out.label != 0 && top_level_equals() < 0)
+    fail(q_.at(s.size() - 1), "FORMAT does not end with ')' (columns 73-80 are not read; continue on the next card)");
+
   int eq = top_level_equals();
   std::size_t dov = do_form();
   if (dov != std::string::npos) {

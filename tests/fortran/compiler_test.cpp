@@ -526,6 +526,10 @@ TEST(FortranDiagnostics, EveryKindOfMalformedProgram) {
       {"      DO 20 I=1,2\n      DO 10 J=1,2\n   20 CONTINUE\n   10 CONTINUE\n      END\n", "overlap", 1},
       {"      X = 1.E999\n      END\n", "out of range", 1},
       {"      I = 2 ** 3 ** 2\n      END\n", "ambiguous", 1},
+      {"   10 FORMAT(I5,F10.4\n      END\n", "does not end with ')'", 1},
+      {"      CALL S(1,\n      END\n", "expected", 1},
+      {"      X = SQRT(2.) + SQRT\n      END\n", "needs its arguments", 1},
+      {"      READ 10, 3\n   10 FORMAT(I5)\n      END\n", "variables only", 1},
   };
   for (const Case& c : cases) {
     auto r = compile(c.src, "m.f");
