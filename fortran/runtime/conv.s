@@ -106,7 +106,13 @@ FO4      LDA   STRN
 FO5      LDA   FI
          SKE   STRN
          BRU   FO6
-         BRM   FIT
+* F w.0 ends with its point
+         LDA   FD
+         SKE   =0
+         BRU   FO5A
+         LDA   =033
+         BRM   POUT
+FO5A     BRM   FIT
          BRR   FOUT
 FO6      LDA   FI
          SKE   FZ

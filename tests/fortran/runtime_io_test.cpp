@@ -175,6 +175,36 @@ TEST(RuntimeIo, ExponentOutputIsDigitExactWithTheTwin) {
   EXPECT_EQ(r.typed, expected_lines(v, [](Real39 x) { return format_e(x, 16, 7); }));
 }
 
+TEST(RuntimeIo, WideRangeOutputIsDigitExactWithTheTwin) {
+  // 150 values from 1E-75 to 1E75, through E12.4, E16.8, E20.11; then F8.0 and F5.1.
+  unsigned seed = 777;
+  std::vector<Real39> v;
+  for (int k = 0; k < 150; ++k) {
+    seed = seed * 1103515245u + 12345u;
+    const long double m = 0.1L + 0.9L * static_cast<long double>(seed >> 8) / 16777216.0L;
+    const int e = static_cast<int>((seed >> 2) % 151) - 75;
+    long double x = m;
+    for (int j = 0; j < (e < 0 ? -e : e); ++j) x = e < 0 ? x / 10 : x * 10;
+    v.push_back(Real39::from_long_double((seed & 1) ? -x : x));
+  }
+  for (const auto& [w, d] : {std::pair{12, 4}, std::pair{16, 8}, std::pair{20, 11}}) {
+    const std::string fmt = "[E" + std::to_string(w) + "." + std::to_string(d) + "]";
+    IoRun r(type_reals(fmt, v), {}, 20000000);
+    ASSERT_EQ(r.stop.reason, StopReason::Halt) << r.stop.message;
+    std::string want;
+    for (const Real39& x : v) {
+      std::string err;
+      want += format_e(x, w, d, &err) + "\r\n";
+    }
+    EXPECT_EQ(r.typed, want) << fmt;
+  }
+  std::vector<Real39> small(v.begin(), v.begin() + 40);
+  for (const auto& [w, d] : {std::pair{8, 0}, std::pair{5, 1}}) {
+    IoRun r(type_reals("[F" + std::to_string(w) + "." + std::to_string(d) + "]", small), {}, 20000000);
+    EXPECT_EQ(r.typed, expected_lines(small, [w = w, d = d](Real39 x) { return format_f(x, w, d); }));
+  }
+}
+
 TEST(RuntimeIo, IntegerOutputIsDigitExactWithTheTwin) {
   std::vector<Real39> v = {Real39(0), Real39(7), Real39(-7), Real39(1000000), Real39(8388607),
                            Real39(-8388607), Real39(12345), Real39(-100)};
