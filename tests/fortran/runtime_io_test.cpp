@@ -338,6 +338,26 @@ TEST(RuntimeIo, RandomDecimalInputIsBitExactWithTheTwin) {
   EXPECT_EQ(r.typed.find("ERR"), std::string::npos) << r.typed;
 }
 
+TEST(RuntimeIo, IntegerInputAsTheTwinAndItsOverflow) {
+  const std::vector<std::string> texts = {"0", "7", "-7", "+15", " 1 2 3", "8388607", "-8388608", "0042", "-0"};
+  std::string prog = " DEF V\n BRM* 0207\n DATA F1\n", keys;
+  for (std::size_t k = 0; k < texts.size(); ++k) {
+    prog += " XIO V+" + std::to_string(k) + "\n";
+    keys += texts[k] + "\r";
+  }
+  IoRun r(prog + " BRM* 0223\n HLT\n" + format_at("F1", "[I10]") + "V BSS 9\n", keys);
+  for (std::size_t k = 0; k < texts.size(); ++k)
+    EXPECT_EQ(r.m.cpu().memory().read(r.link.entries.at("V") + static_cast<Word>(k)),
+              static_cast<Word>(*parse_int(texts[k])) & kWordMask)
+        << texts[k];
+  EXPECT_EQ(r.typed.find("ERR"), std::string::npos);
+  for (const char* big : {"8388608", "-8388609", "123456789"}) {
+    ASSERT_FALSE(parse_int(big).has_value());
+    IoRun o(accept_ix("[I10,F12.6]"), std::string(big) + "\r");
+    EXPECT_NE(o.typed.find("ERR INOV 207SYS"), std::string::npos) << big << ": " << o.typed;
+  }
+}
+
 TEST(RuntimeIo, MalformedNumberAtTheTypewriterNamesTheRoutineAndHalts) {
   IoRun r(accept_ix("[I3,F12.6]"), "3X,1.0\r");
   EXPECT_EQ(r.stop.reason, StopReason::Halt);
