@@ -4,6 +4,7 @@
 //   sds920 model idp --typeouts                          # the Appendix E procedure, as typed
 //   sds920 model odp --integrator adaptive --plots figs  # DP45 with events; Figures E1-E10
 //   sds920 model compare --cycles 400 --csv err.csv      # memo method's error per cycle
+//   sds920 model compare --float39                       # 39-bit arithmetic minus double
 //   sds920 model appendix-f                              # the Appendix F test case
 //
 // Known inaccuracies: --float39 needs fortran/float39.h (the 39-bit twin) in the build.
@@ -114,12 +115,14 @@ void add_model_command(CLI::App& app) {
   }
   auto* cmp = model->add_subcommand("compare", "the memo method's error per cycle against the adaptive integrator");
   add_common(cmp, cmp_a);
+  cmp->add_flag("--float39", cmp_a.float39, "instead: the SDS 39-bit arithmetic against double, cycle by cycle");
   cmp->callback([] {
     try {
       using namespace sds::model;
       Deck deck = read_deck_file(cmp_a.deck);
       if (cmp_a.weight > 0) deck.W = cmp_a.weight;
-      auto e = pmc_error_per_cycle(deck, cmp_a.cycles ? cmp_a.cycles : 400);
+      const int n = cmp_a.cycles ? cmp_a.cycles : 400;
+      auto e = cmp_a.float39 ? float39_difference_per_cycle(deck, n) : pmc_error_per_cycle(deck, n);
       if (!cmp_a.csv.empty()) {
         std::ofstream f(cmp_a.csv);
         if (!f) throw ModelError(cmp_a.csv + ": cannot write the CSV file");

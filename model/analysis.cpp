@@ -8,6 +8,8 @@
 #include <cstdio>
 
 #include "model/adaptive.h"
+#include "model/number39.h"
+#include "model/run.h"
 
 namespace sds::model {
 
@@ -54,6 +56,34 @@ std::vector<CycleError> pmc_error_per_cycle(const Deck& deck, int cycles, double
     out.push_back(e);
   }
   return out;
+}
+
+std::vector<CycleError> float39_difference_per_cycle(const Deck& deck, int cycles) {
+#if defined(SDS_MODEL_HAVE_FLOAT39) && SDS_MODEL_HAVE_FLOAT39
+  RunOptions o;
+  o.cycles = cycles;
+  auto s = run_odp_start<sds::fortran::Real39>(deck, o).cycles;
+  auto d = run_odp_start<double>(deck, o).cycles;
+  std::vector<CycleError> out;
+  for (size_t k = 0; k < s.size() && k < d.size(); ++k) {
+    CycleError e;
+    e.cycle = s[k].cycle;
+    e.y_idp = s[k].y_idp;
+    e.y_odp = s[k].y_odp;
+    e.rpm = s[k].rpm;
+    e.d_y_idp = s[k].y_idp - d[k].y_idp;
+    e.d_y_odp = s[k].y_odp - d[k].y_odp;
+    e.d_time = s[k].x_odp - d[k].x_odp;
+    e.d_pdel = s[k].pdel - d[k].pdel;
+    e.d_pb_odp = s[k].pb_odp - d[k].pb_odp;
+    out.push_back(e);
+  }
+  return out;
+#else
+  (void)deck;
+  (void)cycles;
+  throw ModelError("model: this build has no fortran/float39.h (the SDS 39-bit arithmetic)");
+#endif
 }
 
 void write_errors_csv(std::ostream& out, const std::vector<CycleError>& errs) {

@@ -33,6 +33,11 @@ struct CycleError {
 };
 
 std::vector<CycleError> pmc_error_per_cycle(const Deck& deck, int cycles, double rtol = 1e-11);
+
+// The same ODP start in the SDS 39-bit arithmetic (Real39) and in double, cycle by
+// cycle: the fields d_* are Real39 − double (accumulated, not local). Throws ModelError
+// when the build has no fortran/float39.h.
+std::vector<CycleError> float39_difference_per_cycle(const Deck& deck, int cycles);
 void write_errors_csv(std::ostream& out, const std::vector<CycleError>& e);
 
 }  // namespace sds::model

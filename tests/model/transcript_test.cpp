@@ -136,6 +136,9 @@ TEST(TranscriptWeight, TheCardsW23point7DoesNotGiveTheTypedAcceleration) {
 }  // namespace sds::model
 
 #if defined(SDS_MODEL_HAVE_FLOAT39) && SDS_MODEL_HAVE_FLOAT39
+#include <cmath>
+
+#include "model/analysis.h"
 #include "model/number39.h"
 namespace sds::model {
 namespace {
@@ -161,6 +164,19 @@ TEST(TranscriptFloat39, TheSds39BitArithmeticTypesTheSameDigits) {
   bool d0 = false;
   for (const auto& l : r.paper) d0 = d0 || l == "  725.16990";
   EXPECT_TRUE(d0);
+}
+
+TEST(TranscriptFloat39, ArithmeticDifferencePerCycleIsTiny) {
+  // Real39 − double over an ODP start: truncation moves positions by ~1e-7 in, not more.
+  auto e = float39_difference_per_cycle(appendix_e_deck(), 20);
+  ASSERT_EQ(e.size(), 20u);
+  bool some = false;
+  for (const auto& c : e) {
+    EXPECT_LT(std::fabs(c.d_y_idp), 1e-6);
+    EXPECT_LT(std::fabs(c.d_y_odp), 1e-5);
+    some = some || c.d_y_odp != 0;
+  }
+  EXPECT_TRUE(some);  // the two arithmetics do differ
 }
 }  // namespace
 }  // namespace sds::model
