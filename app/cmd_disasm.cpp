@@ -78,6 +78,10 @@ void add_disasm_command(CLI::App& app) {
       exit_status() = 0;
       return;
     }
+    if (bytes->size() % 160 != 0) {
+      std::cerr << file << ": not an object file (SDSREL), image (SDSIMG), .ptp tape or CBN card deck\n";
+      return;
+    }
     auto d = loader::read_standard_binary(*bytes, file);
     for (const auto& e : d.errors) std::cerr << e << "\n";
     if (d.records.empty()) {

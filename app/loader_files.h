@@ -49,6 +49,10 @@ inline void read_units(const std::string& path, std::vector<loader::ObjectUnit>&
     for (auto& u : r.units) units.push_back(std::move(u));
     return;
   }
+  if (bytes->size() % 160 != 0) {
+    errors.push_back(path + ": neither an object file (SDSREL header) nor a CBN binary card deck");
+    return;
+  }
   auto d = loader::read_standard_binary(*bytes, path);
   if (d.records.empty() && d.errors.empty()) d.errors.push_back(path + ": neither an object file nor a binary card deck");
   errors.insert(errors.end(), d.errors.begin(), d.errors.end());

@@ -12,7 +12,10 @@ ImageReadResult read_image_file(const std::string& path, std::size_t memory_for_
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   if (looks_like_image(text)) return read_image(text, path);
-  return read_tape(bytes, path, memory_for_tape);
+  auto r = read_tape(bytes, path, memory_for_tape);
+  if (!r.image && bytes.size() >= 4 && bytes[0] != 0)  // a tape starts with blank leader
+    r.error = path + ": neither an image (SDSIMG header) nor a bootstrap paper tape";
+  return r;
 }
 
 void add_load_command(Console& console) {
