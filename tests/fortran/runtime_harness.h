@@ -53,7 +53,7 @@ class Harness {
   static constexpr Word kProgram = 016000;  // POP word, then HLT
   static constexpr Word kOperand = 016100;  // operand cells
 
-  explicit Harness(std::vector<std::string> units = {"fp.s"}) : cpu_(CpuConfig::sds920()) {
+  explicit Harness(std::vector<std::string> units = {"fp.s"}, CpuConfig cfg = CpuConfig::sds920()) : cpu_(cfg) {
     std::vector<loader::ObjectUnit> objs;
     for (const std::string& u : units) {
       const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + u;

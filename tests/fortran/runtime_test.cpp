@@ -228,6 +228,18 @@ TEST(RuntimeProperty, HundredThousandPairsPerPopMatchTheTwin) {
   }
 }
 
+// The same run-time on the 930 (1.75 us cycle, EM bits in the POP mark): same bits.
+TEST(RuntimeProperty, RunsUnchangedOnThe930) {
+  Harness h({"fp.s"}, CpuConfig::sds930());
+  Gen g(930);
+  for (int i = 0; i < 10000; ++i) {
+    const Real39 x = g.real(), y = g.real();
+    ASSERT_EQ(h.pop("FLA", x, y).value, fla(x, y)) << show(x) << " " << show(y);
+    ASSERT_EQ(h.pop("FLM", x, y).value, flm(x, y)) << show(x) << " " << show(y);
+    ASSERT_EQ(h.pop("FLD", x, y).value, fld(x, y)) << show(x) << " " << show(y);
+  }
+}
+
 // The library functions (math.s) through the real calling sequence (FFA, BRM; the
 // callee's 201SYS/FSD/202SYS from stmt.s) against the twin's functions.
 class Library : public ::testing::Test {
