@@ -254,3 +254,42 @@ TEST(ImageFormat, WritesReadsAndRejectsBadImages) {
 
 }  // namespace
 }  // namespace sds::loader
+
+namespace sds::loader {
+namespace {
+
+// The memo's Appendix D map, rebuilt from its own sizes: the compiled units' ENTRY,
+// BASE, SIZE and PROG columns and the header lines come out as printed in 1965.
+TEST(Linker, MemoAppendixDMapFromTheMemoSizes) {
+  struct Row {
+    const char* name;
+    Word size;
+    Word prog;  // BASE - ENTRY, or 0 for a deck without a BASE
+  };
+  const Row rows[] = {{"$$$$$$$$", 2227, 1992}, {"INTRKPMC", 465, 361}, {"ACCEL", 151, 128},
+                      {"DMATH1", 225, 0},       {"TIMEPLOT", 130, 90},  {"CONPLOT1", 242, 185},
+                      {"XYAXES", 196, 172},     {"SETPEN", 93, 64},     {"PENUP", 35, 22},
+                      {"PENDOWN", 35, 22}};
+  std::vector<ObjectUnit> units;
+  for (const Row& r : rows) {
+    ObjectUnit u;
+    u.name = r.name;
+    u.source = "memo";
+    u.size = r.size;
+    if (r.prog) u.base = r.prog;
+    units.push_back(u);
+  }
+  units[0].common_names = {{"C", 077610}, {"A", 077600}, {"B", 077570}, {"D", 077560}};
+  auto r = link(units, {}, LinkOptions{8192, 02730, {}});
+  ASSERT_TRUE(r.ok());
+  for (const char* line : {"920 CORE\t0000\t17777\t08192\t\n", "COMMON\t17560\t\t00144\t\n",
+                           "$$$$$$$$\t02730\t06640\t02227\t01992\n", "INTRKPMC\t07213\t07764\t00465\t00361\n",
+                           "ACCEL\t10134\t10334\t00151\t00128\n", "TIMEPLOT\t10724\t11056\t00130\t00090\n",
+                           "CONPLOT1\t11126\t11417\t00242\t00185\n", "XYAXES\t11510\t11764\t00196\t00172\n",
+                           "SETPEN\t12014\t12114\t00093\t00064\n", "PENUP\t12151\t12177\t00035\t00022\n",
+                           "PENDOWN\t12214\t12242\t00035\t00022\n", "77610 C\t77600 A\t77570 B\t77560 D\n"})
+    EXPECT_NE(r.map.find(line), std::string::npos) << line << "\n" << r.map;
+}
+
+}  // namespace
+}  // namespace sds::loader
