@@ -1,4 +1,8 @@
-// cards.cpp — phase 1 of the FORTRAN compiler: see cards.h for the worked example.
+// cards.cpp — phase 1 of the FORTRAN compiler: card images to statements and units.
+//
+//   read_cards("   10 FORMAT(I5)\n      END\n", d).units[0].statements[0].label == 10
+//
+// Known inaccuracies: as cards.h (non-digit label fields are errors; blank cards ignored).
 #include "fortran/cards.h"
 
 #include <cctype>

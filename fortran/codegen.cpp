@@ -1,4 +1,9 @@
-// codegen.cpp — phase 5 of the FORTRAN compiler: see codegen.h for the worked example.
+// codegen.cpp — phase 5 of the FORTRAN compiler: analysed unit to assembly text.
+//
+//   "      Y(I)=Y(I)+H*T" -> LDP H / FLM T / LDX I / FLA Y-2,2 / LDX I / STD Y-2,2
+//
+// Known inaccuracies: as codegen.h (temporary-area rule inferred; IF and multi-term
+// chains are same-length reconstructions).
 #include "fortran/codegen.h"
 
 #include <cmath>

@@ -1,4 +1,8 @@
-// compiler.cpp — drives the phases; see compiler.h for the worked example.
+// compiler.cpp — drives the phases unit by unit and builds the listing.
+//
+//   compile(src, "a.f").listing: "=     1        PRINT 13" ... "PROGRAM ALLOCATION" ... "THE END"
+//
+// Known inaccuracies: as compiler.h (no page layout of the typewriter listing).
 #include "fortran/compiler.h"
 
 #include "fortran/cards.h"

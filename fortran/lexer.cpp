@@ -1,4 +1,8 @@
-// lexer.cpp — phase 2 of the FORTRAN compiler: see lexer.h for the worked example.
+// lexer.cpp — phase 2 of the FORTRAN compiler: blank-free text to tokens.
+//
+//   tokenize of "X=.5E+2**I" -> Name X, =, Real 50.0, **, Name I, End
+//
+// Known inaccuracies: as lexer.h (no Hollerith constants outside FORMAT).
 #include "fortran/lexer.h"
 
 #include <cctype>

@@ -1,4 +1,8 @@
-// parser.cpp — phase 3 of the FORTRAN compiler: see parser.h for the worked example.
+// parser.cpp — phase 3 of the FORTRAN compiler: statements to the tree of ast.h.
+//
+//   "      DO 420, I=1,200" -> Stmt Do {do_end 420, do_var I, m1 1, m2 200}
+//
+// Known inaccuracies: as parser.h (tape statements not checked against the original).
 #include "fortran/parser.h"
 
 #include <cctype>
@@ -243,7 +247,12 @@ IoItem StmtParser::io_item() {
         expect(Tok::RParen, "')' closing the implied DO");
         return it;
       }
-      it.items.push_back(io_item());
+      IoItem sub = io_item();
+      if (!sub.is_do && !sub.ref) {  // a plain parenthesised list inside: splice it
+        for (auto& x : sub.items) it.items.push_back(std::move(x));
+      } else {
+        it.items.push_back(std::move(sub));
+      }
       if (at(Tok::RParen)) {
         take();
         it.is_do = false;  // plain parenthesised list: splice its items

@@ -1,4 +1,8 @@
-// sema.cpp — phase 4 of the FORTRAN compiler: see sema.h for the worked example.
+// sema.cpp — phase 4 of the FORTRAN compiler: names, types, COMMON, EQUIVALENCE, layout.
+//
+//   COMMON C,A with C(60), A(4) real -> C at 077610, A at 077600 (fortran2.md §5.2)
+//
+// Known inaccuracies: as sema.h (local EQUIVALENCE of two arrays placed at the first).
 #include "fortran/sema.h"
 
 #include <algorithm>

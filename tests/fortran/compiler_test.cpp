@@ -199,6 +199,13 @@ TEST(FortranParser, ImpliedDoAndFormatText) {
   EXPECT_EQ(a.stmts[1].format_text, "(/$L,C(1)$ 3F12.5 )");
 }
 
+TEST(FortranParser, ParenthesisedListsInsideAnImpliedDoAreSpliced) {
+  // found by fuzzing: ((K(I)), I = 1, 4) once left an empty item behind
+  auto r = must_compile(deck({"      DIMENSION K(4)", "      TYPE 10, ((K(I)), I = 1, 4)", "   10 FORMAT(4I5)",
+                              "      END"}));
+  EXPECT_NE(r.assembly.find("XIO"), std::string::npos);
+}
+
 TEST(FortranParser, OperatorPrecedence) {
   Diagnostics d("p.f");
   UnitAst a = parse_text(deck({"      X = -A + B*C**2/D", "      END"}), d);
