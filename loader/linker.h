@@ -18,7 +18,10 @@
 // Known inaccuracies: the memo's loader printed no names for SYMBOL and library decks
 // and put their entry (origin + 1) in the BASE column; this map names every unit and
 // prints its origin as ENTRY and, for units that define a relocatable BASE, that
-// address as BASE (blank otherwise). Relocated words do not get the 1966 loader's bit-0
+// address as BASE (blank otherwise). The memo's own numbers are not all consistent:
+// its SYMBOL/library lines print origin - 7 where the chain of sizes puts them (DMATH1
+// 10354 for 10363), and its ERASABLE 14414 is 8 words below the sum of the printed sizes
+// (tests/loader rebuild the compiled units' lines exactly). Relocated words do not get the 1966 loader's bit-0
 // mark (40000000), which the CPU ignores anyway.
 #pragma once
 

@@ -16,6 +16,7 @@
 #include "emulator/console.h"
 #include "emulator/cpu.h"
 #include "emulator/disasm.h"
+#include "emulator/machine.h"
 #include "loader/console_load.h"
 #include "loader/linker.h"
 #include "loader/sds_binary.h"
@@ -366,6 +367,28 @@ TEST(Deck, BootsThroughTheCardFill) {
   expect_demo_result(cpu, cpu.run(100000));
   EXPECT_EQ(reader.cards_read(), cards.size());
   expect_same_memory(cpu, r);
+}
+
+// Both punched forms on the project's own devices (emulator/machine.h): `att` + `boot`.
+TEST(Machine, BootsThePunchedTapeAndDeck) {
+  auto r = link_demo();
+  const std::string dir = std::string(SDS_BINARY_DIR);
+  for (const char* kind : {"ptr", "cr"}) {
+    auto p = std::string(kind) == "ptr" ? punch_tape(r.image) : punch_deck(r.image);
+    ASSERT_TRUE(p.error.empty()) << p.error;
+    const std::string path = dir + "/loader_demo_boot." + (std::string(kind) == "ptr" ? "ptp" : "cbn");
+    {
+      std::ofstream o(path, std::ios::binary);
+      o.write(reinterpret_cast<const char*>(p.bytes.data()), static_cast<std::streamsize>(p.bytes.size()));
+    }
+    std::ostringstream out, err;
+    Machine m(out, err);
+    EXPECT_TRUE(m.console().execute(std::string("att ") + kind + " " + path)) << err.str();
+    EXPECT_TRUE(m.console().execute(std::string("boot ") + kind)) << err.str();
+    EXPECT_NE(out.str().find("HALT instruction"), std::string::npos) << kind << ": " << out.str() << err.str();
+    EXPECT_EQ(m.cpu().regs().a, 110u) << kind;
+    expect_same_memory(m.cpu(), r);
+  }
 }
 
 // ---------------------------------------------------------------------------- speed
