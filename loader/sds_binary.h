@@ -4,7 +4,7 @@
 //   auto cards = read_cbn(bytes);               // 160 bytes per card, odd parity checked
 //   card_words(cards.cards[2])[1] == 02100000   // load address 0, relocatable, reloc word follows
 //   auto deck = read_standard_binary(bytes, "flib_corrected");
-//   deck.units[0].defs[0].name == "230SYS";  deck.records.size() == 250 (+ 56 other cards)
+//   deck.units[0].defs[0].name == "230SYS";  deck.records.size() == 267 (+ 56 catalog cards)
 //
 // Card layout: sds-software README §3.1-3.2 (word k = columns 2k+1, 2k+2). Record layout
 // and checksum: README §3.2 and fortran2.md §5.6: control word = type (bits 0-2), word
