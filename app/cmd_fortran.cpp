@@ -5,15 +5,19 @@
 //   -> intrkpmc.s (assembly for `sds920 asm`), the listing with PROGRAM ALLOCATION etc.;
 //      errors on stderr as file:line:col with the card and a caret, exit status 1.
 //
-// Without -o the assembly goes next to the source (FILE.s); without --listing no listing
-// is written. Known inaccuracies: `-o FILE.rel` (object output) is refused until the
-// compiler drives the assembler itself; assemble the .s with `sds920 asm`.
+// Without -o the assembly goes next to the source (FILE.s); `-o FILE.rel` assembles every
+// unit (loader/assembler.h) and writes their relocatable objects into one file for
+// `sds920 link`. Without --listing no listing is written.
+// Known inaccuracies: an assembler error in generated code (a compiler bug) is reported
+// against the generated text, not the FORTRAN card.
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "app/commands.h"
 #include "fortran/compiler.h"
+#include "loader/assembler.h"
+#include "loader/object.h"
 
 namespace sds::app {
 
@@ -53,13 +57,22 @@ void add_fortran_command(CLI::App& app) {
       auto dot = input.rfind('.');
       out = (dot == std::string::npos ? input : input.substr(0, dot)) + ".s";
     }
+    std::string text = r.assembly;
     if (out.size() > 4 && out.substr(out.size() - 4) == ".rel") {
-      std::cerr << out << ": object output is not available from `fortran`; write .s and use `sds920 asm`\n";
-      exit_status() = 1;
-      return;
+      text.clear();
+      for (const auto& u : r.units) {
+        auto a = sds::loader::assemble(u.assembly, input + ":" + u.name + ".s");
+        if (!a.ok()) {
+          std::cerr << a.errors() << "internal error: the generated assembly of " << u.name
+                    << " does not assemble; write it with -o FILE.s to inspect it\n";
+          exit_status() = 1;
+          return;
+        }
+        text += sds::loader::write_object(*a.unit);
+      }
     }
     std::ofstream o(out, std::ios::binary);
-    o << r.assembly;
+    o << text;
     if (!o) {
       std::cerr << out << ": cannot write\n";
       exit_status() = 1;
