@@ -751,10 +751,16 @@ void Gen::io_items(const std::vector<IoItem>& items) {
     const Expr& e = *it.ref;
     if (e.ref == RK::WholeArray) {
       // whole array: first element, element count, 233SYS (§5.4 TYPE pattern)
+      // the original addresses the first element as A(1): LDX =1; FFA A-2,2 (§5.4)
       Operand o = whole_array(e);
       int n = 1;
       for (int d : e.sym->dims) n *= d;
-      emit(op_with(e.type == Type::Real ? "FFA" : "XFA", o), o.addr, e.name);
+      if (!e.sym->dummy) {
+        emit("LDX", int_k(1), "first element");
+        o.addr = name(e.sym) + "-" + std::to_string(e.sym->elem_words());
+        o.indexed = true;
+      }
+      emit(op_with(e.type == Type::Real ? "FFA" : "XFA", o), simple_operand_text(o), e.name);
       emit("XNA", int_k(n), "element count");
       emit("BRM*", sys(abi::kSysArrayItem), "233SYS: whole array");
       continue;
