@@ -1,37 +1,42 @@
-// charset.cpp — see charset.h.
+// charset.cpp — see charset.h. The table is emulator/io/charset's.
 #include "loader/charset.h"
 
 #include <cctype>
 
+#include "emulator/io/charset.h"
+
 namespace sds::loader {
 namespace {
 
-// Index = SDS internal code; '?' = no ASCII twin (fortran2.md §6).
-constexpr std::string_view kCode =
-    "0123456789?=':>?"   // 00-17 (012 typewriter space, 017 check mark)
-    "+ABCDEFGHI?.)[<?"   // 20-37 (032 backspace, 037 stop code)
-    "-JKLMNOPQR?$*];?"   // 40-57 (052 carriage return, 057 triangle)
-    " /STUVWXYZ?,(?\\?"; // 60-77 (072 tab, 075 squiggle, 077 delete)
+// Codes whose ASCII form in the I/O table is a stand-in, not the character itself:
+// typewriter space/backspace/CR/tab, check mark, stop code, triangle, squiggle, delete.
+constexpr bool stand_in(unsigned code) {
+  switch (code) {
+    case 012: case 017: case 032: case 037: case 052: case 057: case 072: case 075: case 077:
+      return true;
+    default:
+      return false;
+  }
+}
 
 }  // namespace
 
 std::optional<Word> to_sds(char c) {
-  c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (c == '?') return std::nullopt;
-  auto p = kCode.find(c);
-  if (p == std::string_view::npos) return std::nullopt;
-  return static_cast<Word>(p);
+  if (c == ' ') return Word{io::kSdsBlank};
+  auto code = io::ascii_to_sds(c);
+  if (!code || stand_in(*code) || std::isspace(static_cast<unsigned char>(c))) return std::nullopt;
+  return static_cast<Word>(*code);
 }
 
-char from_sds(Word code) { return kCode[code & 077]; }
+char from_sds(Word code) { return stand_in(code & 077) ? '?' : io::sds_to_ascii(code & 077); }
 
 std::array<Word, 2> pack_name(std::string_view name) {
   std::array<Word, 2> w{0, 0};
-  for (int i = 0; i < 8; ++i) {
-    Word c = 060;
-    if (static_cast<std::size_t>(i) < name.size())
-      if (auto s = to_sds(name[static_cast<std::size_t>(i)])) c = *s;
-    w[static_cast<std::size_t>(i / 4)] = (w[static_cast<std::size_t>(i / 4)] << 6) | c;
+  for (std::size_t i = 0; i < 8; ++i) {
+    Word c = io::kSdsBlank;
+    if (i < name.size())
+      if (auto s = to_sds(name[i])) c = *s;
+    w[i / 4] = (w[i / 4] << 6) | c;
   }
   return w;
 }

@@ -1,17 +1,15 @@
-// charset.h — SDS internal 6-bit character code <-> ASCII, for BCD, character constants
-// and the names in object records.
+// charset.h — the assembler's view of the SDS internal code: BCD text, character
+// constants and the 8-character names of object records.
 //
 //   to_sds('A') == 021        to_sds('0') == 0        to_sds(' ') == 060
 //   from_sds(062) == 'S'      pack_name("SQRT") == {062505163, 060606060}  // 8 chars
 //   unpack_name(02030062, 070626060) == "230SYS"
 //
-// Code table: ../shared/reference/fortran2.md §6 (SDS 930 internal code, SIMH sds_sys.c
-// "per 930 Ref Man Appendix A"). Blank is 060 (the card/printer blank SYMBOL's BCD uses),
-// not the typewriter space 012.
-//
-// Known inaccuracies: characters with no printable ASCII twin (check mark 017, stop code
-// 037, triangle 057, squiggle 075, delete 077, carriage return 052, tab 072) map to '?'
-// when decoded and cannot be written in source text.
+// The code table itself is the one of emulator/io/charset.h (sds920.md §8); this layer
+// only fixes what SYMBOL's BCD means by a blank: 060, the card/printer blank, not the
+// typewriter space 012. Characters that are only SIMH's stand-ins for non-ASCII symbols
+// or typewriter controls ('%' check mark, '!' carriage return, ...) cannot be written in
+// source text: to_sds gives nullopt for them.
 #pragma once
 
 #include <array>
