@@ -474,6 +474,52 @@ TEST(FortranGolden, S4UnitSizesAndLabelAddressesAsTheOriginalLoaderMap) {
   EXPECT_EQ(acc.units[0].words, 151);
 }
 
+namespace {
+// "=  nnnn  card" lines of the original compiler's typeout, one vector per unit (the
+// loader's "=  label  address" lines of the same capture come after LOAD MAIN PROGRAM)
+std::vector<std::vector<std::string>> golden_cards(const std::string& text) {
+  std::vector<std::vector<std::string>> out;
+  std::istringstream in(text.substr(0, text.find("LOAD MAIN PROGRAM")));
+  std::string line;
+  bool open = false;
+  while (std::getline(in, line)) {
+    while (!line.empty() && (line.back() == ' ' || line.back() == '\r')) line.pop_back();
+    if (line.rfind("=", 0) != 0) {
+      if (line.find("ALLOCATION") != std::string::npos) open = false;
+      continue;
+    }
+    if (!open) out.emplace_back();
+    open = true;
+    out.back().push_back(line);
+  }
+  return out;
+}
+std::vector<std::string> our_cards(const std::string& listing) {
+  std::vector<std::string> out;
+  std::istringstream in(listing);
+  std::string line;
+  while (std::getline(in, line)) {
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    if (line.rfind("=", 0) == 0) out.push_back(line);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(FortranGolden, CardListingIsTheOriginalsLineForLine) {
+  std::string shared = SDS_SHARED_DIR;
+  auto s1 = golden_cards(slurp(shared + "/sds-software/golden/S1-compile-fiiexample/typewriter.txt"));
+  ASSERT_EQ(s1.size(), 1u);
+  EXPECT_EQ(join(s1[0]), join(our_cards(must_compile(slurp(shared + "/sds-software/decks/fortran/fiiexample.f")).listing)));
+  auto s4 = golden_cards(slurp(shared + "/sds-software/golden/S4-intrkpmc-accel/typewriter.txt"));
+  ASSERT_EQ(s4.size(), 4u);
+  const char* files[] = {"intrkpmc.f", "accel.f", "drvmain.f", "fmath1.f"};
+  for (int i = 0; i < 4; ++i)
+    EXPECT_EQ(join(s4[static_cast<std::size_t>(i)]),
+              join(our_cards(must_compile(slurp(shared + "/sds-software/programs/" + files[i])).listing)))
+        << files[i];
+}
+
 TEST(FortranGolden, S3HelloSizeAndLabel) {
   std::string shared = SDS_SHARED_DIR;
   auto map = loader_map(slurp(shared + "/sds-software/golden/S3-load-run-hello/typewriter.txt"));
