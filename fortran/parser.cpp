@@ -446,7 +446,12 @@ Stmt StmtParser::parse() {
     bool pause = starts("PAUSE");
     out.kind = pause ? K::Pause : K::Stop;
     lex(pause ? 5 : 4);
-    if (at(Tok::Int)) out.number = take().ivalue;
+    if (at(Tok::Int)) {
+      Token n = take();
+      out.number = n.ivalue;
+      // PAUSE n puts n in the 14-bit address of the NOP after the HLT (fortran2.md §3.7)
+      if (pause && n.ivalue > 037777) fail(n.pos, "PAUSE number must be 0 to 16383 (the NOP's address field)");
+    }
     expect_end();
     return out;
   }

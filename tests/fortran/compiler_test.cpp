@@ -580,6 +580,7 @@ TEST(FortranDiagnostics, EveryKindOfMalformedProgram) {
       {"      X = 1.E999\n      END\n", "out of range", 1},
       {"      I = 2 ** 3 ** 2\n      END\n", "ambiguous", 1},
       {"   10 FORMAT(I5,F10.4\n      END\n", "does not end with ')'", 1},
+      {"      PAUSE 20000\n      END\n", "0 to 16383", 1},
       {"      CALL S(1,\n      END\n", "expected", 1},
       {"      X = SQRT(2.) + SQRT\n      END\n", "needs its arguments", 1},
       {"      READ 10, 3\n   10 FORMAT(I5)\n      END\n", "variables only", 1},
