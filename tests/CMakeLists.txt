@@ -1,14 +1,18 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# sds_add_test(NAME SOURCES... LIBS libs...): one GoogleTest executable, registered with CTest.
+# sds_add_test(NAME SOURCES... LIBS libs... [LABELS slow]): one GoogleTest executable, registered with CTest.
 function(sds_add_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE sds_warnings GTest::gtest_main ${T_LIBS})
   target_compile_definitions(${name} PRIVATE SDS_SHARED_DIR="${SDS_SHARED_DIR}"
     SDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SDS_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+  if(T_LABELS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS "${T_LABELS}")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+  endif()
 endfunction()
 
 foreach(dir ${SDS_SUBDIRS} io)

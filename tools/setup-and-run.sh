@@ -9,4 +9,5 @@ $sudo_cmd apt-get install -y -qq cmake ninja-build g++ libcli11-dev libgtest-dev
   libeigen3-dev libcairo2-dev simh >/dev/null
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j "$(nproc)"
-./build/app/sds920 demo
+# The main job: the memo's inner-dead-point start of Appendix E on the emulated 920.
+./build/app/sds920 reproduce idp --out out/reproduce-idp

@@ -12,8 +12,12 @@ if(TARGET sds_loader AND TARGET sds_fortran)
   sds_add_test(test_listings_dmath1
     SOURCES dmath1_test.cpp dacon_test.cpp
     LIBS sds_fortran sds_loader)
-  # The whole program through procedures/idp-start.txt against memo App. E (about 1 s).
-  sds_add_test(test_listings_transcript
-    SOURCES transcript_test.cpp
-    LIBS sds_fortran sds_loader)
+  # The whole program through listings/reproduce.h: App. E transcript, 40 ODP cycles
+  # against the native model (about 8 s; slow under the sanitizers).
+  if(TARGET sds_listings)
+    sds_add_test(test_listings_transcript
+      SOURCES transcript_test.cpp
+      LIBS sds_listings
+      LABELS slow)
+  endif()
 endif()

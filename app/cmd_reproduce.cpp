@@ -1,0 +1,47 @@
+// cmd_reproduce.cpp — `sds920 reproduce idp|odp`: the 1965 run, end to end
+// (listings/reproduce.h): the memory map, the operator's procedure on the emulated 920,
+// the transcript, pictures, timing.json and the comparison with the native model.
+#include <cstdio>
+#include <iostream>
+
+#include "app/commands.h"
+#include "listings/reproduce.h"
+
+namespace sds::app {
+
+void add_reproduce_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("reproduce", "Reproduce the memo's 1965 run on the emulated SDS 920");
+  static listings::ReproduceOptions o;
+  static bool quiet = false;
+  o.root = SDS_SOURCE_DIR;
+  cmd->add_option("mode", o.mode, "idp (Appendix E transcript) or odp (outer-dead-point start, §5.1)")
+      ->required()
+      ->check(CLI::IsMember({"idp", "odp"}));
+  cmd->add_option("--cycles", o.cycles, "odp: engine cycles to run")->check(CLI::Range(1, 100000));
+  cmd->add_option("--out", o.out, "directory for map.txt, typewriter.txt, timing.json, pictures");
+  cmd->add_option("--root", o.root, "the source tree holding listings/ and fortran/runtime/");
+  cmd->add_flag("--quiet", quiet, "do not echo the typewriter");
+  cmd->callback([] {
+    if (o.out.empty()) o.out = "reproduce-" + o.mode;
+    if (!quiet) o.typewriter = &std::cout;
+    o.progress = &std::cerr;
+    listings::ReproduceResult r = listings::reproduce(o);
+    if (!r.ok) {
+      std::cerr << "sds920 reproduce: " << r.message << '\n';
+      exit_status() = 1;
+      return;
+    }
+    std::cout << "\n" << r.map << "\n";
+    std::printf("920 time %.1f s (%.2f min)", r.emulated_s, r.emulated_s / 60);
+    if (r.cycles.size() >= 2) {
+      const double per = (r.cycles.back().emulated_s - r.cycles.front().emulated_s) / (r.cycles.size() - 1);
+      std::printf(", %.1f s = %.2f min per engine cycle (memo: about 2.5 min)", per, per / 60);
+    }
+    std::printf("; host %.2f s", r.host_s);
+    if (!r.cycles.empty()) std::printf(", %.1f ms per engine cycle", 1e3 * r.host_s / r.cycles.size());
+    std::printf("; %d run-time error halts answered with RUN; results in %s\n", r.error_halts,
+                o.out.string().c_str());
+  });
+}
+
+}  // namespace sds::app

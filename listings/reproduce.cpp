@@ -1,0 +1,342 @@
+// reproduce.cpp — see reproduce.h.
+#include "listings/reproduce.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+
+#include "emulator/machine.h"
+#include "fortran/compiler.h"
+#include "loader/assembler.h"
+#include "loader/image.h"
+#include "loader/linker.h"
+#include "model/run.h"
+
+namespace fs = std::filesystem;
+
+namespace sds::listings {
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  if (!f) throw std::runtime_error(p.string() + ": cannot read");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// The program of the memo's map (Appendix D), in its order, linked as the 920 had it.
+loader::LinkResult build(const fs::path& root) {
+  std::vector<loader::ObjectUnit> units;
+  for (const char* f : {"main.f", "intrkpmc.f", "accel.f", "timeplot.f", "conplot1.f", "xyaxes.f",
+                        "setpen.f", "penup.f", "pendown.f"}) {
+    const fs::path p = root / "listings" / f;
+    auto c = fortran::compile(slurp(p), p.string());
+    if (!c.ok()) throw std::runtime_error(c.diagnostics.format());
+    auto a = loader::assemble(c.assembly, p.string() + ".s");
+    if (!a.ok()) throw std::runtime_error(a.errors());
+    units.push_back(*a.unit);
+  }
+  std::vector<fs::path> asm_files = {root / "listings" / "dmath1.s", root / "listings" / "dacon.s"};
+  std::vector<fs::path> rt;
+  for (auto& e : fs::directory_iterator(root / "fortran" / "runtime"))
+    if (e.path().extension() == ".s") rt.push_back(e.path());
+  std::sort(rt.begin(), rt.end());
+  asm_files.insert(asm_files.end(), rt.begin(), rt.end());
+  for (auto& p : asm_files) {
+    auto a = loader::assemble(slurp(p), p.string());
+    if (!a.ok()) throw std::runtime_error(a.errors());
+    units.push_back(*a.unit);
+  }
+  loader::LinkOptions opt;
+  opt.memory_words = 8192;
+  auto l = loader::link(units, {}, opt);
+  if (!l.ok()) {
+    std::string e;
+    for (auto& s : l.errors) e += "link: " + s + "\n";
+    throw std::runtime_error(e);
+  }
+  return l;
+}
+
+std::vector<double> numbers(const std::string& line) {
+  std::vector<double> v;
+  std::istringstream in(line);
+  for (std::string w; in >> w;) {
+    char* end = nullptr;
+    double d = std::strtod(w.c_str(), &end);
+    if (end && *end == 0) v.push_back(d);
+  }
+  return v;
+}
+
+// A typewriter stream that also echoes what it is given.
+class Tee : public std::stringbuf {
+ public:
+  explicit Tee(std::ostream* echo) : echo_(echo) {}
+  std::string text() const { return str(); }
+
+ protected:
+  int overflow(int c) override {
+    if (echo_ && c != EOF) echo_->put(static_cast<char>(c)), echo_->flush();
+    return std::stringbuf::overflow(c);
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    if (echo_) echo_->write(s, n), echo_->flush();
+    return std::stringbuf::xsputn(s, n);
+  }
+
+ private:
+  std::ostream* echo_;
+};
+
+struct Session {
+  Tee buf;
+  std::ostream tty{&buf};
+  std::ostringstream err;
+  Machine m{tty, err};
+  explicit Session(std::ostream* echo) : buf(echo) {}
+  std::string text() const { return buf.text(); }
+  void sw(int n, bool on) { m.cpu().set_breakpoint_switch(n, on); }
+  void keys(const std::string& t) { m.console().execute("type \"" + t + "\\r\""); }
+};
+
+constexpr double kPoll = 0.05;  // seconds of 920 time between the operator's looks
+
+// Runs until a halt; between halts, `watch` looks at the paper every kPoll seconds.
+// Returns false when the machine stopped for another reason than a HALT.
+bool run_to_halt(Session& s, const std::function<bool()>& watch, std::string& why) {
+  for (;;) {
+    const Cycle limit = s.m.cpu().cycles() + static_cast<Cycle>(kPoll / (s.m.cpu().config().cycle_us * 1e-6));
+    Stop st = s.m.cpu().run(UINT64_MAX, limit);
+    if (st.reason == StopReason::Halt) return true;
+    if (st.reason != StopReason::CycleLimit) {
+      why = s.m.console().stop_message(st) + "\n" + s.err.str();
+      return false;
+    }
+    if (!watch()) {
+      why.clear();
+      return false;
+    }
+  }
+}
+
+// PAUSE n is the run-time's HLT followed by NOP n (fortran2.md §3.7); 0 if not a PAUSE.
+int pause_number(Machine& m) {
+  const Word next = m.cpu().memory().read(m.cpu().regs().p);
+  return (next & 077700000) == 002000000 ? static_cast<int>(next & 037777) : -1;
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream f(p);
+  f << text;
+}
+
+// The inner-dead-point start of memo Appendix E (idp-start.txt, steps in the comments).
+void run_idp(Session& s, ReproduceResult& r, std::ostream* progress) {
+  s.sw(4, true);  // 3
+  std::map<int, int> seen;
+  enum { Run, SetSw1Later, Sw2AtPrompt, Sw1At2, AfterTwoP, ToRpm } phase = Run;
+  std::size_t mark = 0;
+  double t_mark = 0;
+  bool done = false;
+  auto watch = [&] {
+    const std::string o = s.text();
+    switch (phase) {
+      case SetSw1Later:  // 11: any moment of the power stroke (191 tests S SW 1 every step)
+        if (s.m.cpu().seconds() - t_mark > 3.0) s.sw(1, true), phase = Run;
+        break;
+      case Sw2AtPrompt:  // 21: while the entry is being typed
+        if (o.find("L,C[L]", mark) != std::string::npos) s.sw(2, true), s.sw(1, false), phase = Sw1At2;
+        break;
+      case Sw1At2:  // 23: during the 2/ typeout
+        if (o.find("2/", mark) != std::string::npos) s.sw(1, true), phase = Run;
+        break;
+      case AfterTwoP: {  // 27: after the second P/ line
+        std::size_t n = 0;
+        for (std::size_t p = mark; (p = o.find("P/", p)) != std::string::npos; ++p) ++n;
+        if (n >= 2 && o.find('\n', o.rfind("P/")) != std::string::npos)
+          s.sw(4, false), s.sw(2, true), s.sw(3, true), phase = ToRpm;
+        break;
+      }
+      case ToRpm: {
+        auto p = o.find("RPM", mark);
+        done = p != std::string::npos && o.find('\n', p) != std::string::npos;
+        if (done) return false;
+        break;
+      }
+      case Run: break;
+    }
+    if (s.m.cpu().seconds() > 3000) throw std::runtime_error("no RPM typed after 3000 s of 920 time");
+    return true;
+  };
+  for (int guard = 0; guard < 1000 && !done; ++guard) {
+    std::string why;
+    if (!run_to_halt(s, watch, why)) {
+      if (done) break;
+      throw std::runtime_error("the machine stopped: " + why);
+    }
+    const int n = pause_number(s.m);
+    if (n < 0) {  // a run-time error halt: the operator presses RUN
+      ++r.error_halts;
+      continue;
+    }
+    const int k = ++seen[n];
+    if (progress) *progress << "[reproduce] PAUSE " << n << " (" << k << ") at " << s.m.cpu().seconds() << " s\n";
+    if (n == 7 && k == 1) s.sw(3, true);                                      // 4
+    else if (n == 15 && k == 1) s.sw(4, false), s.sw(1, true);                // 6
+    else if (n == 3 && k == 1) s.sw(2, false), s.keys("3,150.,");             // 7-8
+    else if (n == 3 && k == 2) {                                              // 8-10
+      s.sw(1, false), s.keys("8,3.27,");
+      phase = SetSw1Later, t_mark = s.m.cpu().seconds();
+    } else if (n == 4 && k == 1) s.sw(2, true), s.sw(4, true);                // 11-12
+    else if (n == 8 && k == 1) s.keys("40,");                                  // 12-13
+    else if (n == 4 && k == 2) s.sw(3, false);                                 // 14
+    else if (n == 7 && k == 2) s.sw(1, false), s.sw(2, false), s.sw(4, true);  // 15
+    else if (n == 15 && k == 2) s.sw(4, false), s.sw(1, true);                // 16
+    else if (n == 3 && k == 3) s.keys("1,60.,");                               // 17
+    else if (n == 3 && k == 4) s.keys("2,14.12,");                             // 18
+    else if (n == 3 && k == 5) s.keys("3,150.,");                              // 19
+    else if (n == 3 && k == 6) s.keys("30,150.,");                             // 20
+    else if (n == 3 && k == 7) s.keys("8,.30,"), phase = Sw2AtPrompt, mark = s.text().size();  // 21-22
+    else if (n == 4 && k == 3) s.sw(2, false), s.keys("40,725.1699,");        // 24-25
+    else if (n == 4 && k == 4) {                                               // 26
+      s.sw(4, true), s.sw(1, false), s.keys("42,3.27,");
+      phase = AfterTwoP, mark = s.text().size();
+    } else {
+      throw std::runtime_error("PAUSE " + std::to_string(n) + " (#" + std::to_string(k) +
+                               ") is not in the procedure");
+    }
+  }
+  if (!done) throw std::runtime_error("the procedure did not reach the RPM typeout");
+}
+
+// The outer-dead-point start of memo §5.1 (odp-start.txt): cards, S SW 3 for the
+// parameter typeout, S SW 2 for the dead-point typeouts, S SW 4 reset for the ODP start.
+void run_odp(Session& s, ReproduceResult& r, int cycles, std::ostream* progress,
+             const std::chrono::steady_clock::time_point t0) {
+  s.sw(4, true);
+  std::size_t scanned = 0;
+  double last_y = 0, last_pb = 0;
+  auto watch = [&] {
+    const std::string o = s.text();
+    for (std::size_t nl; (nl = o.find('\n', scanned)) != std::string::npos; scanned = nl + 1) {
+      const std::string line = o.substr(scanned, nl - scanned);
+      if (line.find("ODP") != std::string::npos) {
+        auto v = numbers(line.substr(line.find("ODP") + 3));
+        if (v.size() >= 3) last_y = v[0], last_pb = v[2];
+      }
+      if (auto p = line.find("RPM"); p != std::string::npos) {
+        auto v = numbers(line.substr(0, p));
+        CycleTime c{static_cast<int>(r.cycles.size()) + 1, s.m.cpu().seconds(),
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                    v.empty() ? 0 : static_cast<int>(v[0]), last_y, last_pb};
+        r.cycles.push_back(c);
+        if (progress)
+          *progress << "[reproduce] cycle " << c.cycle << ": " << c.rpm << " RPM, 920 time " << c.emulated_s
+                    << " s, host " << c.host_s << " s\n";
+        if (static_cast<int>(r.cycles.size()) >= cycles) return false;
+      }
+    }
+    return true;
+  };
+  for (int guard = 0; guard < 100000; ++guard) {
+    std::string why;
+    if (!run_to_halt(s, watch, why)) {
+      if (static_cast<int>(r.cycles.size()) >= cycles) return;
+      throw std::runtime_error("the machine stopped: " + why);
+    }
+    const int n = pause_number(s.m);
+    if (n == 7) s.sw(3, true), s.sw(4, false), s.sw(2, true);
+    else if (n == 15) s.sw(4, false);
+    else if (n < 0) ++r.error_halts;
+    else throw std::runtime_error("PAUSE " + std::to_string(n) + " is not in the ODP procedure");
+  }
+}
+
+std::string timing_json(const ReproduceOptions& o, const ReproduceResult& r, double typeout_s) {
+  std::ostringstream j;
+  j.precision(6);
+  j << "{\n  \"mode\": \"" << o.mode << "\",\n  \"machine\": \"SDS 920, 8K, 8.0 us memory cycle\",\n"
+    << "  \"emulated_seconds_total\": " << r.emulated_s << ",\n  \"host_seconds_total\": " << r.host_s
+    << ",\n  \"run_time_error_halts\": " << r.error_halts << ",\n";
+  double per_cycle = 0;
+  if (r.cycles.size() >= 2)
+    per_cycle = (r.cycles.back().emulated_s - r.cycles.front().emulated_s) / double(r.cycles.size() - 1);
+  j << "  \"engine_cycles\": " << r.cycles.size() << ",\n  \"emulated_seconds_per_cycle\": " << per_cycle
+    << ",\n  \"emulated_minutes_per_cycle\": " << per_cycle / 60 << ",\n"
+    << "  \"memo_minutes_per_cycle\": 2.5,\n  \"emulated_seconds_per_breakpoint_typeout\": " << typeout_s
+    << ",\n  \"memo_seconds_per_breakpoint_typeout\": \"3 to 4\",\n  \"cycle_times\": [";
+  for (std::size_t i = 0; i < r.cycles.size(); ++i)
+    j << (i ? ", " : "") << "{\"cycle\": " << r.cycles[i].cycle << ", \"emulated_s\": " << r.cycles[i].emulated_s
+      << ", \"host_s\": " << r.cycles[i].host_s << ", \"rpm\": " << r.cycles[i].rpm << "}";
+  j << "]\n}\n";
+  return j.str();
+}
+
+}  // namespace
+
+ReproduceResult reproduce(const ReproduceOptions& o) {
+  ReproduceResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    if (o.mode != "idp" && o.mode != "odp") throw std::runtime_error("mode must be idp or odp");
+    const fs::path root = o.root.empty() ? fs::path(".") : o.root;
+    loader::LinkResult l = build(root);
+    r.map = l.map;
+    Session s(o.typewriter);
+    loader::load_image(l.image, s.m.cpu());
+    const fs::path data = root / "listings" / "data";
+    if (!o.out.empty()) {
+      fs::create_directories(o.out);
+      s.m.console().execute("att plot " + (o.out / "plotter.png").string());
+      s.m.console().execute("att scope " + (o.out / "oscilloscope.png").string());
+    }
+    if (!s.m.console().execute("att cr " + (data / "scale-factors.dat").string() + "," +
+                               (data / "appendix-e.dat").string()))
+      throw std::runtime_error("cannot attach the data decks: " + s.err.str());
+    if (o.mode == "idp") run_idp(s, r, o.progress);
+    else run_odp(s, r, o.cycles, o.progress, t0);
+    r.transcript = s.text();
+    r.emulated_s = s.m.cpu().seconds();
+    s.m.console().execute("det all");
+    r.host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!o.out.empty()) {
+      write(o.out / "map.txt", r.map);
+      write(o.out / "typewriter.txt", r.transcript);
+      // A breakpoint typeout's time at the typewriter: its characters at the
+      // typewriter's rate (the computation between its characters is not counted).
+      std::size_t chars = 0, lines = 0;
+      std::istringstream in(r.transcript);
+      for (std::string line; std::getline(in, line);)
+        if (line.find("ODP") != std::string::npos || line.find("P/") == 0) chars += line.size() + 1, ++lines;
+      const double typeout_s = lines ? chars * s.m.typewriter().char_seconds / double(lines) : 0;
+      write(o.out / "timing.json", timing_json(o, r, typeout_s));
+      if (o.mode == "odp") {  // the native model, cycle by cycle
+        model::RunOptions mo;
+        mo.cycles = static_cast<int>(r.cycles.size());
+        auto native = model::run_odp_start<double>(model::appendix_e_deck(), mo);
+        std::ostringstream csv;
+        csv << "cycle,rpm_emulated,rpm_model,y_odp_emulated,y_odp_model,pb_odp_emulated,pb_odp_model\n";
+        for (std::size_t i = 0; i < r.cycles.size() && i < native.cycles.size(); ++i)
+          csv << r.cycles[i].cycle << ',' << r.cycles[i].rpm << ',' << native.cycles[i].mm << ','
+              << r.cycles[i].y_odp << ',' << native.cycles[i].y_odp << ',' << r.cycles[i].pb_odp << ','
+              << native.cycles[i].pb_odp << '\n';
+        write(o.out / "comparison.csv", csv.str());
+      }
+    }
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.message = e.what();
+    r.host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return r;
+}
+
+}  // namespace sds::listings

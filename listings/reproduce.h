@@ -1,0 +1,59 @@
+// reproduce.h — the 1965 run, end to end: the memo's program compiled, assembled and
+// linked with our toolchain, run on the emulated 920 by the memo's operator.
+//
+//   ReproduceOptions o;  o.mode = "idp";  o.out = "out";
+//   ReproduceResult r = reproduce(o);
+//   r.transcript contains "  725.16990", "2/  150.0000 ...", both "P/" lines,
+//   "COMP OUTL    2.1188   97.9233   24.3533  150.0000" and " 1666 RPM";
+//   out/ holds map.txt, typewriter.txt, timing.json (and comparison.csv for odp).
+//
+// `idp` is the inner-dead-point start of memo Appendix E, keystroke for keystroke
+// (listings/procedures/idp-start.txt; the numbers in reproduce.cpp's comments are its
+// steps). `odp` is the outer-dead-point start of memo §5.1 (odp-start.txt), run for a
+// number of engine cycles, and compared cycle by cycle with the native model (model/).
+// The CLI (`sds920 reproduce`) and the tests call this one function.
+//
+// Known inaccuracies: PENUP/PENDOWN are called without arguments and the run-time's
+// argument check answers ERR ARGN; the operator answers every run-time error halt with
+// RUN (counted in `error_halts`), as the memo's operator would have.
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace sds::listings {
+
+struct ReproduceOptions {
+  std::string mode = "idp";             // "idp" or "odp"
+  int cycles = 40;                      // odp: engine cycles to run
+  std::filesystem::path out;            // where to write the results (none if empty)
+  std::filesystem::path root;           // the source tree (listings/, fortran/runtime/)
+  std::ostream* progress = nullptr;     // a line per engine cycle / typeout
+  std::ostream* typewriter = nullptr;   // the typewriter's paper as it is typed
+};
+
+struct CycleTime {
+  int cycle;
+  double emulated_s;  // 920 time at the cycle's RPM typeout
+  double host_s;
+  int rpm;            // as typed
+  double y_odp, pb_odp;
+};
+
+struct ReproduceResult {
+  bool ok = false;
+  std::string message;     // why not, when !ok
+  std::string map;         // the loader's memory map
+  std::string transcript;  // everything the typewriter typed
+  double emulated_s = 0, host_s = 0;
+  int error_halts = 0;
+  std::vector<CycleTime> cycles;
+};
+
+// Compiles listings/*.f, assembles listings/*.s and fortran/runtime/*.s, links for an
+// 8K 920 (COMMON at 17560). Throws std::runtime_error with the diagnostics on failure.
+ReproduceResult reproduce(const ReproduceOptions& o);
+
+}  // namespace sds::listings
