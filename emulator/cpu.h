@@ -15,7 +15,8 @@
 // Cpu::charge(), so the clock can be audited.
 //
 // The 920/930 differences are CpuConfig fields, chosen by CpuConfig::sds920()/sds930():
-// cycle time, carry into X bit 0 on ADD/SUB, memory-extension bits in BRM/POP marks, EOD.
+// cycle time, memory-extension bits in BRM/POP marks, EOD and the cyclic NOD. The carry
+// into X bit 0 on ADD/SUB is a field too, on in both models (see below).
 //
 // Known inaccuracies (all documented choices, sds920.md §12):
 //  - no priority interrupts (the memo's program uses none);
