@@ -17,6 +17,7 @@ void add_disasm_command(CLI::App& app); // cmd_disasm.cpp: objects, images, card
 void add_run_command(CLI::App& app);    // cmd_run.cpp: run a linked image until it halts
 void add_fortran_command(CLI::App& app);  // cmd_fortran.cpp: FORTRAN II compiler (fortran/compiler.h)
 
+void add_go_command(CLI::App& app);         // cmd_go.cpp: compile, link, run
 void add_reproduce_command(CLI::App& app);  // cmd_reproduce.cpp: the 1965 run, end to end
 
 // Exit status for a subcommand: set by the command's callback.

@@ -12,8 +12,7 @@
 #include <stdexcept>
 
 #include "emulator/machine.h"
-#include "fortran/compiler.h"
-#include "loader/assembler.h"
+#include "fortran/go.h"
 #include "loader/image.h"
 #include "loader/linker.h"
 #include "model/run.h"
@@ -23,46 +22,14 @@ namespace fs = std::filesystem;
 namespace sds::listings {
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  if (!f) throw std::runtime_error(p.string() + ": cannot read");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// The program of the memo's map (Appendix D), in its order, linked as the 920 had it.
+// The program of the memo's map (Appendix D), in its order, linked as the 920 had it
+// (8K, COMMON at 17560), with the run-time.
 loader::LinkResult build(const fs::path& root) {
-  std::vector<loader::ObjectUnit> units;
+  std::vector<fs::path> sources;
   for (const char* f : {"main.f", "intrkpmc.f", "accel.f", "timeplot.f", "conplot1.f", "xyaxes.f",
-                        "setpen.f", "penup.f", "pendown.f"}) {
-    const fs::path p = root / "listings" / f;
-    auto c = fortran::compile(slurp(p), p.string());
-    if (!c.ok()) throw std::runtime_error(c.diagnostics.format());
-    auto a = loader::assemble(c.assembly, p.string() + ".s");
-    if (!a.ok()) throw std::runtime_error(a.errors());
-    units.push_back(*a.unit);
-  }
-  std::vector<fs::path> asm_files = {root / "listings" / "dmath1.s", root / "listings" / "dacon.s"};
-  std::vector<fs::path> rt;
-  for (auto& e : fs::directory_iterator(root / "fortran" / "runtime"))
-    if (e.path().extension() == ".s") rt.push_back(e.path());
-  std::sort(rt.begin(), rt.end());
-  asm_files.insert(asm_files.end(), rt.begin(), rt.end());
-  for (auto& p : asm_files) {
-    auto a = loader::assemble(slurp(p), p.string());
-    if (!a.ok()) throw std::runtime_error(a.errors());
-    units.push_back(*a.unit);
-  }
-  loader::LinkOptions opt;
-  opt.memory_words = 8192;
-  auto l = loader::link(units, {}, opt);
-  if (!l.ok()) {
-    std::string e;
-    for (auto& s : l.errors) e += "link: " + s + "\n";
-    throw std::runtime_error(e);
-  }
-  return l;
+                        "setpen.f", "penup.f", "pendown.f", "dmath1.s", "dacon.s"})
+    sources.push_back(root / "listings" / f);
+  return fortran::build_program(sources, root / "fortran" / "runtime", 8192);
 }
 
 std::vector<double> numbers(const std::string& line) {

@@ -22,3 +22,10 @@ if(TARGET sds_loader)
     SOURCES runtime_io_test.cpp
     LIBS sds_fortran sds_loader sds_emulator)
 endif()
+
+# `sds920 go`: compile, link with the run-time and run (fortran/go.h).
+if(TARGET sds_loader)
+  sds_add_test(test_fortran_go
+    SOURCES go_test.cpp
+    LIBS sds_fortran sds_loader sds_emulator)
+endif()

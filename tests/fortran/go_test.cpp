@@ -1,0 +1,75 @@
+// `sds920 go`: compile, link with the run-time, run — through fortran/go.h.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fortran/go.h"
+
+namespace fs = std::filesystem;
+using namespace sds::fortran;
+
+namespace {
+fs::path write_temp(const std::string& name, const std::string& text) {
+  fs::path p = fs::path(testing::TempDir()) / name;
+  std::ofstream(p) << text;
+  return p;
+}
+GoOptions options(std::vector<fs::path> sources) {
+  GoOptions o;
+  o.sources = std::move(sources);
+  o.runtime_dir = fs::path(SDS_SOURCE_DIR) / "fortran" / "runtime";
+  o.printer = (fs::path(testing::TempDir()) / "go-printer.txt").string();
+  return o;
+}
+}  // namespace
+
+TEST(Go, CompilesLinksAndRunsWithPauseTypeAndPrint) {
+  auto src = write_temp("go_hello.f",
+                        "      I = 3\n      X = 2.5*FLOAT(I)\n      TYPE 10, I, X\n"
+                        "   10 FORMAT($HELLO I=$I3,F8.3)\n      PAUSE 5\n      PRINT 20, X\n"
+                        "   20 FORMAT(5H X = F10.4)\n      STOP\n      END\n");
+  std::ostringstream tty, err;
+  GoResult r = go(options({src}), tty, err);
+  ASSERT_TRUE(r.ok) << r.error << err.str();
+  EXPECT_EQ(r.status, 0);
+  EXPECT_NE(r.typed.find("HELLO I=  3   7.500"), std::string::npos) << r.typed;
+  EXPECT_NE(r.typed.find("*STOP*"), std::string::npos);
+  EXPECT_NE(err.str().find("PAUSE 5"), std::string::npos);
+  std::ifstream pf(fs::path(testing::TempDir()) / "go-printer.txt");
+  std::stringstream printed;
+  printed << pf.rdbuf();
+  EXPECT_NE(printed.str().find("X =     7.5000"), std::string::npos) << printed.str();
+  EXPECT_NE(r.map.find("MAIN\t"), std::string::npos) << r.map;
+  EXPECT_GT(r.emulated_s, 0.0);
+}
+
+TEST(Go, CardsFeedRead) {
+  auto src = write_temp("go_read.f", "      READ 10, N, A\n   10 FORMAT(I5,F10.2)\n      B = A*FLOAT(N)\n"
+                                     "      TYPE 20, B\n   20 FORMAT($B => $F8.2)\n      STOP\n      END\n");
+  auto deck = write_temp("go_read.txt", "    4     2.25\n");
+  GoOptions o = options({src});
+  o.cards = deck.string();
+  std::ostringstream tty, err;
+  GoResult r = go(o, tty, err);
+  ASSERT_TRUE(r.ok) << r.error << err.str();
+  EXPECT_NE(r.typed.find("B =>     9.00"), std::string::npos) << r.typed;
+}
+
+TEST(Go, ASyntaxErrorIsLocatedAndNothingRuns) {
+  auto src = write_temp("go_bad.f", "      X = (1.+\n      END\n");
+  std::ostringstream tty, err;
+  GoResult r = go(options({src}), tty, err);
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.error.find("go_bad.f:1:15:"), std::string::npos) << r.error;
+  EXPECT_TRUE(r.typed.empty());
+}
+
+TEST(Go, AMissingFileIsAnError) {
+  std::ostringstream tty, err;
+  GoResult r = go(options({fs::path(testing::TempDir()) / "no-such.f"}), tty, err);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("no-such.f: cannot read"), std::string::npos) << r.error;
+}
