@@ -15,6 +15,11 @@
 // than compiled, so a change of code generation is not caught here.
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <fstream>
+
+#include "fortran/go.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -680,59 +685,17 @@ struct CorpusRun {
 
 CorpusRun run_fortran(const std::string& source, const std::string& name) {
   CorpusRun cr;
-  auto c = compile(source, name);
-  if (!c.ok()) {
-    cr.error = "compile: " + c.diagnostics.format();
-    return cr;
-  }
-  std::vector<loader::ObjectUnit> units;
-  const std::string& text = c.assembly;
-  std::size_t at = 0;
-  while ((at = text.find("IDENT", at)) != std::string::npos) {
-    std::size_t line_start = text.rfind('\n', at);
-    line_start = line_start == std::string::npos ? 0 : line_start + 1;
-    std::size_t next = text.find("IDENT", at + 5);
-    std::size_t next_start = next == std::string::npos ? text.size() : text.rfind('\n', next) + 1;
-    auto a = loader::assemble(text.substr(line_start, next_start - line_start), name + ".s");
-    if (!a.ok()) {
-      cr.error = "assemble: " + a.errors();
-      return cr;
-    }
-    units.push_back(*a.unit);
-    at = next == std::string::npos ? text.size() : next;
-  }
-  // The resident units, then the library decks: a math*.s deck with absolute words (a
-  // transfer-vector slot such as 0230) is loaded too, the others are pulled by name.
-  std::vector<std::string> resident = {"stmt.s", "io.s", "fmt.s", "conv.s", "fp.s", "math.s"};
-  std::vector<std::string> decks;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(SDS_SOURCE_DIR) + "/fortran/runtime")) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind("math", 0) != 0 || e.path().extension() != ".s" || n == "math.s") continue;
-    (slurp(e.path().string()).find("AORG") != std::string::npos ? resident : decks).push_back(n);
-  }
-  std::sort(decks.begin(), decks.end());
-  std::vector<loader::ObjectUnit> library;
-  for (const std::string& f : resident) {
-    const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + f;
-    auto r = loader::assemble(slurp(path), path);
-    if (!r.ok()) {
-      cr.error = r.errors();
-      return cr;
-    }
-    units.push_back(*r.unit);
-  }
-  for (const std::string& f : decks) {
-    const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + f;
-    auto r = loader::assemble(slurp(path), path);
-    if (!r.ok()) {
-      cr.error = r.errors();
-      return cr;
-    }
-    library.push_back(*r.unit);
-  }
-  auto l = loader::link(units, library);
-  if (!l.ok()) {
-    cr.error = "link: " + l.errors.front();
+  // The same toolchain as `sds920 go` (fortran/go.h): compile, assemble, link with the
+  // run-time's resident units and library decks.
+  std::string file;
+  for (char c : name) file += std::isalnum(static_cast<unsigned char>(c)) || c == '.' ? c : '_';
+  const std::filesystem::path path = std::filesystem::path(testing::TempDir()) / (file.substr(0, 60) + ".f");
+  std::ofstream(path) << source;
+  loader::LinkResult l;
+  try {
+    l = build_program({path}, std::filesystem::path(SDS_SOURCE_DIR) / "fortran" / "runtime");
+  } catch (const std::exception& e) {
+    cr.error = e.what();
     return cr;
   }
   std::ostringstream out, err;
