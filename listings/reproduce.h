@@ -13,9 +13,8 @@
 // number of engine cycles, and compared cycle by cycle with the native model (model/).
 // The CLI (`sds920 reproduce`) and the tests call this one function.
 //
-// Known inaccuracies: PENUP/PENDOWN are called without arguments and the run-time's
-// argument check answers ERR ARGN; the operator answers every run-time error halt with
-// RUN (counted in `error_halts`), as the memo's operator would have.
+// The operator answers a run-time error halt (ERR ...) with RUN, as the memo's operator
+// would have, and counts it in `error_halts` (none in either procedure).
 #pragma once
 
 #include <filesystem>

@@ -421,13 +421,18 @@ SDMARK   DATA  0
 SDSLOT   DATA  0
 SDW      DATA  0
 *
+* 202SYS: every actual consumed, else ERR ARGN. Either way the table is then empty
+* (015 <- 071), so that a later CALL without arguments, which writes no table word and
+* so never resets the write pointer, does not find the previous call's actuals there [I].
 ARGCHK   DATA  0
          LDA   016
          SKE   015
          BRU   ACBAD
-         BRR   ARGCHK
+         BRU   ACDONE
 ACBAD    BRM   0401
          DATA  'ARGN'
+ACDONE   LDA   071
+         STA   015
          BRR   ARGCHK
 *
 * ---- DO with a non-unit step (5.4): A = step, operand = limit, next word = address of the

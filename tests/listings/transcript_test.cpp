@@ -4,8 +4,7 @@
 //
 // Known inaccuracies: the ODP line differs from the transcript in the last digit of
 // Y(2) and PB (NOTES.md A19), so it is compared with a tolerance of 2 units of the last
-// typed digit. PENUP/PENDOWN, called without arguments, produce ERR ARGN halts that the
-// operator answers with RUN; their count is printed, not asserted.
+// typed digit.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,7 +49,8 @@ TEST(Transcript, InnerDeadPointStartAsTheMemoTypedIt) {
   auto r = sds::listings::reproduce(opt);
   ASSERT_TRUE(r.ok) << r.message;
   const std::string& o = r.transcript;
-  std::cout << "  920 time " << r.emulated_s << " s, " << r.error_halts << " run-time error halts\n";
+  std::cout << "  920 time " << r.emulated_s << " s\n";
+  EXPECT_EQ(r.error_halts, 0) << o;  // no ERR halts: every CALL passes what it should
 
   // The map: COMMON 77560-77777 as the memo's (C at 77610, D at 77560).
   EXPECT_NE(r.map.find("77610 C\t77600 A\t77570 B\t77560 D"), std::string::npos) << r.map;
@@ -88,6 +88,7 @@ TEST(Transcript, OuterDeadPointStartAgreesWithTheNativeModel) {
   auto r = sds::listings::reproduce(opt);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.cycles.size(), 40u);
+  EXPECT_EQ(r.error_halts, 0) << r.transcript;
   sds::model::RunOptions mo;
   mo.cycles = 40;
   auto native = sds::model::run_odp_start<double>(sds::model::appendix_e_deck(), mo);
