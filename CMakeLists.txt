@@ -25,6 +25,11 @@ endif()
 if(SDS_SANITIZE)
   target_compile_options(sds_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(sds_warnings INTERFACE -fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # g++ 12 with the sanitizers reports std::regex's std::function members as "maybe
+    # uninitialized" (a known false positive of -O1 + ASan instrumentation).
+    target_compile_options(sds_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # Where the shared material (SIMH scripts, SDS decks, references) sits: ../shared beside
