@@ -21,6 +21,7 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--out", o.out, "directory for map.txt, typewriter.txt, timing.json, pictures");
   cmd->add_option("--root", o.root, "the source tree holding listings/ and fortran/runtime/");
   cmd->add_flag("--quiet", quiet, "do not echo the typewriter");
+  cmd->add_flag("--profile", o.profile, "charge the 920's time to what it was spent on (profile.txt)");
   cmd->callback([] {
     if (o.out.empty()) o.out = "reproduce-" + o.mode;
     if (!quiet) o.typewriter = &std::cout;
@@ -32,13 +33,17 @@ void add_reproduce_command(CLI::App& app) {
       return;
     }
     std::cout << "\n" << r.map << "\n";
+    if (o.profile) std::cout << r.profile << "\n";
     std::printf("920 time %.1f s (%.2f min)", r.emulated_s, r.emulated_s / 60);
     if (r.cycles.size() >= 2) {
       const double per = (r.cycles.back().emulated_s - r.cycles.front().emulated_s) / (r.cycles.size() - 1);
       std::printf(", %.1f s = %.2f min per engine cycle (memo: about 2.5 min)", per, per / 60);
     }
     std::printf("; host %.2f s", r.host_s);
-    if (!r.cycles.empty()) std::printf(", %.1f ms per engine cycle", 1e3 * r.host_s / r.cycles.size());
+    if (r.cycles.size() >= 2) {
+      const double per = (r.cycles.back().host_s - r.cycles.front().host_s) / (r.cycles.size() - 1);
+      std::printf(", %.1f ms per engine cycle", 1e3 * per);
+    }
     std::printf("; %d run-time error halts answered with RUN; results in %s\n", r.error_halts,
                 o.out.string().c_str());
   });

@@ -71,7 +71,7 @@ std::vector<HistoryEntry> Cpu::history(std::size_t n) const {
 
 Stop Cpu::run(std::uint64_t max_instructions, Cycle cycle_limit) {
   interrupt_requested_ = false;
-  if (breakpoint_count_ || !history_.empty() || cycle_limit)
+  if (breakpoint_count_ || !history_.empty() || profiler_)
     return run_loop<true>(max_instructions, cycle_limit);
   return run_loop<false>(max_instructions, cycle_limit);
 }
@@ -133,7 +133,7 @@ Cpu::Exec Cpu::io_wait(const IoStatus& st, Word loc) {
     case IoStatus::Wait:
       // Interlocked buffer instruction: the CPU stands still until the device is ready,
       // then executes the instruction again.
-      cycles_ = std::max(cycles_, st.until);
+      wait_until(st.until);
       r_.p = loc;
       if (interrupt_requested_) return stop(StopReason::Interrupted, loc);
       return Exec::Next;
@@ -333,13 +333,15 @@ Cpu::Exec Cpu::execute_target(Word inst, Word loc, int exu_depth) {
   return execute(inst, loc, exu_depth);
 }
 
-// The hot loop. kDebug adds breakpoints, history and the cycle limit; the plain loop
-// checks only its instruction budget, and the host's stop request once per chunk.
-// `instructions` counts fetches from P: an EXU and its target count as one.
+// The hot loop. kDebug adds breakpoints, history and the profile; both loops check the
+// instruction budget, the cycle limit (one compare per instruction, so that a program
+// can be run in slices of emulated time at full speed) and, once per chunk, the host's
+// stop request. `instructions` counts fetches from P: an EXU and its target count as one.
 template <bool kDebug>
 Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
   constexpr std::uint64_t kChunk = 4096;
   stop_ = Stop{};
+  if (!cycle_limit) cycle_limit = ~Cycle{0};
   bool first = true;  // a run that starts on a breakpoint executes it (as SIMH does)
   while (budget) {
     if (interrupt_requested_) return stop(StopReason::Interrupted, r_.p), stop_;
@@ -347,10 +349,14 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
     std::uint64_t left = chunk;
     while (left) {
       const Word loc = r_.p;
+      if (cycles_ >= cycle_limit) {
+        instructions_ += chunk - left;
+        return stop(StopReason::CycleLimit, loc), stop_;
+      }
       if constexpr (kDebug) {
-        if ((!first && breakpoints_[loc]) || (cycle_limit && cycles_ >= cycle_limit)) {
+        if (!first && breakpoints_[loc]) {
           instructions_ += chunk - left;
-          return stop(breakpoints_[loc] && !first ? StopReason::Breakpoint : StopReason::CycleLimit, loc), stop_;
+          return stop(StopReason::Breakpoint, loc), stop_;
         }
         first = false;
       }
@@ -360,7 +366,9 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
       Exec e;
       if constexpr (kDebug) {
         const Registers before = r_;
+        const Cycle c0 = cycles_, w0 = waited_;
         e = execute(inst, loc, 0);
+        if (profiler_) profiler_->charge(loc, cycles_ - c0, waited_ - w0);
         if (!history_.empty()) {
           history_[history_next_] = {loc, inst, before.a, before.b, before.x, last_ea_, before.ov};
           history_next_ = (history_next_ + 1) % history_.size();

@@ -34,6 +34,7 @@
 #include "emulator/bus.h"
 #include "emulator/isa.h"
 #include "emulator/memory.h"
+#include "emulator/profile.h"
 
 namespace sds {
 
@@ -138,10 +139,16 @@ class Cpu {
   // The last `n` entries, oldest first.
   std::vector<HistoryEntry> history(std::size_t n) const;
 
+  // A profiler (profile.h) fed every instruction's cycles; nullptr turns it off. Runs
+  // take the debug loop while one is set. An EXU's target counts at the EXU.
+  void set_profiler(Profiler* p) { profiler_ = p; }
+  // Cycles spent standing at interlocked buffer instructions (a share of cycles()).
+  Cycle waited_cycles() const { return waited_; }
+
   Cycle cycles() const { return cycles_; }
   std::uint64_t instructions() const { return instructions_; }
   double seconds() const { return static_cast<double>(cycles_) * cfg_.cycle_us * 1e-6; }
-  void reset_clock() { cycles_ = 0, instructions_ = 0; }
+  void reset_clock() { cycles_ = 0, instructions_ = 0, waited_ = 0; }
   // Power-on reset: registers cleared, OV off, interrupts off; memory and clock kept.
   void reset();
 
@@ -168,8 +175,12 @@ class Cpu {
   Exec system_sks(Word inst, Word loc);
   Exec system_eom(Word inst, Word loc);
 
-  // The one place where time is charged.
+  // The one place where time is charged: n cycles of work, or standing still until a
+  // device is ready at cycle `until`.
   void charge(unsigned n) { cycles_ += n; }
+  void wait_until(Cycle until) {
+    if (until > cycles_) waited_ += until - cycles_, cycles_ = until;
+  }
 
   CpuConfig cfg_;
   Registers r_;
@@ -191,6 +202,8 @@ class Cpu {
   std::size_t history_next_ = 0;
   std::size_t history_filled_ = 0;
   Word last_ea_ = 0;
+  Profiler* profiler_ = nullptr;
+  Cycle waited_ = 0;
 };
 
 }  // namespace sds

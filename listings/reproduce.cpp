@@ -12,7 +12,9 @@
 #include <stdexcept>
 
 #include "emulator/machine.h"
+#include "emulator/profile.h"
 #include "fortran/go.h"
+#include "fortran/runtime_abi.h"
 #include "loader/image.h"
 #include "loader/linker.h"
 #include "model/run.h"
@@ -43,24 +45,29 @@ std::vector<double> numbers(const std::string& line) {
   return v;
 }
 
-// A typewriter stream that also echoes what it is given.
-class Tee : public std::stringbuf {
+// The typewriter's paper: kept as one growing string (the operator's watch reads it
+// every kPoll seconds of 920 time without copying it), echoed as it is typed.
+class Tee : public std::streambuf {
  public:
   explicit Tee(std::ostream* echo) : echo_(echo) {}
-  std::string text() const { return str(); }
+  const std::string& text() const { return text_; }
 
  protected:
   int overflow(int c) override {
-    if (echo_ && c != EOF) echo_->put(static_cast<char>(c)), echo_->flush();
-    return std::stringbuf::overflow(c);
+    if (c == EOF) return 0;
+    text_.push_back(static_cast<char>(c));
+    if (echo_) echo_->put(static_cast<char>(c)), echo_->flush();
+    return c;
   }
   std::streamsize xsputn(const char* s, std::streamsize n) override {
+    text_.append(s, static_cast<std::size_t>(n));
     if (echo_) echo_->write(s, n), echo_->flush();
-    return std::stringbuf::xsputn(s, n);
+    return n;
   }
 
  private:
   std::ostream* echo_;
+  std::string text_;
 };
 
 struct Session {
@@ -69,7 +76,7 @@ struct Session {
   std::ostringstream err;
   Machine m{tty, err};
   explicit Session(std::ostream* echo) : buf(echo) {}
-  std::string text() const { return buf.text(); }
+  const std::string& text() const { return buf.text(); }
   void sw(int n, bool on) { m.cpu().set_breakpoint_switch(n, on); }
   void keys(const std::string& t) { m.console().execute("type \"" + t + "\\r\""); }
 };
@@ -114,7 +121,7 @@ void run_idp(Session& s, ReproduceResult& r, std::ostream* progress) {
   double t_mark = 0;
   bool done = false;
   auto watch = [&] {
-    const std::string o = s.text();
+    const std::string& o = s.text();
     switch (phase) {
       case SetSw1Later:  // 11: any moment of the power stroke (191 tests S SW 1 every step)
         if (s.m.cpu().seconds() - t_mark > 3.0) s.sw(1, true), phase = Run;
@@ -187,12 +194,12 @@ void run_idp(Session& s, ReproduceResult& r, std::ostream* progress) {
 // The outer-dead-point start of memo §5.1 (odp-start.txt): cards, S SW 3 for the
 // parameter typeout, S SW 2 for the dead-point typeouts, S SW 4 reset for the ODP start.
 void run_odp(Session& s, ReproduceResult& r, int cycles, std::ostream* progress,
-             const std::chrono::steady_clock::time_point t0) {
+             const std::chrono::steady_clock::time_point t0, Profiler* prof) {
   s.sw(4, true);
   std::size_t scanned = 0;
   double last_y = 0, last_pb = 0;
   auto watch = [&] {
-    const std::string o = s.text();
+    const std::string& o = s.text();
     for (std::size_t nl; (nl = o.find('\n', scanned)) != std::string::npos; scanned = nl + 1) {
       const std::string line = o.substr(scanned, nl - scanned);
       if (line.find("ODP") != std::string::npos) {
@@ -205,6 +212,7 @@ void run_odp(Session& s, ReproduceResult& r, int cycles, std::ostream* progress,
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                     v.empty() ? 0 : static_cast<int>(v[0]), last_y, last_pb};
         r.cycles.push_back(c);
+        if (prof && r.cycles.size() == 1) prof->clear();  // profile whole cycles only
         if (progress)
           *progress << "[reproduce] cycle " << c.cycle << ": " << c.rpm << " RPM, 920 time " << c.emulated_s
                     << " s, host " << c.host_s << " s\n";
@@ -225,6 +233,137 @@ void run_odp(Session& s, ReproduceResult& r, int cycles, std::ostream* progress,
     else if (n < 0) ++r.error_halts;
     else throw std::runtime_error("PAUSE " + std::to_string(n) + " is not in the ODP procedure");
   }
+}
+
+// ---------------------------------------------------------------- where the time goes
+// The regions of the profile (emulator/profile.h): every compiled unit a caller, the main
+// program cut into its sections at the statement labels that begin them (the compiler's
+// ZZLnnn), the library functions as functions, the run-time decks and the POP vector
+// as leaves.
+struct Sections {
+  std::vector<int> program;  // kProgram regions, in address order
+  std::vector<int> functions;
+  int fp = -1, pops = -1, stmt = -1;
+  std::vector<int> io;  // IO FMT CONV: formatting and the typewriter's buffer
+  std::vector<std::pair<std::string, Word>> entries;  // the functions' first words
+};
+
+Sections profile_regions(Profiler& p, const loader::LinkResult& l) {
+  Sections s;
+  s.pops = p.add_region("POP vector", fortran::abi::kPopVectorFirst, fortran::abi::kPopVectorLast, Profiler::kLeaf);
+  for (const loader::PlacedUnit& u : l.units) {
+    if (!u.size) continue;
+    const Word last = u.origin + u.size - 1;
+    const std::string& n = u.name;
+    if (n == "FP" || n == "MATH") {
+      const int id = p.add_region(n, u.origin, last, Profiler::kLeaf);
+      if (n == "FP") s.fp = id;
+      else s.functions.push_back(id);  // helpers the functions share
+    } else if (n == "STMT") {
+      s.stmt = p.add_region(n, u.origin, last, Profiler::kLeaf);
+    } else if (n == "IO" || n == "FMT" || n == "CONV") {
+      s.io.push_back(p.add_region(n, u.origin, last, Profiler::kLeaf));
+    } else if (u.from_library || fs::path(u.source).filename().string().rfind("math", 0) == 0) {
+      s.functions.push_back(p.add_region(n, u.origin, last, Profiler::kFunction));
+      s.entries.emplace_back(n, u.origin);
+    } else if (n == "MAIN") {
+      // memo Appendix B's order: read-in (100-128), compression stroke (129-172), IDP
+      // (173-184), power stroke (185-225), ODP (229-250), subsections (301-).
+      const std::pair<const char*, const char*> cuts[] = {
+          {"", "MAIN read-in"},
+          {"ZZL129", "MAIN compression stroke"},
+          {"ZZL173", "MAIN IDP calculations"},
+          {"ZZL185", "MAIN power stroke"},
+          {"ZZL229", "MAIN ODP calculations"},
+          {"ZZL301", "MAIN operator subsections, output"}};
+      const Word end = u.base ? *u.base : last + 1;  // code ends where the variables begin
+      std::vector<std::pair<Word, std::string>> at;
+      for (const auto& [label, name] : cuts) {
+        auto it = u.labels.find(label);
+        if (*label && it == u.labels.end()) throw std::runtime_error(std::string("MAIN has no label ") + label);
+        at.emplace_back(*label ? it->second : u.origin, name);
+      }
+      for (std::size_t i = 0; i < at.size(); ++i) {
+        const Word to = i + 1 < at.size() ? at[i + 1].first : end;
+        if (to > at[i].first) s.program.push_back(p.add_region(at[i].second, at[i].first, to - 1, Profiler::kProgram));
+      }
+    } else {
+      s.program.push_back(p.add_region(n, u.origin, last, Profiler::kProgram));
+    }
+  }
+  return s;
+}
+
+std::string profile_report(const Profiler& p, const Sections& sec, double cycle_us, int engine_cycles) {
+  const auto& regs = p.regions();
+  const int nr = static_cast<int>(regs.size());
+  const double total = static_cast<double>(p.total());
+  const double per = engine_cycles > 0 ? engine_cycles : 1;
+  auto secs = [&](double c) { return c * cycle_us * 1e-6; };
+  std::ostringstream o;
+  char line[160];
+  auto row = [&](const std::string& what, double c) {
+    std::snprintf(line, sizeof line, "  %-44s %9.1f s %6.1f %%  %8.2f s\n", what.c_str(), secs(c),
+                  total > 0 ? 100 * c / total : 0, secs(c) / per);
+    o << line;
+  };
+  std::snprintf(line, sizeof line, "920 TIME, %s (%.1f s in all)\n\n", engine_cycles > 0
+                ? (std::to_string(engine_cycles) + " engine cycles after the first").c_str() : "the whole run",
+                secs(total));
+  o << line;
+  o << "BY WHAT THE PROGRAM WAS DOING (each part with the run-time it called)\n";
+  o << "                                                 920 time   share   per cycle\n";
+  for (int c = 0; c < nr; ++c) {
+    double sum = 0;
+    for (int f = 0; f < nr; ++f)
+      for (int r = 0; r < nr; ++r) sum += static_cast<double>(p.cycles(c, f, r));
+    if (sum > 0) row(c == 0 ? "(before the program ran)" : regs[c].name, sum);
+  }
+  // By what ran: the functions inclusive of the POPs they executed, the rest by region.
+  double fp = 0, pops = 0, stmt = 0, fmt = 0, wait = 0, code = 0, other = 0;
+  std::map<std::string, double> functions;
+  auto is = [](const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); };
+  for (int c = 0; c < nr; ++c)
+    for (int f = 0; f < nr; ++f)
+      for (int r = 0; r < nr; ++r) {
+        const Profiler::Site& s = p.cell(c, f, r);
+        if (!s.cycles) continue;
+        const double cy = static_cast<double>(s.cycles), w = static_cast<double>(s.waited);
+        wait += w;
+        if (f != 0) {
+          const std::string& n = regs[f].name;
+          functions[n == "POWER" || n == "EXP" || n == "ALOG" ? "** (POWER, EXP, ALOG)" : n] += cy - w;
+        } else if (r == sec.fp) fp += cy - w;
+        else if (r == sec.pops) pops += cy - w;
+        else if (r == sec.stmt) stmt += cy - w;
+        else if (is(sec.io, r)) fmt += cy - w;
+        else if (is(sec.program, r)) code += cy - w;
+        else other += cy - w;
+      }
+  o << "\nBY WHAT RAN (a function with the POPs it executed)\n";
+  row("floating-point POPs (FP; called by the program)", fp);
+  row("POP vector words (the BRU of every POP)", pops);
+  for (const auto& [n, c] : functions) row(n, c);
+  o << "  calls per engine cycle:";
+  for (const auto& [n, at] : sec.entries)  // BRM stores the mark in the first word, enters the second
+    if (const std::uint64_t k = p.at(at + 1).count) o << ' ' << n << ' ' << static_cast<std::uint64_t>(k / per);
+  o << "\n";
+  row("typewriter: waiting for the W buffer", wait);
+  row("typewriter: FORMAT and conversions (IO FMT CONV)", fmt);
+  row("statement run-time (STMT: calls, DO, IF, PAUSE)", stmt);
+  row("compiled code of the program units", code);
+  if (other > 0) row("other", other);
+  o << "\nPOPS EXECUTED (per engine cycle)\n";
+  int k = 0;
+  for (const fortran::abi::Pop& pop : fortran::abi::kPops) {
+    const std::uint64_t n = p.at(static_cast<Word>(pop.code)).count;
+    if (!n) continue;
+    std::snprintf(line, sizeof line, "  %s %9.0f%s", std::string(pop.name).c_str(), static_cast<double>(n) / per,
+                  (++k % 5) ? "" : "\n");
+    o << line;
+  }
+  if (k % 5) o << "\n";
+  return o.str();
 }
 
 std::string timing_json(const ReproduceOptions& o, const ReproduceResult& r, double typeout_s) {
@@ -259,6 +398,9 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     r.map = l.map;
     Session s(o.typewriter);
     loader::load_image(l.image, s.m.cpu());
+    Profiler prof;
+    Sections sections;
+    if (o.profile) sections = profile_regions(prof, l), s.m.cpu().set_profiler(&prof);
     const fs::path data = root / "listings" / "data";
     if (!o.out.empty()) {
       fs::create_directories(o.out);
@@ -269,14 +411,19 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
                                (data / "appendix-e.dat").string()))
       throw std::runtime_error("cannot attach the data decks: " + s.err.str());
     if (o.mode == "idp") run_idp(s, r, o.progress);
-    else run_odp(s, r, o.cycles, o.progress, t0);
+    else run_odp(s, r, o.cycles, o.progress, t0, o.profile ? &prof : nullptr);
     r.transcript = s.text();
     r.emulated_s = s.m.cpu().seconds();
+    r.instructions = s.m.cpu().instructions();
+    if (o.profile)
+      r.profile = profile_report(prof, sections, s.m.cpu().config().cycle_us,
+                                 o.mode == "odp" ? static_cast<int>(r.cycles.size()) - 1 : 0);
     s.m.console().execute("det all");
     r.host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!o.out.empty()) {
       write(o.out / "map.txt", r.map);
       write(o.out / "typewriter.txt", r.transcript);
+      if (o.profile) write(o.out / "profile.txt", r.profile);
       // A breakpoint typeout's time at the typewriter: its characters at the
       // typewriter's rate (the computation between its characters is not counted).
       std::size_t chars = 0, lines = 0;

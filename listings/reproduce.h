@@ -17,6 +17,7 @@
 // would have, and counts it in `error_halts` (none in either procedure).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -31,6 +32,8 @@ struct ReproduceOptions {
   std::filesystem::path root;           // the source tree (listings/, fortran/runtime/)
   std::ostream* progress = nullptr;     // a line per engine cycle / typeout
   std::ostream* typewriter = nullptr;   // the typewriter's paper as it is typed
+  bool profile = false;                 // charge the 920's time to what it was spent on
+                                        // (profile.txt; the run takes the CPU's debug loop)
 };
 
 struct CycleTime {
@@ -48,7 +51,9 @@ struct ReproduceResult {
   std::string transcript;  // everything the typewriter typed
   double emulated_s = 0, host_s = 0;
   int error_halts = 0;
+  std::uint64_t instructions = 0;  // executed by the 920
   std::vector<CycleTime> cycles;
+  std::string profile;             // the breakdown of the 920's time (with options.profile)
 };
 
 // Compiles listings/*.f, assembles listings/*.s and fortran/runtime/*.s, links for an

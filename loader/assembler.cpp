@@ -899,6 +899,9 @@ class Assembler {
     }
     if (auto it = symbols_.find("BASE"); it != symbols_.end() && it->second.defined && it->second.val.kind == Kind::Rel)
       unit_.base = static_cast<Word>(it->second.val.v);
+    for (const auto& [name, sym] : symbols_)
+      if (sym.defined && !sym.is_ref && sym.val.kind == Kind::Rel)
+        unit_.labels.push_back({name, static_cast<Word>(sym.val.v) & kAddrMask, true});
   }
 
   // ---------------------------------------------------------------- listing

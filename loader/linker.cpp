@@ -116,6 +116,7 @@ LinkResult link(const std::vector<ObjectUnit>& units, const std::vector<ObjectUn
     p.size = u.size;
     for (const ObjectWord& w : u.words) p.absolute_words += w.section == Section::Absolute;
     if (u.base) p.base = next + *u.base;
+    for (const Definition& d : u.labels) p.labels[d.name] = (next + d.value) & kAddrMask;
     if (next + u.size > r.common_base) {
       r.errors.push_back("memory overflow: " + unit_label(u) + " needs " + octal(next, 5) + "-" +
                          octal(next + u.size - 1, 5) + " but " +

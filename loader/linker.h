@@ -49,6 +49,7 @@ struct PlacedUnit {
   Word size = 0;     // words in the relocatable section
   Word absolute_words = 0;
   std::optional<Word> base;
+  std::map<std::string, Word> labels;  // the unit's relocatable labels, absolute (in memory only)
 };
 
 struct LinkResult {

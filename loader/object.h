@@ -63,6 +63,9 @@ struct ObjectUnit {
   Word common = 0;       // COMMON n: words at the top of memory this unit uses
   std::optional<Word> base;  // value (relocatable) of a symbol BASE, for the map
   std::vector<Definition> defs;
+  // Every relocatable label of the unit, DEF or not. Kept in memory only (the .rel
+  // format has no place for it, as SDS's had none): for profiles and the debugger.
+  std::vector<Definition> labels;
   std::vector<std::string> refs;
   std::vector<CommonName> common_names;
   std::vector<ObjectWord> words;
