@@ -371,7 +371,7 @@ std::string timing_json(const ReproduceOptions& o, const ReproduceResult& r, dou
   j.precision(6);
   j << "{\n  \"mode\": \"" << o.mode << "\",\n  \"machine\": \"SDS 920, 8K, 8.0 us memory cycle\",\n"
     << "  \"emulated_seconds_total\": " << r.emulated_s << ",\n  \"host_seconds_total\": " << r.host_s
-    << ",\n  \"run_time_error_halts\": " << r.error_halts << ",\n";
+    << ",\n  \"run_time_error_halts\": " << r.error_halts << ",\n  \"instructions\": " << r.instructions << ",\n";
   double per_cycle = 0;
   if (r.cycles.size() >= 2)
     per_cycle = (r.cycles.back().emulated_s - r.cycles.front().emulated_s) / double(r.cycles.size() - 1);
