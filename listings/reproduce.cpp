@@ -294,7 +294,8 @@ Sections profile_regions(Profiler& p, const loader::LinkResult& l) {
   return s;
 }
 
-std::string profile_report(const Profiler& p, const Sections& sec, double cycle_us, int engine_cycles) {
+std::string profile_report(const Profiler& p, const Sections& sec, double cycle_us, int engine_cycles,
+                           std::vector<TimeShare>& ran) {
   const auto& regs = p.regions();
   const int nr = static_cast<int>(regs.size());
   const double total = static_cast<double>(p.total());
@@ -302,17 +303,22 @@ std::string profile_report(const Profiler& p, const Sections& sec, double cycle_
   auto secs = [&](double c) { return c * cycle_us * 1e-6; };
   std::ostringstream o;
   char line[160];
+  bool by_what_ran = false;
   auto row = [&](const std::string& what, double c) {
-    std::snprintf(line, sizeof line, "  %-44s %9.1f s %6.1f %%  %8.2f s\n", what.c_str(), secs(c),
-                  total > 0 ? 100 * c / total : 0, secs(c) / per);
+    if (engine_cycles > 0)
+      std::snprintf(line, sizeof line, "  %-48s %9.1f s %6.1f %%  %8.2f s\n", what.c_str(), secs(c),
+                    total > 0 ? 100 * c / total : 0, secs(c) / per);
+    else
+      std::snprintf(line, sizeof line, "  %-48s %9.1f s %6.1f %%\n", what.c_str(), secs(c), total > 0 ? 100 * c / total : 0);
     o << line;
+    if (by_what_ran) ran.push_back({what, secs(c)});
   };
   std::snprintf(line, sizeof line, "920 TIME, %s (%.1f s in all)\n\n", engine_cycles > 0
                 ? (std::to_string(engine_cycles) + " engine cycles after the first").c_str() : "the whole run",
                 secs(total));
   o << line;
   o << "BY WHAT THE PROGRAM WAS DOING (each part with the run-time it called)\n";
-  o << "                                                 920 time   share   per cycle\n";
+  o << "                                                     920 time   share" << (engine_cycles > 0 ? "   per cycle" : "") << "\n";
   for (int c = 0; c < nr; ++c) {
     double sum = 0;
     for (int f = 0; f < nr; ++f)
@@ -341,10 +347,11 @@ std::string profile_report(const Profiler& p, const Sections& sec, double cycle_
         else other += cy - w;
       }
   o << "\nBY WHAT RAN (a function with the POPs it executed)\n";
+  by_what_ran = true;
   row("floating-point POPs (FP; called by the program)", fp);
   row("POP vector words (the BRU of every POP)", pops);
   for (const auto& [n, c] : functions) row(n, c);
-  o << "  calls per engine cycle:";
+  o << (engine_cycles > 0 ? "  calls per engine cycle:" : "  calls:");
   for (const auto& [n, at] : sec.entries)  // BRM stores the mark in the first word, enters the second
     if (const std::uint64_t k = p.at(at + 1).count) o << ' ' << n << ' ' << static_cast<std::uint64_t>(k / per);
   o << "\n";
@@ -353,7 +360,8 @@ std::string profile_report(const Profiler& p, const Sections& sec, double cycle_
   row("statement run-time (STMT: calls, DO, IF, PAUSE)", stmt);
   row("compiled code of the program units", code);
   if (other > 0) row("other", other);
-  o << "\nPOPS EXECUTED (per engine cycle)\n";
+  by_what_ran = false;
+  o << (engine_cycles > 0 ? "\nPOPS EXECUTED (per engine cycle)\n" : "\nPOPS EXECUTED\n");
   int k = 0;
   for (const fortran::abi::Pop& pop : fortran::abi::kPops) {
     const std::uint64_t n = p.at(static_cast<Word>(pop.code)).count;
@@ -417,7 +425,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     r.instructions = s.m.cpu().instructions();
     if (o.profile)
       r.profile = profile_report(prof, sections, s.m.cpu().config().cycle_us,
-                                 o.mode == "odp" ? static_cast<int>(r.cycles.size()) - 1 : 0);
+                                 o.mode == "odp" ? static_cast<int>(r.cycles.size()) - 1 : 0, r.time_by_what_ran);
+    r.profiled_s = static_cast<double>(prof.total()) * s.m.cpu().config().cycle_us * 1e-6;
     s.m.console().execute("det all");
     r.host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!o.out.empty()) {

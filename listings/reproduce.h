@@ -44,6 +44,11 @@ struct CycleTime {
   double y_odp, pb_odp;
 };
 
+struct TimeShare {
+  std::string what;
+  double seconds;  // of 920 time
+};
+
 struct ReproduceResult {
   bool ok = false;
   std::string message;     // why not, when !ok
@@ -54,6 +59,8 @@ struct ReproduceResult {
   std::uint64_t instructions = 0;  // executed by the 920
   std::vector<CycleTime> cycles;
   std::string profile;             // the breakdown of the 920's time (with options.profile)
+  std::vector<TimeShare> time_by_what_ran;  // its "by what ran" rows; they add up to profiled_s
+  double profiled_s = 0;           // 920 time profiled (odp: from the first RPM typeout on)
 };
 
 // Compiles listings/*.f, assembles listings/*.s and fortran/runtime/*.s, links for an

@@ -19,5 +19,9 @@ if(TARGET sds_loader AND TARGET sds_fortran)
       SOURCES transcript_test.cpp
       LIBS sds_listings
       LABELS slow)
+    # Where the 920's time goes (reproduce --profile), on the IDP start (about 1 s).
+    sds_add_test(test_listings_profile
+      SOURCES profile_test.cpp
+      LIBS sds_listings)
   endif()
 endif()
