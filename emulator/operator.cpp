@@ -111,12 +111,37 @@ std::string Operator::parse(const std::string& text, const std::string& name) {
         return bad("limit " + what + ": not a number: '" + v + "'");
       }
     } else if (kw == "on") {
-      std::istringstream ls(rest);
-      std::string what, v;
-      ls >> what >> v;
       Block b;
       b.line = n;
-      if (what == "pause") {
+      std::string spec = rest;
+      if (spec.rfind("typed", 0) == 0) {  // on typed "TEXT" [N] [once]
+        b.kind = Block::Typed;
+        std::string r = trim(spec.substr(5));
+        std::size_t close = 1;
+        while (close < r.size() && (r[close] != '"' || r[close - 1] == '\\')) ++close;
+        if (r.empty() || r[0] != '"' || close >= r.size() || !quoted(r.substr(0, close + 1), b.text) || b.text.empty())
+          return bad("on typed needs a quoted text: on typed \"TEXT\" [N] [once]");
+        spec = r.substr(close + 1);
+        has_typed_ = true;
+      }
+      std::istringstream ls(spec);
+      std::vector<std::string> w;
+      for (std::string t; ls >> t;) w.push_back(t);
+      if (!w.empty() && w.back() == "once") b.once = true, w.pop_back();
+      const std::string what = b.kind == Block::Typed ? "typed" : (w.empty() ? "" : w[0]);
+      const std::string v = b.kind == Block::Typed ? (w.empty() ? "" : w[0]) : (w.size() > 1 ? w[1] : "");
+      if (w.size() > (b.kind == Block::Typed ? 1u : 2u)) return bad("on " + what + ": unexpected '" + w.back() + "'");
+      if (b.kind == Block::Typed) {
+        b.value = 1;
+        if (!v.empty()) {
+          try {
+            b.value = static_cast<Word>(std::stoul(v));
+          } catch (...) {
+            return bad("on typed: the occurrence must be a number: '" + v + "'");
+          }
+          if (b.value == 0) return bad("on typed: the occurrence counts from 1");
+        }
+      } else if (what == "pause") {
         b.kind = Block::Pause;
         try {
           b.value = static_cast<Word>(std::stoul(v));  // decimal, as written in FORTRAN
@@ -131,7 +156,7 @@ std::string Operator::parse(const std::string& text, const std::string& name) {
       } else if (what == "any") {
         b.kind = Block::Any;
       } else {
-        return bad("unknown stop '" + what + "' (pause N, halt [P], error, any)");
+        return bad("unknown stop '" + what + "' (pause N, halt [P], error, any, typed \"TEXT\")");
       }
       blocks_.push_back(b);
       cur = &blocks_.back();
@@ -161,35 +186,83 @@ std::string Operator::parse(const std::string& text, const std::string& name) {
       } else if (kw == "do") {
         a.kind = Action::Console;
         a.text = rest;
+      } else if (kw == "wait") {
+        // Only while the machine runs: a halted 920 does not advance its clock.
+        if (cur->kind != Block::Typed) return bad("wait belongs in an 'on typed' block (the machine is halted here)");
+        a.kind = Action::Wait;
+        try {
+          a.seconds = std::stod(rest);
+        } catch (...) {
+          return bad("wait needs seconds of emulated time: '" + rest + "'");
+        }
+        if (a.seconds <= 0) return bad("wait needs a positive time");
       } else {
-        return bad("unknown action '" + kw + "' (switch, set, reset, type, run, stop, do)");
+        return bad("unknown action '" + kw + "' (switch, set, reset, type, run, stop, do, wait)");
       }
+      if (cur->kind == Block::Typed && a.kind == Action::Run)
+        return bad("run in an 'on typed' block: the machine is already running");
       cur->actions.push_back(a);
     }
   }
   return {};
 }
 
-const Operator::Block* Operator::match(const Stop& s) const {
+Operator::Block* Operator::match(const Stop& s) {
   const CoreMemory& mem = m_.cpu().memory();
   const bool halt = s.reason == StopReason::Halt;
   const Word next = mem.read(s.p);
   const bool pause = halt && opcode_of(next) == 020 && !(next & (kIndexBit | kIndirectBit | kPopBit));
   const bool error = s.reason == StopReason::IoError || s.reason == StopReason::IoStall ||
                      s.reason == StopReason::Unassigned || s.reason == StopReason::IndirectLimit;
-  for (const Block& b : blocks_) {
+  for (Block& b : blocks_) {
+    if (b.used) continue;
+    bool hit = false;
     switch (b.kind) {
-      case Block::Pause: if (pause && (next & kAddrMask) == b.value) return &b; break;
-      case Block::Halt: if (halt && s.p == b.value) return &b; break;
-      case Block::AnyHalt: if (halt) return &b; break;
-      case Block::Error: if (error) return &b; break;
-      case Block::Any: return &b;
+      case Block::Pause: hit = pause && (next & kAddrMask) == b.value; break;
+      case Block::Halt: hit = halt && s.p == b.value; break;
+      case Block::AnyHalt: hit = halt; break;
+      case Block::Error: hit = error; break;
+      case Block::Any: hit = true; break;
+      case Block::Typed: break;  // the paper, not a stop (watch_paper)
+    }
+    if (hit) {
+      b.used = b.once;
+      return &b;
     }
   }
   return nullptr;
 }
 
-bool Operator::act(const Block& b) {
+// Each occurrence of a text on the paper goes to the first `on typed` block for that
+// text that is not used up (file order), so a run of `once` blocks answers the program's
+// prompts one by one; a block fires at its N-th occurrence.
+Operator::Outcome Operator::watch_paper(bool& fired) {
+  fired = false;
+  const std::string& paper = m_.typewriter().printed();
+  for (Block& b : blocks_) {
+    if (b.kind != Block::Typed || b.used) continue;
+    std::size_t& at = typed_at_[b.text];
+    for (std::size_t p; !b.used && (p = paper.find(b.text, at)) != std::string::npos;) {
+      at = p + b.text.size();
+      // The first unused block for this text gets the occurrence; it may not be `b`.
+      Block* owner = nullptr;
+      for (Block& o : blocks_)
+        if (o.kind == Block::Typed && !o.used && o.text == b.text) {
+          owner = &o;
+          break;
+        }
+      if (++owner->seen < owner->value) continue;
+      owner->seen = 0;
+      owner->used = owner->once;
+      fired = true;
+      log_ << "\n[operator: typed \"" << owner->text << "\" at " << m_.cpu().seconds() << " s]\n";
+      if (act(*owner) == Outcome::End) return Outcome::End;
+    }
+  }
+  return Outcome::Hold;
+}
+
+Operator::Outcome Operator::act(Block& b) {
   bool run = false;
   for (const Action& a : b.actions) {
     switch (a.kind) {
@@ -201,18 +274,25 @@ bool Operator::act(const Block& b) {
         std::string err;
         if (!m_.typewriter().type(a.text, m_.cpu().cycles(), err)) {
           log_ << name_ << ":" << b.line << ": " << err << '\n';
-          return false;
+          return Outcome::End;
         }
         break;
       }
       case Action::Console:
-        if (!m_.console().execute(a.text)) return false;
+        if (!m_.console().execute(a.text)) return Outcome::End;
         break;
+      case Action::Wait: {
+        if (!pending_.empty()) break;  // the machine already stopped during an earlier wait
+        const Cycle until = m_.cpu().cycles() + static_cast<Cycle>(a.seconds * 1e6 / m_.cpu().config().cycle_us);
+        Stop s = m_.run(until);
+        if (s.reason != StopReason::CycleLimit) pending_.push_back(s);  // handled after the block
+        break;
+      }
       case Action::Run: run = true; break;
-      case Action::Stop: return false;
+      case Action::Stop: return Outcome::End;
     }
   }
-  return run;
+  return run ? Outcome::Run : Outcome::Hold;
 }
 
 bool Operator::start() {
@@ -246,12 +326,30 @@ int Operator::run() {
   if (!typed_.empty()) m_.expect(typed_);
   const double us = m_.cpu().config().cycle_us;
   const Cycle limit = max_seconds_ > 0 ? static_cast<Cycle>(max_seconds_ * 1e6 / us) : 0;
+  // With `on typed` blocks the operator reads the paper every 0.05 s of emulated time.
+  const Cycle slice = has_typed_ ? static_cast<Cycle>(0.05 * 1e6 / us) : 0;
   for (;;) {
-    Stop s = m_.run(limit);
+    Stop s;
+    if (!pending_.empty()) {
+      s = pending_.front();
+      pending_.erase(pending_.begin());
+    } else {
+      Cycle until = limit;
+      if (slice && (!limit || m_.cpu().cycles() + slice < limit)) until = m_.cpu().cycles() + slice;
+      s = m_.run(until);
+    }
     if (m_.expect_fired()) {
       log_ << "\n[operator: typed \"" << typed_ << "\" after " << halts_ << " halts, "
            << m_.cpu().seconds() << " s]\n";
       return 0;
+    }
+    if (has_typed_) {
+      bool fired = false;
+      if (watch_paper(fired) == Outcome::End) return 0;
+      if (!pending_.empty() && s.reason == StopReason::CycleLimit) continue;  // a wait's stop comes next
+      if (s.reason == StopReason::CycleLimit && !(limit && m_.cpu().cycles() >= limit)) continue;
+      // The program asked for a key that the block just typed: it goes on reading.
+      if (s.reason == StopReason::IoStall && m_.typewriter().pending_keys() > 0) continue;
     }
     log_ << '\n' << m_.console().stop_message(s) << '\n';
     if (s.reason == StopReason::CycleLimit) {
@@ -264,12 +362,12 @@ int Operator::run() {
       log_ << "[operator: " << halts_ << " halts]\n";
       return 0;
     }
-    const Block* b = match(s);
+    Block* b = match(s);
     if (!b) {
       log_ << "[operator: no procedure for this stop]\n";
       return 1;
     }
-    if (!act(*b)) return 0;
+    if (act(*b) != Outcome::Run) return 0;
   }
 }
 

@@ -13,6 +13,12 @@
 //     run                           <- press RUN
 //   on halt 00224                   <- a HLT leaving P = 00224 (octal)
 //     stop
+//   on pause 3 once                 <- answers one PAUSE 3 only (the next one falls
+//     run                              through to a later block)
+//   on typed "L,C[L]" once          <- as soon as the typewriter has printed this,
+//     type "8,3.27,"                   without a stop: the machine keeps running
+//     wait 1                        <- let it run 1 s of emulated time
+//     switch 1 on
 //
 //   Operator op(machine, std::cout);
 //   std::string err = op.load("run.op");       // "run.op:7: unknown action 'swich'"
@@ -25,6 +31,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -48,21 +55,30 @@ class Operator {
   unsigned halts() const { return halts_; }
 
   struct Action {
-    enum Kind { Switch, Type, Run, Stop, Console } kind;
+    enum Kind { Switch, Type, Run, Stop, Console, Wait } kind;
     int n = 0;
     bool on = false;
     std::string text;
+    double seconds = 0;  // Wait
   };
   struct Block {
-    enum Kind { Pause, Halt, AnyHalt, Error, Any } kind;
-    Word value = 0;
+    enum Kind { Pause, Halt, AnyHalt, Error, Any, Typed } kind;
+    Word value = 0;         // Pause: N; Halt: P; Typed: the occurrence that fires it
+    std::string text;       // Typed
+    bool once = false;      // answers one stop / fires once, then is skipped
+    bool used = false;
+    std::size_t scan = 0;   // Typed: the paper before this has been looked at
+    unsigned seen = 0;      // Typed: occurrences found so far
     std::vector<Action> actions;
     int line = 0;
   };
 
  private:
-  const Block* match(const Stop& s) const;
-  bool act(const Block& b);  // false: stop the procedure
+  enum class Outcome { Run, Hold, End };  // after a block: RUN pressed, not pressed, stop
+  Block* match(const Stop& s);
+  Outcome act(Block& b);
+  // Fires the first `on typed` block whose text has appeared; Hold if none did.
+  Outcome watch_paper(bool& fired);
   bool start();
 
   Machine& m_;
@@ -74,6 +90,9 @@ class Operator {
   double max_seconds_ = 0;
   std::string typed_;
   std::vector<Block> blocks_;
+  bool has_typed_ = false;
+  std::map<std::string, std::size_t> typed_at_;  // per text: the paper read so far
+  std::vector<Stop> pending_;  // a stop that came during a `wait`
   unsigned halts_ = 0;
 };
 

@@ -12,6 +12,10 @@ if(TARGET sds_loader AND TARGET sds_fortran)
   sds_add_test(test_listings_dmath1
     SOURCES dmath1_test.cpp dacon_test.cpp
     LIBS sds_fortran sds_loader)
+  # listings/procedures/*.op through the operator tool, as `sds920 go --operator`.
+  sds_add_test(test_listings_procedures
+    SOURCES procedure_test.cpp
+    LIBS sds_fortran)
   # The whole program through listings/reproduce.h: App. E transcript, 40 ODP cycles
   # against the native model (about 8 s; slow under the sanitizers).
   if(TARGET sds_listings)

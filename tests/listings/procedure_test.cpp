@@ -1,0 +1,69 @@
+// procedure_test.cpp — the operator procedures of listings/procedures/*.op played by the
+// operator tool (emulator/operator.h) on the memo's program, as `sds920 go --operator`
+// plays them: the Appendix E inner-dead-point start types the transcript's lines.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "fortran/go.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+sds::fortran::GoOptions memo_program(const std::string& procedure) {
+  sds::fortran::GoOptions o;
+  for (const char* f : {"main.f", "intrkpmc.f", "accel.f", "timeplot.f", "conplot1.f", "xyaxes.f", "setpen.f",
+                        "penup.f", "pendown.f", "dmath1.s", "dacon.s"})
+    o.sources.push_back(fs::path("listings") / f);
+  o.runtime_dir = "fortran/runtime";
+  o.procedure = procedure;
+  return o;
+}
+
+// The procedure's `console att cr listings/data/...` lines are relative to the source tree.
+struct InSourceTree {
+  fs::path was = fs::current_path();
+  InSourceTree() { fs::current_path(SDS_SOURCE_DIR); }
+  ~InSourceTree() { fs::current_path(was); }
+};
+
+TEST(Procedures, IdpStartTypesTheTranscript) {
+  InSourceTree here;
+  std::ostringstream tty, err;
+  const auto r = sds::fortran::go(memo_program("listings/procedures/idp-start.op"), tty, err);
+  ASSERT_TRUE(r.ok) << r.error << "\n" << err.str();
+  const std::string& t = r.typed;
+  for (const char* line : {"  725.16990", "2/  150.0000  150.0000   60.0000    0.3000    1.3337  337.7682   21.5102",
+                           "COMP OUTL    2.1188   97.9233   24.3533  150.0000", " 1666 RPM"})
+    EXPECT_NE(t.find(line), std::string::npos) << "missing: " << line << "\n" << t;
+  EXPECT_NE(t.find("P/    0.000050    0.300    0.524   10472.3"), std::string::npos) << t;
+  EXPECT_NE(t.find("P/    0.000100    0.300    1.047   10472.3"), std::string::npos) << t;
+  EXPECT_EQ(err.str().find("ERR"), std::string::npos) << err.str();
+}
+
+TEST(Procedures, OdpStartRunsEngineCycles) {
+  InSourceTree here;
+  std::ostringstream tty, err;
+  auto o = memo_program("listings/procedures/odp-start.op");
+  o.procedure = (fs::temp_directory_path() / "odp-short.op").string();
+  {  // the bundled procedure with a shorter limit: three engine cycles' worth
+    std::ifstream in(fs::path("listings/procedures/odp-start.op"));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    const auto at = text.find("limit time 6000");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 15, "limit time 1600");
+    std::ofstream(o.procedure) << text;
+  }
+  const auto r = sds::fortran::go(o, tty, err);
+  ASSERT_TRUE(r.ok) << r.error << "\n" << err.str();
+  std::size_t rpm = 0;
+  for (std::size_t p = 0; (p = r.typed.find(" RPM", p)) != std::string::npos; ++p) ++rpm;
+  EXPECT_EQ(rpm, 3u) << r.typed;  // cycles end at 524, 1024 and 1527 s of 920 time
+}
+
+}  // namespace
