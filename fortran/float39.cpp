@@ -206,7 +206,11 @@ Real39 sqrt(Real39 x) {
 }
 
 // EXP: n = nearest(x * log2 e), r = (x - n*ln2hi) - n*ln2lo (|r| <= 0.35),
-// exp(r) by Taylor to r^12/12! (Horner), times 2^n.
+// exp(r) by a degree-8 polynomial (Horner), times 2^n. The polynomial is the Taylor
+// series economized on [-ln2/2, ln2/2] with Chebyshev polynomials (0.43 units of bit 39
+// at most; tools/real39_coefficients.py), as 1960s libraries shortened their series:
+// four FLM+FLA pairs fewer than Taylor to r^12/12!, which ** (230SYS) pays 3300 times
+// an engine cycle in the memo's program.
 Real39 exp(Real39 x) {
   if (x.is_zero()) return kOne;
   if (x.exponent() > 8) {  // |x| >= 256
@@ -216,13 +220,14 @@ Real39 exp(Real39 x) {
   const std::int32_t n = nearest(flm(x, kLog2e));
   const Real39 fn = float_int(n);
   const Real39 r = fls(fls(x, flm(fn, kLn2Hi)), flm(fn, kLn2Lo));
-  static constexpr std::array<Real39, 13> kC = {kExpC0, kExpC1, kExpC2, kExpC3, kExpC4, kExpC5, kExpC6,
-                                                kExpC7, kExpC8, kExpC9, kExpC10, kExpC11, kExpC12};
+  static constexpr std::array<Real39, 9> kC = {kExpC0, kExpC1, kExpC2, kExpC3, kExpC4,
+                                               kExpC5, kExpC6, kExpC7, kExpC8};
   return scale(horner(kC, r), n);
 }
 
 // ALOG: x = m * 2^e, m in [sqrt(1/2), sqrt 2); z = (m-1)/(m+1), w = z*z;
-// ln m = 2z(1 + w/3 + ... + w^8/17); ln x = e*ln2hi + (e*ln2lo + ln m).
+// ln m = 2z S(w), S the series 1 + w/3 + w^2/5 + ... economized to degree 5 on
+// [0, 0.02944] (0.015 units); ln x = e*ln2hi + (e*ln2lo + ln m).
 Real39 log(Real39 x) {
   if (x.is_zero() || x.negative()) return overflow_result(true);
   int e = x.exponent();
@@ -230,8 +235,7 @@ Real39 log(Real39 x) {
   if (m < kSqrtHalf) m = scale(m, 1), --e;
   const Real39 z = fld(fls(m, kOne), fla(m, kOne));
   const Real39 w = flm(z, z);
-  static constexpr std::array<Real39, 9> kC = {kLogC0, kLogC1, kLogC2, kLogC3, kLogC4,
-                                               kLogC5, kLogC6, kLogC7, kLogC8};
+  static constexpr std::array<Real39, 6> kC = {kLogC0, kLogC1, kLogC2, kLogC3, kLogC4, kLogC5};
   const Real39 lnm = scale(flm(z, horner(kC, w)), 1);
   const Real39 fe = float_int(e);
   return fla(flm(fe, kLn2Hi), fla(flm(fe, kLn2Lo), lnm));

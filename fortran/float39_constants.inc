@@ -1,5 +1,6 @@
 // float39_constants.inc — the run-time's REAL constants (low word, high word), generated
 // exactly (truncated towards zero) from 80-digit values; fortran/runtime/*.s holds the same words.
+// kExpC*/kLogC* are Chebyshev-economized series from tools/real39_coefficients.py.
 // Included inside an anonymous namespace of float39.cpp only.
 constexpr Real39 kTen1 = Real39::from_words(000000004, 024000000);  // 10^1
 constexpr Real39 kTen2 = Real39::from_words(000000007, 031000000);  // 10^2
@@ -13,29 +14,22 @@ constexpr Real39 kSqrtB = Real39::from_words(025252000, 025252525);
 constexpr Real39 kLog2e = Real39::from_words(045127001, 027052435);
 constexpr Real39 kLn2Hi = Real39::from_words(000000000, 026134413);  // ln 2, 23 bits: n*kLn2Hi exact for |n| < 2^16
 constexpr Real39 kLn2Lo = Real39::from_words(067465751, 037372163);
-constexpr Real39 kExpC0 = Real39::from_words(000000001, 020000000);  // 1/0!
-constexpr Real39 kExpC1 = Real39::from_words(000000001, 020000000);  // 1/1!
-constexpr Real39 kExpC2 = Real39::from_words(000000000, 020000000);  // 1/2!
-constexpr Real39 kExpC3 = Real39::from_words(025252776, 025252525);  // 1/3!
-constexpr Real39 kExpC4 = Real39::from_words(025252774, 025252525);  // 1/4!
-constexpr Real39 kExpC5 = Real39::from_words(021042772, 021042104);  // 1/5!
-constexpr Real39 kExpC6 = Real39::from_words(026602767, 026602660);  // 1/6!
-constexpr Real39 kExpC7 = Real39::from_words(032003764, 032003200);  // 1/7!
-constexpr Real39 kExpC8 = Real39::from_words(032003761, 032003200);  // 1/8!
-constexpr Real39 kExpC9 = Real39::from_words(045255756, 027073616);  // 1/9!
-constexpr Real39 kExpC10 = Real39::from_words(067361753, 022374476);  // 1/10!
-constexpr Real39 kExpC11 = Real39::from_words(047752747, 032714425);  // 1/11!
-constexpr Real39 kExpC12 = Real39::from_words(057761744, 021735543);  // 1/12!
+constexpr Real39 kExpC0 = Real39::from_words(000000001, 020000000);  // 1.000000000000014 (economized degree 8)
+constexpr Real39 kExpC1 = Real39::from_words(077772000, 037777777);  // 0.9999999999797808
+constexpr Real39 kExpC2 = Real39::from_words(077774777, 037777777);  // 0.499999999994385
+constexpr Real39 kExpC3 = Real39::from_words(032116776, 025252525);  // 0.166666668910744
+constexpr Real39 kExpC4 = Real39::from_words(030427774, 025252525);  // 0.041666667040586
+constexpr Real39 kExpC5 = Real39::from_words(012554772, 021042040);  // 0.008333266093181814
+constexpr Real39 kExpC6 = Real39::from_words(073273767, 026602612);  // 0.001388880174511395
+constexpr Real39 kExpC7 = Real39::from_words(043121764, 032065240);  // 0.0001991586919570164
+constexpr Real39 kExpC8 = Real39::from_words(056660761, 032057574);  // 2.488446164335001e-05
 constexpr Real39 kSqrtHalf = Real39::from_words(046376000, 026501171);
-constexpr Real39 kLogC0 = Real39::from_words(000000001, 020000000);  // 1/1
-constexpr Real39 kLogC1 = Real39::from_words(025252777, 025252525);  // 1/3
-constexpr Real39 kLogC2 = Real39::from_words(031463776, 031463146);  // 1/5
-constexpr Real39 kLogC3 = Real39::from_words(022222776, 022222222);  // 1/7
-constexpr Real39 kLogC4 = Real39::from_words(034343775, 034343434);  // 1/9
-constexpr Real39 kLogC5 = Real39::from_words(064272775, 027213505);  // 1/11
-constexpr Real39 kLogC6 = Real39::from_words(023542775, 023542354);  // 1/13
-constexpr Real39 kLogC7 = Real39::from_words(021042775, 021042104);  // 1/15
-constexpr Real39 kLogC8 = Real39::from_words(036074774, 036074170);  // 1/17
+constexpr Real39 kLogC0 = Real39::from_words(000000001, 020000000);  // 1 (economized degree 5: 0.99999999999997, rounded up)
+constexpr Real39 kLogC1 = Real39::from_words(025316777, 025252525);  // 0.3333333333981894
+constexpr Real39 kLogC2 = Real39::from_words(042450776, 031463145);  // 0.1999999743793409
+constexpr Real39 kLogC3 = Real39::from_words(022203776, 022222416);  // 0.1428608383317339
+constexpr Real39 kLogC4 = Real39::from_words(061725775, 034304047);  // 0.110870954095495
+constexpr Real39 kLogC5 = Real39::from_words(061117775, 031062706);  // 0.09804449629861978
 constexpr Real39 kTwoOverPi = Real39::from_words(055623000, 024276301);
 constexpr Real39 kHalfPi1 = Real39::from_words(000000001, 031103755);  // pi/2 in three parts (Cody-Waite)
 constexpr Real39 kHalfPi2 = Real39::from_words(000000751, 024210264);
