@@ -160,19 +160,6 @@ FLAH     STA    XH
          LDA    0,2
          STA    YL
          BRU    FADD
-FLMH     STA    XH
-         STB    XL
-         STX    SAVX
-         CXA
-         STA    T1
-         ADD    T1
-         CAX
-         EAX*   0
-         LDA    1,2
-         STA    YH
-         LDA    0,2
-         STA    YL
-         BRU    FMUL
 FLDH     STA    XH
          STB    XL
          STX    SAVX
@@ -207,7 +194,9 @@ FTSH     BRM    GETI
          BRM    NEGY
          BRU    FADD
 FTMH     BRM    GETI
-         BRU    FMUL
+         LDA    YH
+         LDB    YL
+         BRU    FMULM
 FTDH     BRM    GETI
          BRU    FDIV
 *
@@ -333,54 +322,114 @@ FASWAP   LDA    XH
          SUB    EY
          BRU    FA3
 * ------------------------------------------------------------ FLM  (FLOAT39.H FLM)
-FMUL     LDA    XH
-         SKE    K0
-         BRU    FM1
+* THE OPERANDS ARE MADE MAGNITUDES IN LINE AS THEY ARE LOADED (Y FROM MEMORY, X FROM
+* XH/XL), THEIR EXPONENTS SUMMED IN PASSING; SGN GETS THE PRODUCT'S SIGN (Y'S, FLIPPED
+* FOR A NEGATIVE X). THE TWO CROSS PRODUCTS ARE SUMMED FIRST (BOTH BELOW 2**23, SO
+* THEIR SUM S IS EXACT AS AN UNSIGNED WORD), THEN ONE DOUBLE-LENGTH ADD OF S TO XH*YH:
+* THE SAME SUM AS TWO. 26 CYCLES FEWER THAN FORMING XH/XL, YH/YL FIRST (1432 US MEDIAN).
+FLMH     STX    SAVX
+         STA    XH
+         STB    XL
+         CXA
+         STA    T1
+         ADD    T1
+         CAX
+         EAX*   0
+         LDA    1,2
+         LDB    0,2
+* A:B = Y, XH/XL = X, SAVX SET (FTM ENTERS HERE)
+FMULM    SKE    K0
+         BRU    FMY
          BRU    FZERO
-FM1      LDA    YH
+FMY      STA    SGN
+         STE
+* X = EY + 1: BRX ADDS ONE (ALL 24 BITS) AND GOES ON EITHER WAY
+         BRX    *+1
+         STX    EY
+         SKA    K4000000
+         BRU    FMYN
+FMYP     STA    YH
+         CBA
+         RSH    1
+         ETR    K3777740
+         STA    YLP
+         LDA    XH
          SKE    K0
-         BRU    FM2
+         BRU    FMX
          BRU    FZERO
-FM2      BRM    MAGS
+FMX      LDB    XL
+         STE
+         CXA
+         ADD    EY
+         STA    T2
+         LDA    XH
+         SKA    K4000000
+         BRU    FMXN
+FMXP     STA    XH
+         CBA
+         RSH    1
+         ETR    K3777740
+         MUL    YH
+         STA    C3
+         LDA    XH
+         MUL    YLP
+         ADD    C3
+         STA    C2
          LDA    XH
          MUL    YH
          RSH    1
          STA    RH
          STB    RL
-         LDA    XH
-         MUL    YLP
-         STA    C2
-         LDA    XLP
-         MUL    YH
-         STA    C3
-* RH:RL = XH*YH (THE HALVED PRODUCT), + C2 + C3 WITH CARRIES
-         LDA    RL
-         ADD    C2
-         STA    T1
+* RH:RL + S, S IN C2: A CARRY OUT OF THE LOW WORDS BY THEIR SIGNS (THE 920 HAS NO CARRY)
+         LDA    C2
+         ADD    RL
+         CAB
          SKN    RL
-         BRU    FM7
-         SKN    T1
-         MIN    RH
-FM7      LDA    T1
-         STA    RL
-         ADD    C3
-         STA    T1
-         SKN    RL
-         BRU    FM8
-         SKN    T1
-         MIN    RH
-FM8      LDA    EX
-         ADD    EY
-         ADD    K1
-         STA    T2
+         BRU    FMR1
+         SKN    C2
+         BRU    FMR2
+         BRU    FMCY
+FMR1     SKN    C2
+         BRU    FMNC
+FMR2     SKA    K4000000
+         BRU    FMNC
+FMCY     MIN    RH
+FMNC     LDA    RH
          LDX    T2
-         LDA    RH
-         LDB    T1
          BRM    NORM
          SKN    SGN
          BRU    EXIT
          BRM    NEGAB
          BRU    EXIT
+* A NEGATIVE OPERAND (A = HIGH, B = LOW WITH ITS EXPONENT FIELD CLEARED): THE 39-BIT
+* NEGATION IN LINE (LOW 0: HIGH = -HIGH; ELSE LOW = -LOW, HIGH = NOT HIGH)
+FMYN     STA    YH
+         CBA
+         SKE    K0
+         BRU    FMYN2
+         LDA    YH
+         CNA
+         BRU    FMYP
+FMYN2    CNA
+         CAB
+         LDA    YH
+         EOR    K7777777
+         BRU    FMYP
+FMXN     STA    XH
+         LDA    SGN
+         EOR    K4000000
+         STA    SGN
+         CBA
+         SKE    K0
+         BRU    FMXN2
+         LDA    XH
+         CNA
+         BRU    FMXP
+FMXN2    CNA
+         CAB
+         LDA    XH
+         EOR    K7777777
+         BRU    FMXP
 * ------------------------------------------------------------ FLD  (FLOAT39.H FLD)
 FDIV     LDA    YH
          SKE    K0
@@ -433,7 +482,7 @@ FD2      BRM    MAGS
          BRU    EXIT
          BRM    NEGAB
          BRU    EXIT
-* MAGS: SGN = SIGN OF THE PRODUCT/QUOTIENT; XH/XL, YH/YL MADE POSITIVE; EX, EY THE
+* MAGS (FOR FLD): SGN = SIGN OF THE QUOTIENT; XH/XL, YH/YL MADE POSITIVE; EX, EY THE
 * EXPONENTS, XL/YL THE LOW FRACTIONS ONLY; XLP/YLP THEM AS POSITIVE WORDS (BITS 1-15).
 MAGS     DATA   0
          LDA    XH
