@@ -147,19 +147,6 @@ DPMH     STX    SAVX
          BRU    EXIT
 * REAL OPERAND INTO YH/YL, X INTO A:B AT XH/XL
 * (GETY AND REALEA WRITTEN IN LINE IN THE FREQUENT POPS: 8 CYCLES LESS EACH)
-FLAH     STA    XH
-         STB    XL
-         STX    SAVX
-         CXA
-         STA    T1
-         ADD    T1
-         CAX
-         EAX*   0
-         LDA    1,2
-         STA    YH
-         LDA    0,2
-         STA    YL
-         BRU    FADD
 FLDH     STA    XH
          STB    XL
          STX    SAVX
@@ -184,15 +171,17 @@ FLSH     STA    XH
          LDA    1,2
          LDB    0,2
          BRM    NEGAB
-         STA    YH
-         STB    YL
-         BRU    FADD
+         BRU    FADDM
 * INTEGER OPERAND, FLOATED INTO YH/YL
 FTAH     BRM    GETI
-         BRU    FADD
+         LDA    YH
+         LDB    YL
+         BRU    FADDM
 FTSH     BRM    GETI
          BRM    NEGY
-         BRU    FADD
+         LDA    YH
+         LDB    YL
+         BRU    FADDM
 FTMH     BRM    GETI
          LDA    YH
          LDB    YL
@@ -247,32 +236,49 @@ NEGY     DATA   0
          STB    YL
          BRR    NEGY
 * ------------------------------------------------------------ FLA  (FLOAT39.H FLA)
-FADD     LDA    YH
-         SKE    K0
-         BRU    FA1
+* Y IS TAKEN FROM MEMORY INTO A:B AND ITS EXPONENT SPLIT OFF AS IT COMES; THE OPERAND
+* WITH THE LARGER EXPONENT IS HALVED INTO RH:PL AND THE OTHER SHIFTED BY 1+D, ON ONE OF
+* TWO MIRRORED PATHS (NO EXCHANGE OF THE OPERANDS), THEN THE DOUBLE-LENGTH SUM.
+FLAH     STX    SAVX
+         STA    XH
+         STB    XL
+         CXA
+         STA    T1
+         ADD    T1
+         CAX
+         EAX*   0
+         LDA    1,2
+         LDB    0,2
+* A:B = Y, XH/XL = X, SAVX SET (FLS, FTA, FTS ENTER HERE)
+FADDM    SKE    K0
+         BRU    FAY
          LDA    XH
          LDB    XL
          BRU    EXIT
-FA1      LDA    XH
-         SKE    K0
-         BRU    FA2
-         LDA    YH
-         LDB    YL
-         BRU    EXIT
-FA2      LDB    XL
-         STE
-         STB    XL
-         STX    EX
-         LDB    YL
+FAY      STA    YH
          STE
          STB    YL
          STX    EY
-         LDA    EX
+         LDA    XH
+         SKE    K0
+         BRU    FAX
+* X = 0: THE RESULT IS Y, ITS EXPONENT PUT BACK (LDE) FROM EY
+         LDB    YL
+         LDX    EY
+         LDE
+         LDA    YH
+         BRU    EXIT
+* EM = EX BEFORE THE SUB: ADD AND SUB PUT THEIR CARRY INTO BIT 0 OF X (CPU.H)
+FAX      LDB    XL
+         STE
+         STB    XL
+         STX    EM
+         CXA
          SUB    EY
          SKA    K4000000
-         BRU    FASWAP
-* X HAS THE LARGER EXPONENT, A = D = EX-EY >= 0 (AT MOST 48 IS ENOUGH FOR RSH)
-FA3      SKG    K60
+         BRU    FAYL
+* X HAS THE LARGER EXPONENT (OR THE SAME), A = D = EX-EY >= 0 (48 IS ENOUGH FOR RSH)
+         SKG    K60
          BRU    FA4
          LDA    K60
 FA4      CAX
@@ -284,43 +290,49 @@ FA4      CAX
          LDA    YH
          LDB    YL
          RSH    1,2
+         BRU    FASUM
+* Y HAS THE LARGER EXPONENT: THE MIRROR IMAGE
+FAYL     CNA
+         SKG    K60
+         BRU    FA5
+         LDA    K60
+FA5      CAX
+         LDA    YH
+         LDB    YL
+         RSH    1
+         STA    RH
+         STB    PL
+         LDA    XH
+         LDB    XL
+         RSH    1,2
+         LDX    EY
+         STX    EM
 * DOUBLE-LENGTH SUM: LOW WORDS UNSIGNED, CARRY INTO THE HIGH SUM (THE HALVED HIGH
 * WORDS CANNOT OVERFLOW)
-         STB    SL
+FASUM    STB    SL
          ADD    RH
          STA    RH
          CBA
          ADD    PL
          STA    RL
          SKN    PL
-         BRU    FA5
-         SKN    SL
          BRU    FA6
+         SKN    SL
+         BRU    FA7
          BRU    FACY
-FA5      SKN    SL
+FA6      SKN    SL
          BRU    FANORM
-FA6      SKN    RL
+FA7      SKN    RL
          BRU    FACY
          BRU    FANORM
 FACY     MIN    RH
-* X = EX + 1 (BRX *+1 ADDS ONE AND GOES ON EITHER WAY)
-FANORM   LDX    EX
+* X = EM + 1 (BRX *+1 ADDS ONE AND GOES ON EITHER WAY)
+FANORM   LDX    EM
          BRX    *+1
          LDA    RH
          LDB    RL
          BRM    NORM
          BRU    EXIT
-FASWAP   LDA    XH
-         XMA    YH
-         STA    XH
-         LDA    XL
-         XMA    YL
-         STA    XL
-         LDA    EX
-         XMA    EY
-         STA    EX
-         SUB    EY
-         BRU    FA3
 * ------------------------------------------------------------ FLM  (FLOAT39.H FLM)
 * THE OPERANDS ARE MADE MAGNITUDES IN LINE AS THEY ARE LOADED (Y FROM MEMORY, X FROM
 * XH/XL), THEIR EXPONENTS SUMMED IN PASSING; SGN GETS THE PRODUCT'S SIGN (Y'S, FLIPPED
@@ -656,6 +668,7 @@ YH       DATA   0
 YL       DATA   0
 EX       DATA   0
 EY       DATA   0
+EM       DATA   0
 SL       DATA   0
 PL       DATA   0
 RH       DATA   0
