@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   CLI::App app{"sds920 — an SDS 920 emulator and FORTRAN II system for the 1965 gasifier run"};
   app.require_subcommand(1);
   sds::app::add_reproduce_command(app);
+  sds::app::add_figures_command(app);
   sds::app::add_go_command(app);
   sds::app::add_sim_command(app);
   sds::app::add_operate_command(app);

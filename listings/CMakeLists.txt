@@ -1,4 +1,5 @@
-# sds_listings: the reproduction of the 1965 run (reproduce.h) over the memo's program.
-add_library(sds_listings reproduce.cpp)
+# sds_listings: the reproduction of the 1965 run (reproduce.h) over the memo's program,
+# the operator's session (session.h) and the Appendix E figures (figures.h).
+add_library(sds_listings reproduce.cpp session.cpp figures.cpp)
 target_include_directories(sds_listings PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sds_listings PRIVATE sds_warnings PUBLIC sds_emulator sds_loader sds_fortran sds_model)

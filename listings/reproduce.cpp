@@ -15,6 +15,7 @@
 #include "emulator/profile.h"
 #include "fortran/go.h"
 #include "fortran/runtime_abi.h"
+#include "listings/session.h"
 #include "loader/image.h"
 #include "loader/linker.h"
 #include "model/run.h"
@@ -43,68 +44,6 @@ std::vector<double> numbers(const std::string& line) {
     if (end && *end == 0) v.push_back(d);
   }
   return v;
-}
-
-// The typewriter's paper: kept as one growing string (the operator's watch reads it
-// every kPoll seconds of 920 time without copying it), echoed as it is typed.
-class Tee : public std::streambuf {
- public:
-  explicit Tee(std::ostream* echo) : echo_(echo) {}
-  const std::string& text() const { return text_; }
-
- protected:
-  int overflow(int c) override {
-    if (c == EOF) return 0;
-    text_.push_back(static_cast<char>(c));
-    if (echo_) echo_->put(static_cast<char>(c)), echo_->flush();
-    return c;
-  }
-  std::streamsize xsputn(const char* s, std::streamsize n) override {
-    text_.append(s, static_cast<std::size_t>(n));
-    if (echo_) echo_->write(s, n), echo_->flush();
-    return n;
-  }
-
- private:
-  std::ostream* echo_;
-  std::string text_;
-};
-
-struct Session {
-  Tee buf;
-  std::ostream tty{&buf};
-  std::ostringstream err;
-  Machine m{tty, err};
-  explicit Session(std::ostream* echo) : buf(echo) {}
-  const std::string& text() const { return buf.text(); }
-  void sw(int n, bool on) { m.cpu().set_breakpoint_switch(n, on); }
-  void keys(const std::string& t) { m.console().execute("type \"" + t + "\\r\""); }
-};
-
-constexpr double kPoll = 0.05;  // seconds of 920 time between the operator's looks
-
-// Runs until a halt; between halts, `watch` looks at the paper every kPoll seconds.
-// Returns false when the machine stopped for another reason than a HALT.
-bool run_to_halt(Session& s, const std::function<bool()>& watch, std::string& why) {
-  for (;;) {
-    const Cycle limit = s.m.cpu().cycles() + static_cast<Cycle>(kPoll / (s.m.cpu().config().cycle_us * 1e-6));
-    Stop st = s.m.cpu().run(UINT64_MAX, limit);
-    if (st.reason == StopReason::Halt) return true;
-    if (st.reason != StopReason::CycleLimit) {
-      why = s.m.console().stop_message(st) + "\n" + s.err.str();
-      return false;
-    }
-    if (!watch()) {
-      why.clear();
-      return false;
-    }
-  }
-}
-
-// PAUSE n is the run-time's HLT followed by NOP n (fortran2.md §3.7); 0 if not a PAUSE.
-int pause_number(Machine& m) {
-  const Word next = m.cpu().memory().read(m.cpu().regs().p);
-  return (next & 077700000) == 002000000 ? static_cast<int>(next & 037777) : -1;
 }
 
 void write(const fs::path& p, const std::string& text) {

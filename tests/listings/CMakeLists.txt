@@ -29,3 +29,14 @@ if(TARGET sds_loader AND TARGET sds_fortran)
       LIBS sds_listings)
   endif()
 endif()
+# The memo's Appendix E figures from the emulated plotter and oscilloscope (figures.h):
+# single figures with few cycles (a few seconds), and every figure with the defaults.
+if(TARGET sds_listings)
+  sds_add_test(test_listings_figures
+    SOURCES figures_test.cpp
+    LIBS sds_listings)
+  sds_add_test(test_listings_figures_slow
+    SOURCES figures_slow_test.cpp
+    LIBS sds_listings
+    LABELS slow)
+endif()

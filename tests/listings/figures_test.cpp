@@ -1,0 +1,148 @@
+// figures_test.cpp — the memo's Appendix E figures from the emulated 920's plotter and
+// oscilloscope (listings/figures.h, the same function as `sds920 figures`): the pictures
+// are not blank, the ink stays on the paper / the tube's face, and the traced curves
+// span what the native model (model/) computes for the same engine cycles, read back
+// through the memo's scales (200 psi per inch and so on).
+//
+// Known inaccuracies: the D-A converter has 12 bits (full scale 10 in, so 1/200 in a
+// step) and the emulated and native runs agree in the typed digits only (NOTES.md A19),
+// so extents are compared within 1 %.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/listings/figures_test_util.h"
+
+using namespace figures_test;
+using sds::listings::make_figures;
+
+TEST(Figures, UnknownFigureIsRefusedAndNothingRuns) {
+  FiguresOptions o = options("unknown");
+  o.only = {"E13"};
+  auto r = make_figures(o);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("unknown figure E13"), std::string::npos) << r.message;
+  EXPECT_FALSE(fs::exists(o.out / "figures.md"));
+}
+
+TEST(Figures, FiguresWithoutAChannelAreListedNotDrawn) {
+  FiguresOptions o = options("e2e4");
+  o.only = {"E2", "e4"};  // lower case accepted
+  auto r = make_figures(o);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.figures.size(), 2u);
+  for (const auto& f : r.figures) {
+    EXPECT_FALSE(f.made) << f.number;
+    EXPECT_NE(f.why_not.find("C(1)..C(11)"), std::string::npos) << f.why_not;
+  }
+  std::ifstream md(o.out / "figures.md");
+  std::stringstream ss;
+  ss << md.rdbuf();
+  EXPECT_NE(ss.str().find("**E2**"), std::string::npos);
+  EXPECT_NE(ss.str().find("not made"), std::string::npos);
+  EXPECT_FALSE(fs::exists(o.out / "figure-E2.png"));
+}
+
+// E7/E8: after 3 cycles, §5.1's "change output mode" and "change variables displayed",
+// one cycle on the tube: P_d and P_c against stroke at the memo's 200 and 20 psi per inch.
+TEST(Figures, DieselAndCompressorPressureAgainstStrokeOnTheTube) {
+  FiguresOptions o = options("e7");
+  o.only = {"E7", "E8"};
+  o.settle_cycles = 3;
+  o.record_cycles = 1;
+  auto r = make_figures(o);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(r.figures.size(), 2u);
+  const FigureResult& e7 = r.figures[0];
+  const FigureResult& e8 = r.figures[1];
+  ASSERT_TRUE(e7.made && e8.made);
+  EXPECT_EQ(e7.first_cycle, 4);
+  EXPECT_EQ(e7.last_cycle, 4);
+  EXPECT_GT(ink_pixels(o.out / e7.file, true), 1000);
+  EXPECT_GT(ink_pixels(o.out / e8.file, true), 1000);
+
+  const auto steps = native(4, 4);
+  ASSERT_FALSE(steps.empty());
+  const auto [ylo, yhi] = range(steps, [](auto& s) { return s.y; });
+  const auto [pdlo, pdhi] = range(steps, [](auto& s) { return s.pd; });
+  const auto [pclo, pchi] = range(steps, [](auto& s) { return s.pc; });
+  const Box b7 = box(e7), b8 = box(e8);
+  EXPECT_GT(b7.n, 300u);
+  // x: the stroke, 1 inch per inch, from the IDP to the ODP.
+  EXPECT_NEAR(b7.x0, ylo, 0.02);
+  EXPECT_NEAR(b7.x1, yhi, 0.02);
+  // y: 200 psi per inch (E7), 20 psi per inch (E8), zero at the bottom.
+  EXPECT_NEAR(b7.y1 * e7.y_per_inch, pdhi, 0.01 * pdhi);
+  EXPECT_NEAR(b7.y0 * e7.y_per_inch, pdlo, 0.01 * pdhi);
+  EXPECT_NEAR(b8.y1 * e8.y_per_inch, pchi, 0.01 * pchi);
+  EXPECT_NEAR(b8.y0 * e8.y_per_inch, pclo, 0.01 * pchi);
+  EXPECT_GT(pdhi, 3 * pchi);  // the two traces are different channels (4 and 5)
+  EXPECT_TRUE(fs::exists(o.out / "decks" / "steady-parameters.dat"));
+}
+
+// E1: the start on the strip chart (TIMEPLOT, mode 1) from cards punched for it.
+TEST(Figures, DeliveryPressureStripChartOfTheStart) {
+  FiguresOptions o = options("e1");
+  o.only = {"E1"};
+  o.start_cycles = 3;
+  auto r = make_figures(o);
+  ASSERT_TRUE(r.ok) << r.message;
+  const FigureResult& f = r.figures.at(0);
+  ASSERT_TRUE(f.made);
+  EXPECT_GT(ink_pixels(o.out / f.file, false), 1000);
+  const Box b = box(f);
+  // The pen stayed on the paper, and moved across it.
+  EXPECT_GE(b.x0, 0.0);
+  EXPECT_LE(b.x1, 10.0);
+  EXPECT_GE(b.y0, 0.0);
+  EXPECT_LE(b.y1, 10.0);
+  // Three cycles at .1 s per inch: the curve (not the axes, which span the paper) ends
+  // at the time of the third ODP; PD peaks at PDMAX = 1500 psi on the first cycle.
+  const auto steps = native(1, 3);
+  const double t1 = range(steps, [](auto& s) { return s.x; }).second;
+  const double pdhi = range(steps, [](auto& s) { return s.pd; }).second;
+  // The curve is the last stroke (XYAXES drew the axes first, 115-120). It begins with
+  // the pen coming down from the top edge at x = 0 (353's SETPEN puts the pen at
+  // (BX + PD)/YS, 10 inches too high for TIMEPLOT's strip: clipped), so the top is read
+  // away from the edge.
+  ASSERT_GE(f.ink.size(), 2u);
+  double last_x = 0, top = 0;
+  for (const auto& p : f.ink.back()) {
+    last_x = std::max(last_x, p.x);
+    if (p.x > 0.05) top = std::max(top, p.y);
+  }
+  EXPECT_NEAR(last_x * f.x_per_inch, t1, 0.003);
+  EXPECT_NEAR(top * f.y_per_inch, pdhi, 0.01 * pdhi);
+  EXPECT_NEAR(pdhi, 1500.0, 1.0);
+}
+
+
+// E12: the IDP start of §5.2 with PD = PDMAX = 1000 psi entered at PAUSE 3: the plotter
+// (MO 2: channel 1 = SC(7), .01 s per inch; channel 2 = SC(3), 200 psi per inch) starts
+// on the 5-inch line of the constant-pressure combustion and runs to the right edge.
+TEST(Figures, DieselPressureDuringTheInnerDeadPointStart) {
+  FiguresOptions o = options("e12");
+  o.only = {"E12"};
+  auto r = make_figures(o);
+  ASSERT_TRUE(r.ok) << r.message;
+  const FigureResult& f = r.figures.at(0);
+  ASSERT_TRUE(f.made);
+  EXPECT_GT(ink_pixels(o.out / f.file, false), 1000);
+  ASSERT_GE(f.ink.size(), 2u);  // the axes (XYAXES), then the curve
+  double right = 0, top = 0;
+  int plateau = 0;
+  for (const auto& p : f.ink.back()) {
+    right = std::max(right, p.x), top = std::max(top, p.y);
+    if (p.x > 0.02 && p.x < 0.1) {
+      EXPECT_NEAR(p.y * f.y_per_inch, 1000.0, 2.5) << p.x;  // PD held at PDMAX (1875)
+      ++plateau;
+    }
+  }
+  EXPECT_GT(plateau, 3);
+  EXPECT_GT(right, 9.95);  // .1 s of engine time
+  EXPECT_LE(right, 10.0);
+  EXPECT_LE(top, 10.0);
+  EXPECT_GE(f.last_cycle, 3);  // the engine keeps running: ODP, IDP, ODP ... on the paper
+}
