@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +22,7 @@
 #include <stdexcept>
 
 #include "fortran/go.h"
+#include "model/plots.h"
 #include "listings/session.h"
 #include "loader/image.h"
 #include "loader/linker.h"
@@ -43,7 +45,7 @@ const char* variable(int l) {
 }
 
 // What a figure needs of the emulated run.
-enum class Run { Start, StartStroke, Steady, SteadyStrip, Idp, None };
+enum class Run { Start, StartStroke, Steady, SteadyStrip, Idp, Typed, None };
 
 struct Spec {
   const char* number;
@@ -64,14 +66,16 @@ struct Spec {
 const Spec kSpecs[] = {
     {"E1", "Delivery Pressure Build-up", Run::Start, {7, 3, 9, 10, 8}, 1, "plotter", 0, 0, 0.1, 200,
      "x .1 s/in (X), y 200 psi/in (PD); TIMEPLOT, scale cards CS(3) = 200, CS(7) = .1", nullptr},
-    {"E2", "Exhaust Receiver Mass Flow Rates", Run::None, {}, 0, "", 0, 0, 0, 0, "",
-     "W_del and W_mean (statements 180, 1893) are not in C(1)..C(11), the only variables the D-A block "
-     "(380-403) can put on a channel; the memo plotted them from typeouts"},
+    // E2, E4: W_del, W_mean (1898-1899, "3/") and the RPM (235) are not in C(1)..C(11),
+    // the only variables the D-A block (380-403) can put on a channel, so the memo's
+    // author plotted them from the typeouts; so do we, from the emulated typewriter's.
+    {"E2", "Exhaust Receiver Mass Flow Rates", Run::Typed, {7, 3, 3, 2, 8}, 2, "typewriter", 0, 0, 1, 0,
+     "x engine cycle, y lb/s: W_del and W_mean as typed in the \"3/\" line (FORMAT 551)", nullptr},
     {"E3", "Piston Displacement During Starting (no caption in the OCR; this project's choice)", Run::StartStroke,
      {7, 8, 9, 10, 8}, 1, "plotter", 0, 0, 0.1, 0.5,
      "x .1 s/in (X), y .5 in/in (Y(1)); TIMEPLOT, scale cards CS(7) = .1, CS(8) = .5", nullptr},
-    {"E4", "Engine Speed", Run::None, {}, 0, "", 0, 0, 0, 0, "",
-     "the engine speed (MM, typed \"nnnn RPM\" at 235) is not in C(1)..C(11); the memo plotted the typed values"},
+    {"E4", "Engine Speed", Run::Typed, {7, 3, 3, 2, 8}, 2, "typewriter", 0, 0, 1, 0,
+     "x engine cycle, y RPM as typed at every ODP (statement 235, FORMAT 570)", nullptr},
     {"E5", "Phase Plane Plot of Engine Starting (Scale: 400 in./sec. per inch)", Run::Start, {7, 3, 9, 10, 8}, 1,
      "oscilloscope", 4, 5, 1, 400, "x 1 in/in (Y(1), channel 6), y 400 in/s per in (Y(2), channel 4)", nullptr},
     {"E6", "Phase Plane Plot Limit Cycle (Scale: 400 in./sec. per inch)", Run::Steady, {7, 3, 9, 10, 8}, 1,
@@ -209,6 +213,8 @@ class Operator {
   }
 
   int error_halts() const { return error_halts_; }
+  // S SW 3 SET at PAUSE 7 as well: the breakpoint typeouts ("3/", COMP OUTL, ...).
+  void breakpoint_typeouts(bool on) { breakpoint_typeouts_ = on; }
 
  private:
   // S SW 1 SET: the program halts at PAUSE 1-4 (300-303); the other switches as `sw`
@@ -267,7 +273,7 @@ class Operator {
       }
       const int n = pause_number(s_.m);
       if (halt_hook_ && halt_hook_(n)) continue;
-      if (n == 7) s_.sw(3, false), s_.sw(4, false), s_.sw(2, true);  // §5.1 / odp-start.txt 5-8
+      if (n == 7) s_.sw(3, breakpoint_typeouts_), s_.sw(4, false), s_.sw(2, true);  // §5.1 / odp-start.txt 5-8
       else if (n == 15) s_.sw(4, false);                             // 128: the ODP start
       else if (n < 0) ++error_halts_;                                 // a run-time ERR halt: RUN
       else throw std::runtime_error("PAUSE " + std::to_string(n) + " is not in the procedure");
@@ -281,6 +287,7 @@ class Operator {
   double last_rpm_s_ = 0;
   std::size_t scanned_ = 0;
   int error_halts_ = 0;
+  bool breakpoint_typeouts_ = false;
   std::function<bool(int)> halt_hook_;
 };
 
@@ -613,6 +620,63 @@ FiguresResult make_figures(const FiguresOptions& o) {
               "last; plotter ink of the whole run, " + (edge ? "stopped when the pen reached the right edge (X = .1 s)"
                                                               : "stopped at the last RPM typeout");
       finish(f, op, t);
+    }
+
+    // ---- E2, E4: the typed values of an ODP start with the App. E deck, S SW 2 and 3 SET
+    // (the dead-point and breakpoint typeouts, as `sds920 reproduce odp`), drawn against
+    // the engine cycle the way the memo's author plotted them by hand.
+    if (runs.count(Run::Typed)) {
+      const auto t = Clock::now();
+      const auto [a, b] = decks("typed", {}, spec("E4").k, 2);  // = the App. E deck
+      say("typed run: App. E deck (MO 2), S SW 2 and 3 SET, " + std::to_string(o.start_cycles) + " cycles");
+      Operator op(*link, a, b);
+      op.breakpoint_typeouts(true);
+      op.run_cycles(o.start_cycles);
+      std::vector<io::PlotPoint> rpm, wdel, wmean;
+      std::istringstream paper(op.session().text());
+      for (std::string line; std::getline(paper, line);) {
+        std::istringstream in(line);
+        std::vector<double> v;
+        std::string w;
+        while (in >> w) {
+          char* end = nullptr;
+          const double d = std::strtod(w.c_str(), &end);
+          if (end && *end == 0) v.push_back(d);
+        }
+        const double cycle = static_cast<double>(rpm.size() + 1);
+        if (line.rfind("3/", 0) == 0 && v.size() >= 2) wdel.push_back({cycle, v[0]}), wmean.push_back({cycle, v[1]});
+        if (line.find(" RPM") != std::string::npos && !v.empty()) rpm.push_back({cycle, v[0]});
+      }
+      auto series = [](const std::vector<io::PlotPoint>& p, const char* label, double r, double g, double bl) {
+        model::Series s{{}, {}, label, r, g, bl};
+        for (const io::PlotPoint& q : p) s.x.push_back(q.x), s.y.push_back(q.y);
+        return s;
+      };
+      for (const char* n : {"E2", "E4"}) {
+        if (!made.count(n)) continue;
+        FigureResult& f = made[n];
+        model::Figure fig;
+        fig.name = std::string("figure-") + n;
+        fig.title = std::string("Figure ") + n + ": " + f.caption + " (typed by the emulated 920)";
+        fig.xlabel = "engine cycle";
+        if (f.number == "E2") {
+          fig.ylabel = "lb/s";
+          fig.series = {series(wdel, "W_del (diesel)", 0.1, 0.1, 0.5),
+                        series(wmean, "W_mean (nozzle)", 0.7, 0.1, 0.1)};
+          f.ink = {wdel, wmean};
+        } else {
+          fig.ylabel = "RPM";
+          fig.series = {series(rpm, "engine speed", 0.1, 0.1, 0.5)};
+          f.ink = {rpm};
+        }
+        if (f.ink[0].empty()) throw std::runtime_error(f.number + ": nothing typed to plot");
+        model::write_figure(o.out.string(), fig);
+        f.first_cycle = 1, f.last_cycle = op.cycles();
+        f.how = "ODP start with the App. E deck (MO 2); PAUSE 7: S SW 2 and S SW 3 SET; the typewriter's " +
+                std::string(f.number == "E2" ? "\"3/\" lines (W_del, W_mean)" : "\"nnnn RPM\" lines") +
+                " plotted against the engine cycle (model/plots.h)";
+        finish(f, op, t);
+      }
     }
 
     // ---- figures.md

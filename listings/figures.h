@@ -24,10 +24,14 @@
 //  * E12: an inner-dead-point start (§5.2: PAUSE 15, then at PAUSE 3 the entries PB, PC,
 //    PD = PDMAX = `idp_pd`, Y), the App. E deck as it is (K1..K5 = 7 3 3 2 8, MO = 2):
 //    time and P_d on the plotter, until the pen reaches the paper's right edge (.1 s).
-// E2 (mass flow rates) and E4 (engine speed) are not made: the D-A block (statements
-// 380-403) can only put C(1)..C(11) on a channel, and W_del, W_mean and the RPM are not
-// among them (figures.md says so). E3 and E11 have no caption in the memo's OCR; the
-// choices are this project's (stroke against time, during the start and at steady state).
+//  * E2 (mass flow rates) and E4 (engine speed): the D-A block (statements 380-403) can
+//    only put C(1)..C(11) on a channel, and W_del, W_mean and the RPM are not among them,
+//    so the memo's author plotted them from the typeouts; these are drawn from the
+//    emulated typewriter's ("3/" and "nnnn RPM" lines of an ODP start with S SW 2 and 3
+//    SET, `start_cycles` cycles) against the engine cycle, device "typewriter", `ink`
+//    holding (cycle, value) pairs, not inches.
+// E3 and E11 have no caption in the memo's OCR; the choices are this project's (stroke
+// against time, during the start and at steady state).
 //
 // The oscilloscope picture is drawn here from the D-A converter's samples (channel 6
 // horizontal, channels 4 and 5 vertical: the axes the program draws at 416-425), since
@@ -69,7 +73,7 @@ struct FigureResult {
   bool made = false;
   std::string why_not;  // when !made
   std::string file;     // "figure-E7.png"
-  std::string device;   // "plotter" or "oscilloscope"
+  std::string device;   // "plotter", "oscilloscope" or "typewriter" (E2, E4: typed values)
   int mo = 0;           // output mode
   int k[5] = {0, 0, 0, 0, 0};  // K1..K5
   std::string how;      // the procedure, for figures.md
@@ -79,6 +83,7 @@ struct FigureResult {
   int first_cycle = 0, last_cycle = 0;    // engine cycles shown (1 = the first after the start)
   // The ink: pen strokes (plotter) or stored dots (oscilloscope), inches from the lower
   // left corner of the 10 x 10 inch picture.
+  // (typewriter figures: the typed series, x = engine cycle, y = the value)
   std::vector<std::vector<io::PlotPoint>> ink;
   double emulated_s = 0, host_s = 0;  // of the run that made it
 };

@@ -1,6 +1,6 @@
 // figures_slow_test.cpp — every figure of memo Appendix E with the defaults of
 // listings/figures.h (40 cycles to the steady state; about 25 s of host time, label slow):
-// ten pictures with ink, E2 and E4 listed as not made, E10's acceleration range against
+// twelve pictures with ink (E2, E4 from the typewriter), E10's acceleration range against
 // the native model, E11 one strip wide.
 #include <gtest/gtest.h>
 
@@ -21,12 +21,10 @@ TEST(FiguresSlow, AllOfAppendixE) {
   ASSERT_EQ(r.figures.size(), 12u);
   int made = 0;
   for (const auto& f : r.figures) {
-    if (!f.made) {
-      EXPECT_TRUE(f.number == "E2" || f.number == "E4") << f.number;
-      continue;
-    }
+    ASSERT_TRUE(f.made) << f.number << ": " << f.why_not;
     ++made;
     EXPECT_GT(ink_pixels(o.out / f.file, f.device == "oscilloscope"), 1000) << f.number;
+    if (f.device == "typewriter") continue;  // (cycle, value) pairs, not inches
     const Box b = box(f);
     {
       EXPECT_GT(b.n, 100u) << f.number;
@@ -34,7 +32,7 @@ TEST(FiguresSlow, AllOfAppendixE) {
       EXPECT_LE(b.x1, 10.0) << f.number;
     }
   }
-  EXPECT_EQ(made, 10);
+  EXPECT_EQ(made, 12);
   std::ifstream md(o.out / "figures.md");
   std::stringstream ss;
   ss << md.rdbuf();

@@ -27,22 +27,38 @@ TEST(Figures, UnknownFigureIsRefusedAndNothingRuns) {
   EXPECT_FALSE(fs::exists(o.out / "figures.md"));
 }
 
-TEST(Figures, FiguresWithoutAChannelAreListedNotDrawn) {
+// E2, E4: no D-A channel can carry W_del, W_mean or the RPM, so they are plotted from the
+// emulated typewriter's "3/" and "nnnn RPM" lines; the RPM equal the native model's.
+TEST(Figures, MassFlowAndEngineSpeedFromTheTypewriter) {
   FiguresOptions o = options("e2e4");
   o.only = {"E2", "e4"};  // lower case accepted
+  o.start_cycles = 3;
   auto r = make_figures(o);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(r.figures.size(), 2u);
-  for (const auto& f : r.figures) {
-    EXPECT_FALSE(f.made) << f.number;
-    EXPECT_NE(f.why_not.find("C(1)..C(11)"), std::string::npos) << f.why_not;
+  const FigureResult& e2 = r.figures[0];
+  const FigureResult& e4 = r.figures[1];
+  ASSERT_TRUE(e2.made && e4.made);
+  EXPECT_EQ(e2.device, "typewriter");
+  ASSERT_EQ(e4.ink.size(), 1u);
+  ASSERT_EQ(e4.ink[0].size(), 3u);
+  sds::model::RunOptions mo;
+  mo.cycles = 3;
+  const auto native = sds::model::run_odp_start<double>(sds::model::appendix_e_deck(), mo);
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(e4.ink[0][i].x, static_cast<double>(i + 1));
+    EXPECT_NEAR(e4.ink[0][i].y, native.cycles[i].mm, 1.0) << "cycle " << i + 1;  // typed as I5
   }
+  ASSERT_EQ(e2.ink.size(), 2u);  // W_del and W_mean, one point per cycle, both positive
+  ASSERT_GE(e2.ink[0].size(), 2u);
+  for (const auto& st : e2.ink)
+    for (const auto& p : st) EXPECT_GT(p.y, 0.0);
+  for (const char* f : {"figure-E2.png", "figure-E4.png"}) EXPECT_GT(ink_pixels(o.out / f, false), 500) << f;
   std::ifstream md(o.out / "figures.md");
   std::stringstream ss;
   ss << md.rdbuf();
   EXPECT_NE(ss.str().find("**E2**"), std::string::npos);
-  EXPECT_NE(ss.str().find("not made"), std::string::npos);
-  EXPECT_FALSE(fs::exists(o.out / "figure-E2.png"));
+  EXPECT_NE(ss.str().find("typewriter"), std::string::npos);
 }
 
 // E7/E8: after 3 cycles, §5.1's "change output mode" and "change variables displayed",
