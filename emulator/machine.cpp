@@ -303,6 +303,12 @@ std::string Machine::set_device(const std::vector<std::string>& w) {
   const std::string dev = lower(w[1]);
   for (std::size_t i = 2; i < w.size(); ++i) {
     const std::string opt = lower(w[i]);
+    // The oscilloscope (docs/DA-CONVERTER.md): set dac scope=xy|time, origin=IN, erase.
+    if (dev == "dac" && (opt == "erase" || opt == "scope=xy" || opt == "scope=time")) {
+      if (opt == "erase") dac_.erase_scope();
+      else dac_.scope_mode = opt == "scope=xy" ? io::ScopeMode::XY : io::ScopeMode::Time;
+      continue;
+    }
     const auto eq = opt.find('=');
     if (eq == std::string::npos) return "Invalid argument";
     const std::string key = opt.substr(0, eq);
@@ -318,6 +324,7 @@ std::string Machine::set_device(const std::vector<std::string>& w) {
       cr_.feed_seconds = card / 3;
       cr_.column_seconds = card * 2 / 3 / 80;
     } else if (dev == "lpt" && key == "lpm") lpt_.line_seconds = 60.0 / v;
+    else if (dev == "dac" && key == "origin") dac_.scope_origin_y = v;
     else return "Invalid argument";
   }
   return {};

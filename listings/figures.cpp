@@ -2,8 +2,6 @@
 // statement labels, NOTES.md items.
 #include "listings/figures.h"
 
-#include <cairo.h>
-
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -312,48 +310,15 @@ Strokes to_inches(Strokes s, double paper) {
 // DACON(4,5,6,...) at 390, of DACON(4,6,...)/(5,6,...) at 475/490, and of the axes at
 // 416-425) writes a dot at (channel 6, channel `ch`), 1 V = 1 inch from the origin set
 // by the position control (x = 0 at the left edge, y = origin_y).
+// The tube in XY mode (emulator/io/dac.h): channel 6 horizontal, 1 V an inch.
 std::vector<io::PlotPoint> scope_dots(const std::vector<io::DaSample>& samples, std::size_t from, std::size_t to,
                                       int ch, double origin_y) {
-  std::vector<io::PlotPoint> dots;
-  double v[7] = {0, 0, 0, 0, 0, 0, 0};
-  for (std::size_t i = from; i < samples.size() && i < to; ++i) {
-    const io::DaSample& d = samples[i];
-    v[d.channel] = d.volts;
-    if (d.channel == 6) {
-      const io::PlotPoint p{v[6], origin_y + v[ch]};
-      if (p.x >= 0 && p.x <= 10 && p.y >= 0 && p.y <= 10) dots.push_back(p);  // the tube's face
-    }
-  }
-  return dots;
+  return io::scope_xy_dots(samples, from, to, ch, origin_y);
 }
 
 void render_scope_xy(const std::vector<io::PlotPoint>& dots, double origin_y, const fs::path& path) {
-  const double px = 100;  // per inch, as the plotter's PNG
-  cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1000, 1000);
-  cairo_t* cr = cairo_create(s);
-  cairo_set_source_rgb(cr, 0, 0, 0);
-  cairo_paint(cr);
-  cairo_set_source_rgb(cr, 0.12, 0.25, 0.12);  // graticule, an inch a division
-  cairo_set_line_width(cr, 1);
-  for (int i = 0; i <= 10; ++i) {
-    cairo_move_to(cr, i * px, 0), cairo_line_to(cr, i * px, 1000);
-    cairo_move_to(cr, 0, i * px), cairo_line_to(cr, 1000, i * px);
-  }
-  cairo_stroke(cr);
-  cairo_set_source_rgb(cr, 0.2, 0.45, 0.2);  // the zero line of the position control
-  cairo_set_line_width(cr, 2);
-  cairo_move_to(cr, 0, 1000 - origin_y * px), cairo_line_to(cr, 1000, 1000 - origin_y * px);
-  cairo_stroke(cr);
-  cairo_set_source_rgb(cr, 0.3, 1.0, 0.4);  // P31 green
-  for (const io::PlotPoint& p : dots) {
-    cairo_arc(cr, p.x * px, 1000 - p.y * px, 1.6, 0, 2 * M_PI);
-    cairo_fill(cr);
-  }
-  cairo_destroy(cr);
-  cairo_surface_flush(s);
-  const bool ok = cairo_surface_write_to_png(s, path.string().c_str()) == CAIRO_STATUS_SUCCESS;
-  cairo_surface_destroy(s);
-  if (!ok) throw std::runtime_error(path.string() + ": cannot write picture");
+  std::string e;
+  if (!io::render_scope_xy({dots}, origin_y, path.string(), e)) throw std::runtime_error(e);
 }
 
 void render_paper(const Strokes& fractions, const fs::path& path) {

@@ -33,11 +33,12 @@
 // E3 and E11 have no caption in the memo's OCR; the choices are this project's (stroke
 // against time, during the start and at steady state).
 //
-// The oscilloscope picture is drawn here from the D-A converter's samples (channel 6
-// horizontal, channels 4 and 5 vertical: the axes the program draws at 416-425), since
-// the emulator's `att scope` picture sweeps the channels against time; 1 V = 1 inch, so
-// SC = C·.5/CS gives the memo's scales (NOTES.md P7). The plotter pictures are the
-// emulator's own rendering (io::render_plot) of the pen's strokes.
+// The oscilloscope pictures are the emulator's storage tube in XY mode (io::scope_xy_dots,
+// io::render_scope_xy; `set dac scope=xy`): channel 6 horizontal, channels 4 and 5
+// vertical (the axes the program draws at 416-425), 1 V = 1 inch, so SC = C·.5/CS gives
+// the memo's scales (NOTES.md P7); one trace a figure, from the erase to the end of the
+// recording. The plotter pictures are the emulator's own rendering (io::render_plot) of
+// the pen's strokes.
 //
 // Known inaccuracies: the reconstructed TIMEPLOT takes CS itself as units per inch (the
 // D-A path CS/5), so the strip-chart figures use scale cards punched for them; the

@@ -198,7 +198,18 @@ bool DaConverter::render(std::string* error) {
     copy.complete();  // the pen finishes its travel on paper
     ok = render_plot(copy.strokes(), plot_path_, e) && ok;
   }
-  if (!scope_path_.empty()) ok = render_scope(samples_, scope_path_, e) && ok;
+  if (!scope_path_.empty()) {
+    if (scope_mode == ScopeMode::XY) {
+      const std::size_t n = samples_.size();
+      ok = render_scope_xy({scope_xy_dots(samples_, scope_from_, n, 4, scope_origin_y),
+                            scope_xy_dots(samples_, scope_from_, n, 5, scope_origin_y)},
+                           scope_origin_y, scope_path_, e) &&
+           ok;
+    } else {
+      const std::vector<DaSample> shown(samples_.begin() + static_cast<std::ptrdiff_t>(scope_from_), samples_.end());
+      ok = render_scope(shown, scope_path_, e) && ok;
+    }
+  }
   if (!ok && error) *error = e;
   return ok;
 }
@@ -308,6 +319,51 @@ bool render_scope(const std::vector<DaSample>& samples, const std::string& path,
     cairo_arc(cr, x, y, r, 0, 2 * M_PI);
     cairo_fill(cr);
   }
+  return close_surface(s, cr, path, k, error);
+}
+
+std::vector<PlotPoint> scope_xy_dots(const std::vector<DaSample>& samples, std::size_t from, std::size_t to,
+                                     int vertical_channel, double origin_y) {
+  std::vector<PlotPoint> dots;
+  double v[7] = {0, 0, 0, 0, 0, 0, 0};
+  for (std::size_t i = from; i < samples.size() && i < to; ++i) {
+    const DaSample& d = samples[i];
+    if (d.channel < 1 || d.channel > 6) continue;
+    v[d.channel] = d.volts;
+    if (d.channel != 6) continue;  // the beam is unblanked as the horizontal is set
+    const PlotPoint p{v[6], origin_y + v[vertical_channel]};
+    if (p.x >= 0 && p.x <= 10 && p.y >= 0 && p.y <= 10) dots.push_back(p);
+  }
+  return dots;
+}
+
+bool render_scope_xy(const std::vector<std::vector<PlotPoint>>& traces, double origin_y, const std::string& path,
+                     std::string& error) {
+  const Kind k = kind_of(path);
+  double scale = 0;
+  const double in = 10.0;
+  cairo_surface_t* s = open_surface(path, k, in, in, scale);
+  cairo_t* cr = cairo_create(s);
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_paint(cr);
+  const double side = in * scale;
+  cairo_set_source_rgb(cr, 0.12, 0.25, 0.12);  // graticule, an inch a division
+  cairo_set_line_width(cr, 0.01 * scale);
+  for (int i = 0; i <= 10; ++i) {
+    cairo_move_to(cr, i * scale, 0), cairo_line_to(cr, i * scale, side);
+    cairo_move_to(cr, 0, i * scale), cairo_line_to(cr, side, i * scale);
+  }
+  cairo_stroke(cr);
+  cairo_set_source_rgb(cr, 0.2, 0.45, 0.2);  // the zero line of the position control
+  cairo_set_line_width(cr, 0.02 * scale);
+  cairo_move_to(cr, 0, side - origin_y * scale), cairo_line_to(cr, side, side - origin_y * scale);
+  cairo_stroke(cr);
+  cairo_set_source_rgb(cr, 0.3, 1.0, 0.4);  // P31 green
+  for (const auto& t : traces)
+    for (const PlotPoint& p : t) {
+      cairo_arc(cr, p.x * scale, side - p.y * scale, 0.016 * scale, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
   return close_surface(s, cr, path, k, error);
 }
 

@@ -6,6 +6,7 @@
 //   dac.plotter().strokes()                       // the ink on the paper, 0..1 units
 //   dac.attach_plot("fig.png"); dac.render();      // Cairo PNG (or .svg, .pdf)
 //   dac.attach_csv("da.csv");                      // seconds,channel,volts,word
+//   dac.scope_mode = ScopeMode::XY; dac.erase_scope();  // the storage tube in XY
 //
 // POT word: bits 0-11 a 12-bit two's-complement fraction of full scale (±10 V).
 // Channel 1 latches X; channel 2 loads Y and sends (X,Y) to the plotter, whose pen
@@ -67,6 +68,12 @@ struct DaSample {
   Word word;
 };
 
+// The memory oscilloscope's sweep: channels 4-6 against emulated time, or XY: a dot at
+// every update of channel 6 (the horizontal deflection) for channels 4 and 5 vertically,
+// 1 V an inch on a 10 x 10 in face, as the memo's Figures E5-E10 (phase plane, pressure
+// against stroke) were taken (docs/DA-CONVERTER.md).
+enum class ScopeMode { Time, XY };
+
 class DaConverter final : public Device {
  public:
   DaConverter() : Device("DAC") {}
@@ -95,6 +102,11 @@ class DaConverter final : public Device {
   std::string describe() const;
 
   double settle_seconds = 20e-6;
+  ScopeMode scope_mode = ScopeMode::Time;
+  double scope_origin_y = 0;  // XY: where 0 V is, inches above the face's lower edge
+  // The storage tube's erase button: the picture shows the samples from here on.
+  void erase_scope() { scope_from_ = samples_.size(); }
+  std::size_t scope_erased_at() const { return scope_from_; }
 
  private:
   int channel_ = 0;  // alerted channel 1-6
@@ -105,6 +117,7 @@ class DaConverter final : public Device {
   std::vector<DaSample> samples_;
   std::ofstream csv_;
   std::string plot_path_, scope_path_;
+  std::size_t scope_from_ = 0;
   Cycle last_now_ = 0;
 };
 
@@ -112,5 +125,13 @@ class DaConverter final : public Device {
 bool render_plot(const std::vector<std::vector<PlotPoint>>& strokes, const std::string& path, std::string& error);
 // The memory oscilloscope: samples against time, ±10 V vertical.
 bool render_scope(const std::vector<DaSample>& samples, const std::string& path, std::string& error);
+// XY: the dots samples[from, to) write for `vertical_channel` (4 or 5), one at each update
+// of channel 6, in inches from the face's lower left (0 V of the vertical at origin_y);
+// dots off the 10 x 10 in face are not written.
+std::vector<PlotPoint> scope_xy_dots(const std::vector<DaSample>& samples, std::size_t from, std::size_t to,
+                                     int vertical_channel, double origin_y);
+// Draws XY traces (inches) on the tube's face, with its graticule and the zero line.
+bool render_scope_xy(const std::vector<std::vector<PlotPoint>>& traces, double origin_y, const std::string& path,
+                     std::string& error);
 
 }  // namespace sds::io

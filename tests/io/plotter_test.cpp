@@ -182,3 +182,53 @@ TEST(DaConverter, PdfAndErrors) {
   EXPECT_EQ(head.substr(0, 5), "%PDF-");
   fs::remove_all(dir);
 }
+
+// The oscilloscope in XY mode: a dot at every update of channel 6 (horizontal) for
+// channels 4 and 5, 1 V an inch, the origin where the position control puts it; the
+// erase button clears what was stored before.
+TEST(DaConverter, OscilloscopeInXyModeWritesADotAtEachHorizontalUpdate) {
+  std::ostringstream out, err;
+  Machine m(out, err);
+  Program p;
+  auto channel = [&](int ch, double volts) {
+    p.op(000210070 | static_cast<Word>(ch));     // EOM 01007n
+    p.op(001300000 | p.constant(scaled(volts / 10.0)));  // POT
+  };
+  for (int i = 0; i < 5; ++i) channel(4, 1.0 + i), channel(5, -1.0), channel(6, 2.0 * i);
+  p.op(0);  // HLT
+  p.load(m.cpu());
+  m.cpu().regs().p = 0100;
+  ASSERT_EQ(m.console().run_machine().reason, StopReason::Halt) << out.str() << err.str();
+  const io::DaConverter& dac = m.dac();
+  const auto dots = io::scope_xy_dots(dac.samples(), 0, dac.samples().size(), 4, 5.0);
+  ASSERT_EQ(dots.size(), 5u);
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(dots[static_cast<std::size_t>(i)].x, 2.0 * i, 0.01);
+    EXPECT_NEAR(dots[static_cast<std::size_t>(i)].y, 5.0 + 1.0 + i, 0.01);
+  }
+  // Channel 5 at -1 V, with the origin at the bottom edge: off the face, not written.
+  EXPECT_TRUE(io::scope_xy_dots(dac.samples(), 0, dac.samples().size(), 5, 0.0).empty());
+  m.dac().erase_scope();
+  EXPECT_EQ(dac.scope_erased_at(), dac.samples().size());
+  const fs::path png = fs::temp_directory_path() / ("sds_scope_xy_" + std::to_string(::getpid()) + ".png");
+  std::string e;
+  ASSERT_TRUE(io::render_scope_xy({dots}, 5.0, png.string(), e)) << e;
+  Pixels px(png.string());
+  ASSERT_TRUE(px.ok());
+  EXPECT_EQ(px.width(), 1000);
+  EXPECT_GT(px.at(200, 300), 100);  // the dot at (2 in, 7 in): green
+  EXPECT_EQ(px.at(550, 550), 0);    // the face between graticule lines: black
+  fs::remove(png);
+}
+
+// `set dac scope=xy origin=5 erase` from the console.
+TEST(DaConverter, ConsoleSetsTheOscilloscopeMode) {
+  std::ostringstream out, err;
+  Machine m(out, err);
+  EXPECT_TRUE(m.console().execute("set dac scope=xy origin=5 erase")) << err.str();
+  EXPECT_EQ(m.dac().scope_mode, io::ScopeMode::XY);
+  EXPECT_DOUBLE_EQ(m.dac().scope_origin_y, 5.0);
+  EXPECT_TRUE(m.console().execute("set dac scope=time"));
+  EXPECT_EQ(m.dac().scope_mode, io::ScopeMode::Time);
+  EXPECT_FALSE(m.console().execute("set dac scope=polar"));
+}
