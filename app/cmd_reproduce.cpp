@@ -22,6 +22,7 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--root", o.root, "the source tree holding listings/ and fortran/runtime/");
   cmd->add_flag("--quiet", quiet, "do not echo the typewriter");
   cmd->add_flag("--profile", o.profile, "charge the 920's time to what it was spent on (profile.txt)");
+  cmd->add_flag("--figures", o.figures, "also draw the memo's Figures E1-E12 into OUT/figures (about 20 s)");
   cmd->callback([] {
     if (o.out.empty()) o.out = "reproduce-" + o.mode;
     if (!quiet) o.typewriter = &std::cout;
@@ -46,6 +47,8 @@ void add_reproduce_command(CLI::App& app) {
     }
     std::printf("; %d run-time error halts answered with RUN; results in %s\n", r.error_halts,
                 o.out.string().c_str());
+    if (o.figures) std::printf("%zu of the memo's Figures E1-E12 in %s/figures (figures.md)\n", r.figures.size(),
+                               o.out.string().c_str());
   });
 }
 

@@ -15,6 +15,7 @@
 #include "emulator/profile.h"
 #include "fortran/go.h"
 #include "fortran/runtime_abi.h"
+#include "listings/figures.h"
 #include "listings/session.h"
 #include "loader/image.h"
 #include "loader/linker.h"
@@ -392,6 +393,16 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
               << native.cycles[i].pb_odp << '\n';
         write(o.out / "comparison.csv", csv.str());
       }
+    }
+    if (o.figures) {  // memo App. E Figures E1-E12, each from its own run (figures.h)
+      FiguresOptions fo;
+      fo.root = root;
+      fo.out = (o.out.empty() ? fs::path("figures") : o.out / "figures");
+      fo.progress = o.progress;
+      FiguresResult f = make_figures(fo);
+      if (!f.ok) throw std::runtime_error("figures: " + f.message);
+      for (const FigureResult& g : f.figures)
+        if (g.made) r.figures.push_back(fo.out / g.file);
     }
     r.ok = true;
   } catch (const std::exception& e) {

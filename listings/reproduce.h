@@ -5,7 +5,8 @@
 //   ReproduceResult r = reproduce(o);
 //   r.transcript contains "  725.16990", "2/  150.0000 ...", both "P/" lines,
 //   "COMP OUTL    2.1188   97.9233   24.3533  150.0000" and " 1666 RPM";
-//   out/ holds map.txt, typewriter.txt, timing.json (and comparison.csv for odp).
+//   out/ holds map.txt, typewriter.txt, timing.json, plotter.png, oscilloscope.png (and
+//   comparison.csv for odp; profile.txt with o.profile; figures/ with o.figures).
 //
 // `idp` is the inner-dead-point start of memo Appendix E, keystroke for keystroke
 // (listings/procedures/idp-start.txt; the numbers in reproduce.cpp's comments are its
@@ -34,6 +35,8 @@ struct ReproduceOptions {
   std::ostream* typewriter = nullptr;   // the typewriter's paper as it is typed
   bool profile = false;                 // charge the 920's time to what it was spent on
                                         // (profile.txt; the run takes the CPU's debug loop)
+  bool figures = false;                 // also the memo's Figures E1-E12 (listings/figures.h)
+                                        // into out/figures, each from its own run (~20 s)
 };
 
 struct CycleTime {
@@ -61,6 +64,7 @@ struct ReproduceResult {
   std::string profile;             // the breakdown of the 920's time (with options.profile)
   std::vector<TimeShare> time_by_what_ran;  // its "by what ran" rows; they add up to profiled_s
   double profiled_s = 0;           // 920 time profiled (odp: from the first RPM typeout on)
+  std::vector<std::filesystem::path> figures;  // the pictures written (with options.figures)
 };
 
 // Compiles listings/*.f, assembles listings/*.s and fortran/runtime/*.s, links for an
