@@ -186,8 +186,48 @@ bool PaperTapeReader::attach(const std::string& path, std::string& error) {
     return false;
   }
   std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // A text tape (listings/data/*.ptp): printable ASCII lines, one record each. A frame
+  // image never holds a newline byte (0x0a has even parity), so a newline and nothing
+  // unprintable means text.
+  bool has_newline = false, printable = true;
+  for (std::uint8_t c : b) {
+    if (c == '\n') has_newline = true;
+    else if (c != '\r' && (c < 0x20 || c > 0x7e)) printable = false;
+  }
+  if (has_newline && printable) {
+    auto t = text_to_tape(std::string(b.begin(), b.end()), path, error);
+    if (!t) return false;
+    b = std::move(*t);
+  }
   attach_bytes(std::move(b), path);
   return true;
+}
+
+// Punched as the lab's tape tool would (listings/data/README.md): 12 blank frames of
+// leader, each character in internal code with odd parity (a space is the tape blank,
+// 060), a carriage return (052) ending each line's record, 12 blank frames of trailer.
+std::optional<std::vector<std::uint8_t>> text_to_tape(const std::string& text, const std::string& name,
+                                                      std::string& error) {
+  std::vector<std::uint8_t> t(12, 0);
+  int line = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\r') continue;
+    if (c == '\n') {
+      t.push_back(static_cast<std::uint8_t>(odd_parity(kSdsCarriageReturn)));
+      ++line;
+      continue;
+    }
+    const std::optional<unsigned> code = c == ' ' ? std::optional<unsigned>(060) : ascii_to_sds(c);
+    if (!code) {
+      error = name + ":" + std::to_string(line) + ": '" + std::string(1, c) + "' has no SDS tape code";
+      return std::nullopt;
+    }
+    t.push_back(static_cast<std::uint8_t>(odd_parity(*code)));
+  }
+  if (!text.empty() && text.back() != '\n') t.push_back(static_cast<std::uint8_t>(odd_parity(kSdsCarriageReturn)));
+  t.insert(t.end(), 12, 0);
+  return t;
 }
 
 void PaperTapeReader::attach_bytes(std::vector<std::uint8_t> tape, std::string name) {

@@ -35,6 +35,7 @@
 #include <fstream>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -102,6 +103,14 @@ class Typewriter final : public Device {
 
 // ---- paper tape ----------------------------------------------------------------------
 
+// A text tape (printable ASCII lines, one record each) as frames: leader, the characters
+// in internal code with odd parity, CR after each line, trailer. nullopt and
+// "file:line: ..." for a character with no code.
+std::optional<std::vector<std::uint8_t>> text_to_tape(const std::string& text, const std::string& name,
+                                                      std::string& error);
+
+// Attaching a file reads it as frames (SIMH .ptp), or, if it is printable ASCII lines,
+// as a text tape (text_to_tape).
 class PaperTapeReader final : public Device {
  public:
   PaperTapeReader() : Device("PTR") {}

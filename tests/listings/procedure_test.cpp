@@ -8,6 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
+#include "emulator/io/charset.h"
 #include "fortran/go.h"
 
 namespace fs = std::filesystem;
@@ -73,6 +76,61 @@ TEST(Procedures, OdpStartRunsEngineCycles) {
     EXPECT_GT(v, 1400);
     EXPECT_LT(v, 2000);
   }
+}
+
+// The unmonitored run of output mode 3 from listings/data/unmonitored-mo3.ptp: the
+// parameters and, at cycle 10, the first change record (F1 = 100) come from the text
+// tape; the program punches a record of FORMAT 650 every J1 = 10 integration steps.
+TEST(Procedures, UnmonitoredRunReadsItsTapeAndPunchesResults) {
+  InSourceTree here;
+  std::ostringstream tty, err;
+  auto o = memo_program("");
+  const fs::path dir = fs::temp_directory_path() / ("sds_unmonitored_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  o.procedure = (dir / "short.op").string();
+  {  // the bundled procedure, to just past the change record at cycle 10
+    std::ifstream in(fs::path("listings/procedures/unmonitored.op"));
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    const auto at = text.find("limit time 6000");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 15, "limit time 4300");
+    std::ofstream(o.procedure) << text;
+  }
+  o.tape_in = "listings/data/unmonitored-mo3.ptp";
+  o.tape_out = (dir / "results.ptp").string();
+  const auto r = sds::fortran::go(o, tty, err);
+  ASSERT_TRUE(r.ok) << r.error << "\n" << err.str();
+  EXPECT_NE(r.typed.find("N =  10"), std::string::npos) << r.typed;
+  EXPECT_NE(r.typed.find("L,C[L]  27  100.000000"), std::string::npos) << r.typed;
+  // The punched tape: odd-parity frames, blank leader, CR (052) after each record.
+  std::ifstream in(o.tape_out, std::ios::binary);
+  std::vector<std::string> records(1);
+  for (char ch; in.get(ch);) {
+    const unsigned f = static_cast<unsigned char>(ch) & 077;
+    if ((static_cast<unsigned char>(ch) & 0177) == 0) continue;
+    if (f == sds::io::kSdsCarriageReturn) records.emplace_back();
+    else records.back() += sds::io::sds_to_ascii(f);
+  }
+  records.pop_back();
+  ASSERT_GT(records.size(), 500u);  // about 800 steps a cycle, a record every 10
+  // FORMAT(3F8.3,2F7.5,F8.3,F8.1): PB PC PD, X Y(1), Y(2), Z(2), by columns (the F7.5
+  // fields touch: "0.000054.79960").
+  auto field = [](const std::string& rec, std::size_t at, std::size_t w) {
+    return rec.size() >= at + w ? std::atof(rec.substr(at, w).c_str()) : -1e30;
+  };
+  for (std::size_t i = 0; i < records.size(); i += 50) {
+    const std::string& rec = records[i];
+    ASSERT_EQ(rec.size(), 54u) << i << ": " << rec;
+    const double pb = field(rec, 0, 8), pd = field(rec, 16, 8), x = field(rec, 24, 7), y1 = field(rec, 31, 7);
+    EXPECT_GT(pb, 10.0) << rec;
+    EXPECT_GT(pd, 0.0) << rec;
+    EXPECT_GT(y1, 0.0) << rec;
+    EXPECT_LT(y1, 5.25) << rec;  // inside the outer mechanical limit YOML
+    EXPECT_GE(x, 0.0) << rec;
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
