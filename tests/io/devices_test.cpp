@@ -205,3 +205,17 @@ TEST(Devices, KeyboardInputQueuesAtTypingSpeedAndEchoes) {
   // 4 keys at 5 a second.
   EXPECT_NEAR(r.m.cpu().seconds(), 0.8, 0.01);
 }
+
+// A text tape (listings/data/*.ptp) as frames: leader, characters with odd parity (a
+// space is the tape blank 060), CR after each line, trailer; a bad character says where.
+TEST(PaperTape, TextTapeIsPunchedOnAttaching) {
+  std::string e;
+  const auto t = io::text_to_tape("12 A\nB", "t.ptp", e);
+  ASSERT_TRUE(t.has_value()) << e;
+  std::vector<std::uint8_t> want(12, 0);
+  for (unsigned c : {001u, 002u, 060u, 021u, 052u, 022u, 052u}) want.push_back(static_cast<std::uint8_t>(io::odd_parity(c)));
+  want.insert(want.end(), 12, 0);
+  EXPECT_EQ(*t, want);
+  EXPECT_FALSE(io::text_to_tape("1\n2{\n", "t.ptp", e).has_value());
+  EXPECT_EQ(e, "t.ptp:2: '{' has no SDS tape code");
+}
