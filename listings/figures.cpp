@@ -386,15 +386,10 @@ FiguresResult make_figures(const FiguresOptions& o) {
       throw std::logic_error(n);
     };
 
-    // The memo's program as the map of App. D lists it (reproduce.cpp's build()).
+    // The memo's program as the map of App. D lists it (session.h).
     std::unique_ptr<loader::LinkResult> link;
     if (!runs.empty()) {
-      std::vector<fs::path> sources;
-      for (const char* f : {"main.f", "intrkpmc.f", "accel.f", "timeplot.f", "conplot1.f", "xyaxes.f", "setpen.f",
-                            "penup.f", "pendown.f", "dmath1.s", "dacon.s"})
-        sources.push_back(root / "listings" / f);
-      link = std::make_unique<loader::LinkResult>(
-          fortran::build_program(sources, root / "fortran" / "runtime", 8192));
+      link = std::make_unique<loader::LinkResult>(build_memo_program(root));
       say("program built (memo App. D map)");
     }
     const fs::path data = root / "listings" / "data";

@@ -26,16 +26,6 @@ namespace fs = std::filesystem;
 namespace sds::listings {
 namespace {
 
-// The program of the memo's map (Appendix D), in its order, linked as the 920 had it
-// (8K, COMMON at 17560), with the run-time.
-loader::LinkResult build(const fs::path& root) {
-  std::vector<fs::path> sources;
-  for (const char* f : {"main.f", "intrkpmc.f", "accel.f", "timeplot.f", "conplot1.f", "xyaxes.f",
-                        "setpen.f", "penup.f", "pendown.f", "dmath1.s", "dacon.s"})
-    sources.push_back(root / "listings" / f);
-  return fortran::build_program(sources, root / "fortran" / "runtime", 8192);
-}
-
 std::vector<double> numbers(const std::string& line) {
   std::vector<double> v;
   std::istringstream in(line);
@@ -342,7 +332,7 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
   try {
     if (o.mode != "idp" && o.mode != "odp") throw std::runtime_error("mode must be idp or odp");
     const fs::path root = o.root.empty() ? fs::path(".") : o.root;
-    loader::LinkResult l = build(root);
+    loader::LinkResult l = build_memo_program(root);
     r.map = l.map;
     Session s(o.typewriter);
     loader::load_image(l.image, s.m.cpu());

@@ -3,7 +3,17 @@
 
 #include <cstdio>
 
+#include "fortran/go.h"
+
 namespace sds::listings {
+
+loader::LinkResult build_memo_program(const std::filesystem::path& root) {
+  std::vector<std::filesystem::path> sources;
+  for (const char* f : {"main.f", "intrkpmc.f", "accel.f", "timeplot.f", "conplot1.f", "xyaxes.f", "setpen.f",
+                        "penup.f", "pendown.f", "dmath1.s", "dacon.s"})
+    sources.push_back(root / "listings" / f);
+  return fortran::build_program(sources, root / "fortran" / "runtime", 8192);
+}
 
 int Tee::overflow(int c) {
   if (c == EOF) return 0;

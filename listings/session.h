@@ -11,9 +11,10 @@
 //   pause_number(s.m) == 7;  s.keys("3,150.,");  // the keys, then RETURN
 //
 // Shared by reproduce.cpp (the transcript, the ODP start) and figures.cpp (Appendix E's
-// figures); moved here from reproduce.cpp unchanged.
+// figures).
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <ostream>
 #include <sstream>
@@ -21,6 +22,7 @@
 #include <string>
 
 #include "emulator/machine.h"
+#include "loader/linker.h"
 
 namespace sds::listings {
 
@@ -50,6 +52,12 @@ struct Session {
   void sw(int n, bool on) { m.cpu().set_breakpoint_switch(n, on); }
   void keys(const std::string& t) { m.console().execute("type \"" + t + "\\r\""); }
 };
+
+// The program of the memo's map (Appendix D), in its order (main program, INTRKPMC,
+// ACCEL, the plotter routines, DMATH1, DACON), compiled and assembled from root/listings
+// and linked as the 920 had it (8K, COMMON at 17560) with root/fortran/runtime. Throws
+// std::runtime_error with the diagnostics.
+loader::LinkResult build_memo_program(const std::filesystem::path& root);
 
 constexpr double kPoll = 0.05;  // seconds of 920 time between the operator's looks
 

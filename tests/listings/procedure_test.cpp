@@ -34,6 +34,20 @@ struct InSourceTree {
   ~InSourceTree() { fs::current_path(was); }
 };
 
+// A bundled procedure with its `limit time 6000` replaced by `limit time S`, written to
+// `to`; "" when the procedure has no such limit.
+std::string shortened(const std::string& procedure, int seconds, const fs::path& to) {
+  std::ifstream in(procedure);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto at = text.find("limit time 6000");
+  if (at == std::string::npos) return {};
+  text.replace(at, 15, "limit time " + std::to_string(seconds));
+  std::ofstream(to) << text;
+  return to.string();
+}
+
 TEST(Procedures, IdpStartTypesTheTranscript) {
   InSourceTree here;
   std::ostringstream tty, err;
@@ -51,18 +65,10 @@ TEST(Procedures, IdpStartTypesTheTranscript) {
 TEST(Procedures, OdpStartRunsEngineCycles) {
   InSourceTree here;
   std::ostringstream tty, err;
-  auto o = memo_program("listings/procedures/odp-start.op");
-  o.procedure = (fs::temp_directory_path() / "odp-short.op").string();
-  {  // the bundled procedure with a shorter limit: three engine cycles' worth
-    std::ifstream in(fs::path("listings/procedures/odp-start.op"));
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
-    const auto at = text.find("limit time 6000");
-    ASSERT_NE(at, std::string::npos);
-    text.replace(at, 15, "limit time 1600");
-    std::ofstream(o.procedure) << text;
-  }
+  // The bundled procedure with a shorter limit: three engine cycles' worth.
+  auto o = memo_program(shortened("listings/procedures/odp-start.op", 1600,
+                                  fs::temp_directory_path() / ("sds_odp_short_" + std::to_string(::getpid()) + ".op")));
+  ASSERT_FALSE(o.procedure.empty());
   const auto r = sds::fortran::go(o, tty, err);
   ASSERT_TRUE(r.ok) << r.error << "\n" << err.str();
   // Every engine cycle ends in "nnnn RPM" (statement 235); 1600 s of 920 time hold
@@ -84,20 +90,11 @@ TEST(Procedures, OdpStartRunsEngineCycles) {
 TEST(Procedures, UnmonitoredRunReadsItsTapeAndPunchesResults) {
   InSourceTree here;
   std::ostringstream tty, err;
-  auto o = memo_program("");
   const fs::path dir = fs::temp_directory_path() / ("sds_unmonitored_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  o.procedure = (dir / "short.op").string();
-  {  // the bundled procedure, to just past the change record at cycle 10
-    std::ifstream in(fs::path("listings/procedures/unmonitored.op"));
-    std::stringstream ss;
-    ss << in.rdbuf();
-    std::string text = ss.str();
-    const auto at = text.find("limit time 6000");
-    ASSERT_NE(at, std::string::npos);
-    text.replace(at, 15, "limit time 4300");
-    std::ofstream(o.procedure) << text;
-  }
+  // The bundled procedure, to just past the change record at cycle 10.
+  auto o = memo_program(shortened("listings/procedures/unmonitored.op", 4300, dir / "short.op"));
+  ASSERT_FALSE(o.procedure.empty());
   o.tape_in = "listings/data/unmonitored-mo3.ptp";
   o.tape_out = (dir / "results.ptp").string();
   const auto r = sds::fortran::go(o, tty, err);
