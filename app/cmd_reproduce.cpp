@@ -22,10 +22,15 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--root", o.root, "the source tree holding listings/ and fortran/runtime/");
   cmd->add_flag("--quiet", quiet, "do not echo the typewriter");
   cmd->add_flag("--profile", o.profile, "charge the 920's time to what it was spent on (profile.txt)");
+  static bool fast = false;
+  cmd->add_flag("--interactive,-i", o.interactive,
+                "be the operator yourself: typewriter on this terminal; ^B n switch, ^R RUN, ^E HALT, ^Q quit");
+  cmd->add_flag("--fast", fast, "interactive: do not slow emulated time to the wall clock");
   cmd->add_flag("--figures", o.figures, "also draw the memo's Figures E1-E12 into OUT/figures (about 20 s)");
   cmd->callback([] {
     if (o.out.empty()) o.out = "reproduce-" + o.mode;
     if (!quiet) o.typewriter = &std::cout;
+    o.real_time = !fast;
     o.progress = &std::cerr;
     listings::ReproduceResult r = listings::reproduce(o);
     if (!r.ok) {

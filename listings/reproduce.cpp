@@ -6,12 +6,14 @@
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
 
 #include "emulator/machine.h"
+#include "emulator/operator.h"
 #include "emulator/profile.h"
 #include "fortran/go.h"
 #include "fortran/runtime_abi.h"
@@ -348,8 +350,16 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     if (!s.m.console().execute("att cr " + (data / "scale-factors.dat").string() + "," +
                                (data / "appendix-e.dat").string()))
       throw std::runtime_error("cannot attach the data decks: " + s.err.str());
-    if (o.mode == "idp") run_idp(s, r, o.progress);
-    else run_odp(s, r, o.cycles, o.progress, t0, o.profile ? &prof : nullptr);
+    if (o.interactive) {
+      s.sw(4, true);  // §5.1: S SW 4 SET to read the parameters from cards
+      Operator op(s.m, o.progress ? *o.progress : std::cerr);
+      const int status = op.interactive(o.real_time);
+      if (status == 2) throw std::runtime_error("--interactive needs a terminal on standard input");
+    } else if (o.mode == "idp") {
+      run_idp(s, r, o.progress);
+    } else {
+      run_odp(s, r, o.cycles, o.progress, t0, o.profile ? &prof : nullptr);
+    }
     r.transcript = s.text();
     r.emulated_s = s.m.cpu().seconds();
     r.instructions = s.m.cpu().instructions();

@@ -15,7 +15,9 @@
 // The CLI (`sds920 reproduce`) and the tests call this one function.
 //
 // The operator answers a run-time error halt (ERR ...) with RUN, as the memo's operator
-// would have, and counts it in `error_halts` (none in either procedure).
+// would have, and counts it in `error_halts` (none in either procedure). With
+// `interactive` the user is the operator: the same program, decks and switches (S SW 4
+// SET for the card read-in), the typewriter and the switches on the terminal.
 #pragma once
 
 #include <cstdint>
@@ -35,6 +37,10 @@ struct ReproduceOptions {
   std::ostream* typewriter = nullptr;   // the typewriter's paper as it is typed
   bool profile = false;                 // charge the 920's time to what it was spent on
                                         // (profile.txt; the run takes the CPU's debug loop)
+  // The operator is the user at this terminal instead of the memo's procedure
+  // (emulator/operator.h interactive mode: ^B n switch n, ^R RUN, ^E HALT, ^Q quit);
+  // `real_time` keeps the emulated clock in step with the wall clock.
+  bool interactive = false, real_time = true;
   bool figures = false;                 // also the memo's Figures E1-E12 (listings/figures.h)
                                         // into out/figures, each from its own run (~20 s)
 };

@@ -1,9 +1,13 @@
 // profile_test.cpp — `sds920 reproduce idp --profile` (listings/reproduce.h with
 // options.profile): the breakdown of the 920's time adds up to the run's 920 time, and it
-// finds what README says the time goes to.
+// finds what README says the time goes to; --interactive without a terminal.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <sstream>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "listings/reproduce.h"
 
@@ -37,4 +41,25 @@ TEST(ReproduceProfile, IdpBreakdownAddsUpToThe920Time) {
   EXPECT_NE(r.profile.find("calls: POWER"), std::string::npos);
 }
 
+}  // namespace
+
+namespace {
+// --interactive hands the console to the user; without a terminal it says so and fails.
+TEST(ReproduceInteractive, NeedsATerminal) {
+  // Standard input from /dev/null for the call, whatever the test runs under.
+  const int saved = dup(0), null = open("/dev/null", O_RDONLY);
+  ASSERT_GE(null, 0);
+  dup2(null, 0);
+  sds::listings::ReproduceOptions o;
+  o.mode = "idp";
+  o.root = SDS_SOURCE_DIR;
+  o.interactive = true;
+  std::ostringstream log;
+  o.progress = &log;
+  const auto r = sds::listings::reproduce(o);
+  dup2(saved, 0);
+  close(saved), close(null);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.message.find("needs a terminal"), std::string::npos) << r.message;
+}
 }  // namespace
