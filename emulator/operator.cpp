@@ -114,7 +114,8 @@ std::string Operator::parse(const std::string& text, const std::string& name) {
       Block b;
       b.line = n;
       std::string spec = rest;
-      if (spec.rfind("typed", 0) == 0) {  // on typed "TEXT" [N] [once]
+      const bool typed = spec.rfind("typed", 0) == 0;
+      if (typed) {  // on typed "TEXT" [N] [once]
         b.kind = Block::Typed;
         std::string r = trim(spec.substr(5));
         std::size_t close = 1;
@@ -128,10 +129,10 @@ std::string Operator::parse(const std::string& text, const std::string& name) {
       std::vector<std::string> w;
       for (std::string t; ls >> t;) w.push_back(t);
       if (!w.empty() && w.back() == "once") b.once = true, w.pop_back();
-      const std::string what = b.kind == Block::Typed ? "typed" : (w.empty() ? "" : w[0]);
-      const std::string v = b.kind == Block::Typed ? (w.empty() ? "" : w[0]) : (w.size() > 1 ? w[1] : "");
-      if (w.size() > (b.kind == Block::Typed ? 1u : 2u)) return bad("on " + what + ": unexpected '" + w.back() + "'");
-      if (b.kind == Block::Typed) {
+      const std::string what = typed ? "typed" : (w.empty() ? "" : w[0]);
+      const std::string v = typed ? (w.empty() ? "" : w[0]) : (w.size() > 1 ? w[1] : "");
+      if (w.size() > (typed ? 1u : 2u)) return bad("on " + what + ": unexpected '" + w.back() + "'");
+      if (typed) {
         b.value = 1;
         if (!v.empty()) {
           try {

@@ -55,14 +55,14 @@ class Operator {
   unsigned halts() const { return halts_; }
 
   struct Action {
-    enum Kind { Switch, Type, Run, Stop, Console, Wait } kind;
+    enum Kind { Switch, Type, Run, Stop, Console, Wait } kind = Run;
     int n = 0;
     bool on = false;
     std::string text;
     double seconds = 0;  // Wait
   };
   struct Block {
-    enum Kind { Pause, Halt, AnyHalt, Error, Any, Typed } kind;
+    enum Kind { Pause, Halt, AnyHalt, Error, Any, Typed } kind = Any;
     Word value = 0;         // Pause: N; Halt: P; Typed: the occurrence that fires it
     std::string text;       // Typed
     bool once = false;      // answers one stop / fires once, then is skipped
