@@ -349,16 +349,16 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
     std::uint64_t left = chunk;
     while (left) {
       const Word loc = r_.p;
-      if (cycles_ >= cycle_limit) {
-        instructions_ += chunk - left;
-        return stop(StopReason::CycleLimit, loc), stop_;
-      }
-      if constexpr (kDebug) {
+      if constexpr (kDebug) {  // a breakpoint before the time limit, as before
         if (!first && breakpoints_[loc]) {
           instructions_ += chunk - left;
           return stop(StopReason::Breakpoint, loc), stop_;
         }
         first = false;
+      }
+      if (cycles_ >= cycle_limit) {
+        instructions_ += chunk - left;
+        return stop(StopReason::CycleLimit, loc), stop_;
       }
       const Word inst = mem_.read(loc);
       r_.p = (loc + 1) & kAddrMask;

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,7 @@ class Profiler {
   // Regions must be added before the run; later ones win where they overlap.
   int add_region(std::string name, Word first, Word last, Level level) {
     const int id = static_cast<int>(regions_.size());
+    if (id > 255) throw std::length_error("Profiler: more than 255 regions");
     regions_.push_back({std::move(name), first, last, level});
     for (Word a = first; a <= last && a < CoreMemory::kMaxWords; ++a) region_of_[a] = static_cast<std::uint8_t>(id);
     table_.assign(regions_.size() * regions_.size() * regions_.size(), Site{});
