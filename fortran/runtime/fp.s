@@ -146,7 +146,8 @@ DPMH     STX    SAVX
          RSH    1
          BRU    EXIT
 * REAL OPERAND INTO YH/YL, X INTO A:B AT XH/XL
-* (GETY AND REALEA WRITTEN IN LINE IN THE FREQUENT POPS: 8 CYCLES LESS EACH)
+* (THE OPERAND FETCH, REALEA, IS WRITTEN IN LINE IN THE FREQUENT POPS: A BRM AND ITS
+* BRR, 4 CYCLES, LESS EACH)
 FLDH     STA    XH
          STB    XL
          STX    SAVX
@@ -206,16 +207,6 @@ REALEA   DATA   0
          CAX
          EAX*   0
          BRR    REALEA
-* GETY: XH/XL = A:B, YH/YL = THE REAL OPERAND.
-GETY     DATA   0
-         STA    XH
-         STB    XL
-         BRM    REALEA
-         LDA    1,2
-         STA    YH
-         LDA    0,2
-         STA    YL
-         BRR    GETY
 * GETI: XH/XL = A:B, YH/YL = FLOAT OF THE INTEGER OPERAND (X NOT DOUBLED).
 GETI     DATA   0
          STA    XH
