@@ -20,6 +20,7 @@ void add_fortran_command(CLI::App& app);  // cmd_fortran.cpp: FORTRAN II compile
 void add_go_command(CLI::App& app);         // cmd_go.cpp: compile, link, run
 void add_reproduce_command(CLI::App& app);  // cmd_reproduce.cpp: the 1965 run, end to end
 void add_figures_command(CLI::App& app);    // cmd_figures.cpp: memo App. E figures on the emulated 920
+void add_timing_probe_command(CLI::App& app);  // cmd_timing_probe.cpp: our run-time's times against Digitek's
 
 // Exit status for a subcommand: set by the command's callback.
 int& exit_status();

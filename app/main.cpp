@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   sds::app::add_reproduce_command(app);
   sds::app::add_figures_command(app);
+  sds::app::add_timing_probe_command(app);
   sds::app::add_go_command(app);
   sds::app::add_sim_command(app);
   sds::app::add_operate_command(app);

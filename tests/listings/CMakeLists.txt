@@ -35,6 +35,10 @@ if(TARGET sds_listings)
   sds_add_test(test_listings_figures
     SOURCES figures_test.cpp
     LIBS sds_listings)
+  # Our run-time's times against the 1965 Digitek system's on the same 920 (under a second).
+  sds_add_test(test_listings_timing_probe
+    SOURCES timing_probe_test.cpp
+    LIBS sds_listings)
   sds_add_test(test_listings_figures_slow
     SOURCES figures_slow_test.cpp
     LIBS sds_listings
