@@ -89,40 +89,6 @@ Cpu::Exec Cpu::stop(StopReason why, Word p, std::string message) {
   return Exec::Stopped;
 }
 
-// Effective address, sds920.md §2.2: index before indirect, at every level.
-bool Cpu::effective(Word w, Word& ea) {
-  Word e = w & kAddrMask;
-  if (w & kIndexBit) e = (e + r_.x) & kAddrMask;
-  for (int level = 0; w & kIndirectBit; ++level) {
-    if (level >= cfg_.indirect_limit) return false;
-    charge(1);  // one memory cycle per indirect level (timing grade C)
-    w = mem_.read(e);
-    e = w & kAddrMask;
-    if (w & kIndexBit) e = (e + r_.x) & kAddrMask;
-  }
-  ea = e;
-  return true;
-}
-
-// Shift address, sds920.md §2.3: the last (direct) level indexes only the count field.
-bool Cpu::effective_shift(Word w, Word& ea) {
-  Word e = w & kAddrMask;
-  for (int level = 0; w & kIndirectBit; ++level) {
-    if (level >= cfg_.indirect_limit) return false;
-    if (w & kIndexBit) e = (e + r_.x) & kAddrMask;
-    charge(1);
-    w = mem_.read(e);
-    e = w & kAddrMask;
-  }
-  if (w & kIndexBit) e = (e & ~kShiftCountMask) | ((e + r_.x) & kShiftCountMask);
-  ea = e;
-  return true;
-}
-
-Word Cpu::mark(Word loc) const {
-  return (r_.ov ? kSign : 0) | (cfg_.em_bits_in_marks ? 03200000 : 0) | (loc & kAddrMask);
-}
-
 Cpu::Exec Cpu::io_wait(const IoStatus& st, Word loc) {
   switch (st.kind) {
     case IoStatus::Done:
@@ -143,274 +109,56 @@ Cpu::Exec Cpu::io_wait(const IoStatus& st, Word loc) {
   return Exec::Next;
 }
 
-[[gnu::always_inline]] inline Cpu::Exec Cpu::execute(Word inst, Word loc, int exu_depth) {
-  const Word op7 = (inst >> 15) & 0177;  // P bit + opcode
-  charge(base_cycles_[op7]);
-  Word ea = 0;
-
-#define SDS_EA()                                                                 \
-  do {                                                                           \
-    if (!effective(inst, ea)) return stop(StopReason::IndirectLimit, loc);       \
-    last_ea_ = ea;                                                               \
-  } while (0)
-
-  switch (op7) {
-    case 000:  // HLT
-      return stop(StopReason::Halt, r_.p);
-    case 001:  // BRU
-      SDS_EA();
-      r_.p = ea;
-      return Exec::Next;
-    case 002:  // EOM
-      return system_eom(inst, loc);
-    case 006:  // EOD (930)
-      if (!(cfg_.model & k930)) break;
-      return io_wait(bus_->eom(inst, cycles_), loc);
-    case 010:  // MIY
-    case 012:  // MIW
-      SDS_EA();
-      return io_wait(bus_->to_buffer(op7 == 012 ? Channel::W : Channel::Y, mem_.read(ea), cycles_),
-                     loc);
-    case 013: {  // POT
-      SDS_EA();
-      return io_wait(bus_->pot(mem_.read(ea), cycles_), loc);
-    }
-    case 014: SDS_EA(); r_.a &= mem_.read(ea); return Exec::Next;  // ETR
-    case 016: SDS_EA(); r_.a |= mem_.read(ea); return Exec::Next;  // MRG
-    case 017: SDS_EA(); r_.a ^= mem_.read(ea); return Exec::Next;  // EOR
-    case 020: return Exec::Next;                                   // NOP
-    case 023:  // EXU: execute M[EA] as if it stood here
-      SDS_EA();
-      if (exu_depth >= cfg_.indirect_limit) return stop(StopReason::IndirectLimit, loc);
-      return execute_target(mem_.read(ea), loc, exu_depth + 1);
-    case 030:  // YIM
-    case 032: {  // WIM
-      SDS_EA();
-      Word v = 0;
-      IoStatus st = bus_->from_buffer(op7 == 032 ? Channel::W : Channel::Y, v, cycles_);
-      if (st.kind == IoStatus::Done) mem_.write(ea, v);
-      return io_wait(st, loc);
-    }
-    case 033: {  // PIN
-      SDS_EA();
-      Word v = 0;
-      IoStatus st = bus_->pin(v, cycles_);
-      if (st.kind == IoStatus::Done) mem_.write(ea, v);
-      return io_wait(st, loc);
-    }
-    case 035: SDS_EA(); mem_.write(ea, r_.a); return Exec::Next;  // STA
-    case 036: SDS_EA(); mem_.write(ea, r_.b); return Exec::Next;  // STB
-    case 037: SDS_EA(); mem_.write(ea, r_.x); return Exec::Next;  // STX
-    case 040:  // SKS
-      return system_sks(inst, loc);
-    case 041:  // BRX: X+1; branch if bit 9 of the new X is set
-      SDS_EA();
-      r_.x = (r_.x + 1) & kWordMask;
-      if (r_.x & kIndirectBit) r_.p = ea;
-      else charge(cfg_.brx_no_branch_extra);
-      return Exec::Next;
-    case 043:  // BRM
-      SDS_EA();
-      mem_.write(ea, mark(loc));
-      r_.p = (ea + 1) & kAddrMask;
-      return Exec::Next;
-    case 046:  // RCH
-      register_change(inst);
-      return Exec::Next;
-    case 050: SDS_EA(); if (r_.a == mem_.read(ea)) r_.p = (r_.p + 1) & kAddrMask; return Exec::Next;  // SKE
-    case 051: {  // BRR
-      SDS_EA();
-      Word m = mem_.read(ea);
-      r_.p = (m + 1) & kAddrMask;
-      if (m & kSign) r_.ov = true;
-      return Exec::Next;
-    }
-    case 052: SDS_EA(); if (!(r_.b & mem_.read(ea))) r_.p = (r_.p + 1) & kAddrMask; return Exec::Next;  // SKB
-    case 053: SDS_EA(); if (mem_.read(ea) & kSign) r_.p = (r_.p + 1) & kAddrMask; return Exec::Next;  // SKN
-    case 054:    // SUB
-    case 055:    // ADD
-    case 056:    // SUC
-    case 057: {  // ADC
-      SDS_EA();
-      const Word m = (op7 == 054 || op7 == 056) ? (~mem_.read(ea) & kWordMask) : mem_.read(ea);
-      const bool with_carry = op7 >= 056;
-      Word carry_in = op7 == 054 ? 1 : 0;
-      if (with_carry) carry_in = (r_.x & kSign) ? 1 : 0, r_.ov = false;  // ADC/SUC clear OV
-      const std::uint32_t t = r_.a + m + carry_in;
-      const Word sum = t & kWordMask;
-      if (overflowed(r_.a, m, sum)) r_.ov = true;
-      if (with_carry || cfg_.carry_into_x0)
-        r_.x = (t > kWordMask) ? (r_.x | kSign) : (r_.x & ~kSign);
-      r_.a = sum;
-      return Exec::Next;
-    }
-    case 060: {  // SKR: M-1, skip if negative
-      SDS_EA();
-      const Word m = mem_.read(ea), t = (m + kWordMask) & kWordMask;
-      if (overflowed(m, kWordMask, t)) r_.ov = true;
-      mem_.write(ea, t);
-      if (t & kSign) r_.p = (r_.p + 1) & kAddrMask;
-      return Exec::Next;
-    }
-    case 061: {  // MIN
-      SDS_EA();
-      const Word m = mem_.read(ea), t = (m + 1) & kWordMask;
-      if (overflowed(m, 1, t)) r_.ov = true;
-      mem_.write(ea, t);
-      return Exec::Next;
-    }
-    case 062: {  // XMA
-      SDS_EA();
-      const Word m = mem_.read(ea);
-      mem_.write(ea, r_.a);
-      r_.a = m;
-      return Exec::Next;
-    }
-    case 063: {  // ADM
-      SDS_EA();
-      const Word m = mem_.read(ea), t = (m + r_.a) & kWordMask;
-      if (overflowed(m, r_.a, t)) r_.ov = true;
-      mem_.write(ea, t);
-      return Exec::Next;
-    }
-    case 064: SDS_EA(); multiply(mem_.read(ea)); return Exec::Next;  // MUL
-    case 065: SDS_EA(); divide(mem_.read(ea)); return Exec::Next;    // DIV
-    case 066:    // RSH, RCY, LRSH
-    case 067: {  // LSH, LCY, NOD
-      if (!effective_shift(inst, ea)) return stop(StopReason::IndirectLimit, loc);
-      last_ea_ = ea;
-      const Word sub = (ea >> 11) & 7;
-      const bool valid = op7 == 066 ? (sub == 0 || sub == 4 || sub == 5)
-                                    : (sub == 0 || sub == 2 || sub == 4 || (sub == 6 && (cfg_.model & k930)));
-      if (!valid) break;
-      if (cfg_.shift_cycles_per_position > 0)
-        charge(static_cast<unsigned>(std::ceil((ea & kShiftCountMask) * cfg_.shift_cycles_per_position)));
-      if (op7 == 066) shift_right(inst, ea);
-      else shift_left(inst, ea);
-      return Exec::Next;
-    }
-    case 070: SDS_EA(); if (!((r_.a ^ mem_.read(ea)) & r_.b)) r_.p = (r_.p + 1) & kAddrMask; return Exec::Next;  // SKM
-    case 071: SDS_EA(); r_.x = mem_.read(ea); return Exec::Next;  // LDX
-    case 072: SDS_EA(); if (!(r_.a & mem_.read(ea))) r_.p = (r_.p + 1) & kAddrMask; return Exec::Next;  // SKA
-    case 073:  // SKG: signed A > M
-      SDS_EA();
-      if (to_signed(r_.a) > to_signed(mem_.read(ea))) r_.p = (r_.p + 1) & kAddrMask;
-      return Exec::Next;
-    case 074: {  // SKD: compare exponents (bits 15-23); X gets the difference of the whole
-                 // words, as SIMH does (sds_diag #37: "SKD sets all 24b of X")
-      SDS_EA();
-      const Word m = mem_.read(ea);
-      if (to_signed(sext9(r_.b)) < to_signed(sext9(m))) {
-        r_.x = (m - r_.b) & kWordMask;
-        r_.p = (r_.p + 1) & kAddrMask;
-      } else {
-        r_.x = (r_.b - m) & kWordMask;
-      }
-      return Exec::Next;
-    }
-    case 075: SDS_EA(); r_.b = mem_.read(ea); return Exec::Next;  // LDB
-    case 076: SDS_EA(); r_.a = mem_.read(ea); return Exec::Next;  // LDA
-    case 077:  // EAX: X bits 10-23 <- EA, bits 0-9 kept (SIMH; 920 open)
-      SDS_EA();
-      r_.x = (r_.x & ~kAddrMask) | ea;
-      return Exec::Next;
-    default:
-      if (op7 >= 0100) {  // programmed operator: mark in 0, OV off, go to 0100+op
-        mem_.write(0, mark(loc) | kIndirectBit);
-        r_.ov = false;
-        r_.p = 0100 | (op7 & 077);
-        return Exec::Next;
-      }
-      break;
-  }
-#undef SDS_EA
-  // Unassigned opcode (or an invalid shift/EOD on this model).
-  if (!cfg_.unassigned_stops) return Exec::Next;
-  return stop(StopReason::Unassigned, loc);
+void Cpu::store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock) {
+  r_.a = a, r_.b = b, r_.x = x, r_.p = p, r_.ov = ov;
+  cycles_ = clock;
 }
 
-Cpu::Exec Cpu::execute_target(Word inst, Word loc, int exu_depth) {
-  return execute(inst, loc, exu_depth);
+Cpu::Exec Cpu::buffer_in(Channel ch, Word ea, Word loc) {
+  Word v = 0;
+  IoStatus st = bus_->from_buffer(ch, v, cycles_);
+  if (st.kind == IoStatus::Done) mem_.write(ea, v);
+  return io_wait(st, loc);
 }
 
-// The hot loop. kDebug adds breakpoints, history and the profile; both loops check the
-// instruction budget, the cycle limit (one compare per instruction, so that a program
-// can be run in slices of emulated time at full speed) and, once per chunk, the host's
-// stop request. `instructions` counts fetches from P: an EXU and its target count as one.
-template <bool kDebug>
-Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
-  constexpr std::uint64_t kChunk = 4096;
-  stop_ = Stop{};
-  if (!cycle_limit) cycle_limit = ~Cycle{0};
-  bool first = true;  // a run that starts on a breakpoint executes it (as SIMH does)
-  while (budget) {
-    if (interrupt_requested_) return stop(StopReason::Interrupted, r_.p), stop_;
-    const std::uint64_t chunk = budget < kChunk ? budget : kChunk;
-    std::uint64_t left = chunk;
-    while (left) {
-      const Word loc = r_.p;
-      if constexpr (kDebug) {  // a breakpoint before the time limit, as before
-        if (!first && breakpoints_[loc]) {
-          instructions_ += chunk - left;
-          return stop(StopReason::Breakpoint, loc), stop_;
-        }
-        first = false;
-      }
-      if (cycles_ >= cycle_limit) {
-        instructions_ += chunk - left;
-        return stop(StopReason::CycleLimit, loc), stop_;
-      }
-      const Word inst = mem_.read(loc);
-      r_.p = (loc + 1) & kAddrMask;
-      --left;
-      Exec e;
-      if constexpr (kDebug) {
-        const Registers before = r_;
-        const Cycle c0 = cycles_, w0 = waited_;
-        e = execute(inst, loc, 0);
-        if (profiler_) profiler_->charge(loc, cycles_ - c0, waited_ - w0);
-        if (!history_.empty()) {
-          history_[history_next_] = {loc, inst, before.a, before.b, before.x, last_ea_, before.ov};
-          history_next_ = (history_next_ + 1) % history_.size();
-          history_filled_ = std::min(history_filled_ + 1, history_.size());
-        }
-      } else {
-        e = execute(inst, loc, 0);
-      }
-      if (e == Exec::Stopped) {
-        instructions_ += chunk - left;
-        return stop_;
-      }
-    }
-    instructions_ += chunk;
-    budget -= chunk;
-  }
-  stop_ = Stop{StopReason::StepDone, r_.p, {}};
-  return stop_;
+Cpu::Exec Cpu::parallel_in(Word ea, Word loc) {
+  Word v = 0;
+  IoStatus st = bus_->pin(v, cycles_);
+  if (st.kind == IoStatus::Done) mem_.write(ea, v);
+  return io_wait(st, loc);
 }
 
-void Cpu::register_change(Word inst) {
+namespace {
+
+// The register-only operations take and return values, so that the run loop's registers
+// stay in host registers (a reference to them passed out of line would pin them to memory).
+struct Regs3 {
+  Word a, b, x;
+  bool ov;
+};
+
+[[gnu::always_inline]] inline void register_change(Word inst, Word& ra, Word& rb, Word& rx) {
   const Word f = inst & 01777;  // bits 9-13 ignored: SYMBOL's 910-compatible words
-  const Word a = r_.a, b = r_.b, x = r_.x;
+  const Word a = ra, b = rb, x = rx;
   const bool exponent_only = f & 0100;
   if (f & (01 | 010 | 0200 | 01000)) {
     Word n = ((f & 01000) ? negate(a) : 0) | ((f & 0200) ? x : 0) | ((f & 010) ? b : 0);
-    r_.a = exponent_only ? ((a & ~Word{0777}) | (n & 0777)) : n;
+    ra = exponent_only ? ((a & ~Word{0777}) | (n & 0777)) : n;
   }
   if (f & (02 | 04 | 040)) {
     Word n = ((f & 040) ? x : 0) | ((f & 04) ? a : 0);
-    r_.b = exponent_only ? ((b & ~Word{0777}) | (n & 0777)) : n;
+    rb = exponent_only ? ((b & ~Word{0777}) | (n & 0777)) : n;
   }
   if ((inst & kIndexBit) || (f & (0400 | 020))) {
     Word n = ((f & 0400) ? a : 0) | ((f & 020) ? b : 0);
-    r_.x = exponent_only ? sext9(n) : n;
+    rx = exponent_only ? sext9(n) : n;
   }
 }
 
-void Cpu::shift_right(Word, Word ea) {
+Regs3 shift_right(Regs3 r, Word ea) {
   const Word sub = (ea >> 11) & 7;
   unsigned n = ea & kShiftCountMask;
-  std::uint64_t ab = (std::uint64_t{r_.a} << 24) | r_.b;
+  std::uint64_t ab = (std::uint64_t{r.a} << 24) | r.b;
   if (sub == 4) {  // RCY: rotate, count mod 48 (sds_diag #16)
     n %= 48;
     if (n) ab = ((ab >> n) | (ab << (48 - n))) & kAbMask;
@@ -421,14 +169,15 @@ void Cpu::shift_right(Word, Word ea) {
     if (n >= 48) ab = neg ? kAbMask : 0;
     else if (n) ab = ((ab >> n) | (neg ? (kAbMask << (48 - n)) : 0)) & kAbMask;
   }
-  r_.a = static_cast<Word>(ab >> 24);
-  r_.b = static_cast<Word>(ab & kWordMask);
+  r.a = static_cast<Word>(ab >> 24);
+  r.b = static_cast<Word>(ab & kWordMask);
+  return r;
 }
 
-void Cpu::shift_left(Word, Word ea) {
+Regs3 shift_left(Regs3 r, Word ea) {
   const Word sub = (ea >> 11) & 7;
   unsigned n = ea & kShiftCountMask;
-  std::uint64_t ab = (std::uint64_t{r_.a} << 24) | r_.b;
+  std::uint64_t ab = (std::uint64_t{r.a} << 24) | r.b;
   if (sub == 4) {  // LCY
     n %= 48;
     if (n) ab = ((ab << n) | (ab >> (48 - n))) & kAbMask;
@@ -438,31 +187,350 @@ void Cpu::shift_left(Word, Word ea) {
     unsigned done = 0;
     while (done < n && !(((ab >> 47) ^ (ab >> 46)) & 1))
       ab = ((ab << 1) | (fill & (ab >> 47))) & kAbMask, ++done;
-    r_.x = (r_.x - done) & kWordMask;
+    r.x = (r.x - done) & kWordMask;
   } else {  // LSH: OV if bit 0 ever differs from the original sign
     if (n > 48) n = 48;
     if (n) {
       const std::uint64_t lost = n == 48 ? ab : ab >> (47 - n);  // sign + the bits that pass it
       const std::uint64_t width_mask = n == 48 ? kAbMask : ((std::uint64_t{1} << (n + 1)) - 1);
-      if (n == 48 ? ab != 0 : (lost != 0 && lost != width_mask)) r_.ov = true;
+      if (n == 48 ? ab != 0 : (lost != 0 && lost != width_mask)) r.ov = true;
       ab = n == 48 ? 0 : (ab << n) & kAbMask;
     }
   }
-  r_.a = static_cast<Word>(ab >> 24);
-  r_.b = static_cast<Word>(ab & kWordMask);
+  r.a = static_cast<Word>(ab >> 24);
+  r.b = static_cast<Word>(ab & kWordMask);
+  return r;
 }
 
-// MUL and DIV live in arith.h, where they are tested bit for bit.
-void Cpu::multiply(Word m) {
-  const AB r = sds::multiply(r_.a, m);
-  r_.a = r.a, r_.b = r.b;
-  if (r.overflow) r_.ov = true;
-}
+}  // namespace
 
-void Cpu::divide(Word m) {
-  const AB r = sds::divide(r_.a, r_.b, m);
-  r_.a = r.a, r_.b = r.b;
-  if (r.overflow) r_.ov = true;
+// The hot loop: fetch, effective address (sds920.md §2.2, §2.3) and execute, one switch
+// on the P bit and opcode. kDebug adds breakpoints, history and the profile; both check
+// the instruction budget, the cycle limit (one compare per instruction, so that a program
+// can be run in slices of emulated time at full speed) and, once per chunk, the host's
+// stop request. `instructions` counts fetches from P: an EXU and its target count as one.
+//
+// A, B, X, P, OV and the clock live in locals for the whole run so that the compiler keeps
+// them in host registers: as members they were stored and reloaded around every core
+// write (a Word store may alias them). They go back to r_/cycles_ (SDS_SAVE) before
+// anything that reads or changes the members — bus calls (a device may test or clear OV),
+// stop(), the system EOM/SKS codes — and are reloaded after (SDS_LOAD).
+template <bool kDebug>
+Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
+  constexpr std::uint64_t kChunk = 4096;
+  stop_ = Stop{};
+  if (!cycle_limit) cycle_limit = ~Cycle{0};
+  bool first = true;  // a run that starts on a breakpoint executes it (as SIMH does)
+
+  // The configuration cannot change during a run; locals are not reloaded after stores.
+  const int indirect_limit = cfg_.indirect_limit;
+  const bool carry_into_x0 = cfg_.carry_into_x0;
+  const bool is930 = (cfg_.model & k930) != 0;
+  const unsigned brx_no_branch_extra = cfg_.brx_no_branch_extra;
+  const double shift_per_position = cfg_.shift_cycles_per_position;
+  const bool unassigned_stops = cfg_.unassigned_stops;
+  const Word em_bits = cfg_.em_bits_in_marks ? 03200000 : 0;
+
+  Word a, b, x, p, last_ea = last_ea_;
+  bool ov;
+  Cycle clock;
+  // Out of line: scalar stores here would let the vectorizer pack A, B, X, P into a
+  // vector register on every instruction, ready for the rare save.
+#define SDS_SAVE() store_state(a, b, x, p, ov, clock)
+#define SDS_LOAD() (a = r_.a, b = r_.b, x = r_.x, p = r_.p, ov = r_.ov, clock = cycles_)
+  SDS_LOAD();
+
+#define RD(e) mem_.fetch(e)
+#define WR(e, v) mem_.write((e), (v))
+#define SKIP() (p = (p + 1) & kAddrMask)
+#define MARK(loc) ((ov ? kSign : 0) | em_bits | ((loc) & kAddrMask))
+  // An instruction that stops ends the run after the debug loop's bookkeeping.
+#define SDS_STOP(...)          \
+  do {                         \
+    SDS_SAVE();                \
+    stop(__VA_ARGS__);         \
+    SDS_LOAD();                \
+    goto stopped;              \
+  } while (0)
+  // An out-of-line operation on the members.
+#define SDS_SLOW(expr)                 \
+  do {                                 \
+    SDS_SAVE();                        \
+    const Exec e_ = (expr);            \
+    SDS_LOAD();                        \
+    if (e_ == Exec::Stopped) goto stopped; \
+  } while (0)
+  // Effective address: index before indirect, at every level; one cycle per level.
+#define SDS_EA()                                                        \
+  do {                                                                  \
+    ea = inst & kAddrMask;                                              \
+    if (inst & kIndexBit) ea = (ea + x) & kAddrMask;                    \
+    if (inst & kIndirectBit) [[unlikely]] {                             \
+      Word w_ = inst;                                                   \
+      for (int level_ = 0; w_ & kIndirectBit; ++level_) {               \
+        if (level_ >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc); \
+        charge(clock, 1);                                               \
+        w_ = RD(ea);                                                    \
+        ea = w_ & kAddrMask;                                            \
+        if (w_ & kIndexBit) ea = (ea + x) & kAddrMask;                  \
+      }                                                                 \
+    }                                                                   \
+    last_ea = ea;                                                       \
+  } while (0)
+
+  while (budget) {
+    if (interrupt_requested_) {
+      SDS_SAVE();
+      stop(StopReason::Interrupted, p);
+      goto out;
+    }
+    const std::uint64_t chunk = budget < kChunk ? budget : kChunk;
+    std::uint64_t left = chunk;
+    while (left) {
+      const Word loc = p;
+      if constexpr (kDebug) {  // a breakpoint before the time limit, as before
+        if (!first && breakpoints_[loc]) {
+          instructions_ += chunk - left;
+          SDS_SAVE();
+          stop(StopReason::Breakpoint, loc);
+          goto out;
+        }
+        first = false;
+      }
+      if (clock >= cycle_limit) {
+        instructions_ += chunk - left;
+        SDS_SAVE();
+        stop(StopReason::CycleLimit, loc);
+        goto out;
+      }
+      const Word fetched = RD(loc);
+      p = (loc + 1) & kAddrMask;
+      --left;
+      Registers before;  // the debug loop's record, dead in the plain loop
+      Cycle c0 = 0, w0 = 0;
+      if constexpr (kDebug) before = {a, b, x, p, ov}, c0 = clock, w0 = waited_;
+      Word inst = fetched;
+    dispatch: {
+      const Word op7 = (inst >> 15) & 0177;  // P bit + opcode
+      charge(clock, base_cycles_[op7]);
+      Word ea = 0;
+      switch (op7) {
+        case 000:  // HLT: P stays on the next word
+          SDS_STOP(StopReason::Halt, p);
+        case 001: SDS_EA(); p = ea; break;  // BRU
+        case 002: SDS_SLOW(system_eom(inst, loc)); break;  // EOM
+        case 006:  // EOD (930)
+          if (!is930) goto unassigned;
+          SDS_SLOW(io_wait(bus_->eom(inst, cycles_), loc));
+          break;
+        case 010:  // MIY
+        case 012:  // MIW
+          SDS_EA();
+          SDS_SLOW(io_wait(bus_->to_buffer(op7 == 012 ? Channel::W : Channel::Y, RD(ea), cycles_), loc));
+          break;
+        case 013: SDS_EA(); SDS_SLOW(io_wait(bus_->pot(RD(ea), cycles_), loc)); break;  // POT
+        case 014: SDS_EA(); a &= RD(ea); break;  // ETR
+        case 016: SDS_EA(); a |= RD(ea); break;  // MRG
+        case 017: SDS_EA(); a ^= RD(ea); break;  // EOR
+        case 020: break;                          // NOP
+        case 023:  // EXU: execute M[EA] as if it stood here (at loc); a chain of EXUs
+                   // is followed here, so the target's dispatch needs no depth count
+          for (int depth = 0;; ++depth) {
+            SDS_EA();
+            if (depth >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);
+            inst = RD(ea);
+            if (((inst >> 15) & 0177) != 023) break;
+            charge(clock, base_cycles_[023]);
+          }
+          goto dispatch;
+        case 030:  // YIM
+        case 032:  // WIM
+          SDS_EA();
+          SDS_SLOW(buffer_in(op7 == 032 ? Channel::W : Channel::Y, ea, loc));
+          break;
+        case 033: SDS_EA(); SDS_SLOW(parallel_in(ea, loc)); break;  // PIN
+        case 035: SDS_EA(); WR(ea, a); break;  // STA
+        case 036: SDS_EA(); WR(ea, b); break;  // STB
+        case 037: SDS_EA(); WR(ea, x); break;  // STX
+        case 040: SDS_SLOW(system_sks(inst, loc)); break;  // SKS
+        case 041:  // BRX: X+1; branch if bit 9 of the new X is set
+          SDS_EA();
+          x = (x + 1) & kWordMask;
+          if (x & kIndirectBit) p = ea;
+          else charge(clock, brx_no_branch_extra);
+          break;
+        case 043:  // BRM
+          SDS_EA();
+          WR(ea, MARK(loc));
+          p = (ea + 1) & kAddrMask;
+          break;
+        case 046: register_change(inst, a, b, x); break;  // RCH
+        case 050: SDS_EA(); if (a == RD(ea)) SKIP(); break;  // SKE
+        case 051: {  // BRR
+          SDS_EA();
+          const Word m = RD(ea);
+          p = (m + 1) & kAddrMask;
+          if (m & kSign) ov = true;
+          break;
+        }
+        case 052: SDS_EA(); if (!(b & RD(ea))) SKIP(); break;     // SKB
+        case 053: SDS_EA(); if (RD(ea) & kSign) SKIP(); break;    // SKN
+        case 054:    // SUB
+        case 055:    // ADD
+        case 056:    // SUC
+        case 057: {  // ADC
+          SDS_EA();
+          const Word m = (op7 == 054 || op7 == 056) ? (~RD(ea) & kWordMask) : RD(ea);
+          const bool with_carry = op7 >= 056;
+          Word carry_in = op7 == 054 ? 1 : 0;
+          if (with_carry) carry_in = (x & kSign) ? 1 : 0, ov = false;  // ADC/SUC clear OV
+          const std::uint32_t t = a + m + carry_in;
+          const Word sum = t & kWordMask;
+          if (overflowed(a, m, sum)) ov = true;
+          if (with_carry || carry_into_x0) x = (t > kWordMask) ? (x | kSign) : (x & ~kSign);
+          a = sum;
+          break;
+        }
+        case 060: {  // SKR: M-1, skip if negative
+          SDS_EA();
+          const Word m = RD(ea), t = (m + kWordMask) & kWordMask;
+          if (overflowed(m, kWordMask, t)) ov = true;
+          WR(ea, t);
+          if (t & kSign) SKIP();
+          break;
+        }
+        case 061: {  // MIN
+          SDS_EA();
+          const Word m = RD(ea), t = (m + 1) & kWordMask;
+          if (overflowed(m, 1, t)) ov = true;
+          WR(ea, t);
+          break;
+        }
+        case 062: {  // XMA
+          SDS_EA();
+          const Word m = RD(ea);
+          WR(ea, a);
+          a = m;
+          break;
+        }
+        case 063: {  // ADM
+          SDS_EA();
+          const Word m = RD(ea), t = (m + a) & kWordMask;
+          if (overflowed(m, a, t)) ov = true;
+          WR(ea, t);
+          break;
+        }
+        case 064: {  // MUL (arith.h, tested bit for bit)
+          SDS_EA();
+          const AB r = multiply(a, RD(ea));
+          a = r.a, b = r.b;
+          if (r.overflow) ov = true;
+          break;
+        }
+        case 065: {  // DIV
+          SDS_EA();
+          const AB r = divide(a, b, RD(ea));
+          a = r.a, b = r.b;
+          if (r.overflow) ov = true;
+          break;
+        }
+        case 066:    // RSH, RCY, LRSH
+        case 067: {  // LSH, LCY, NOD
+          // Shift address, sds920.md §2.3: the last (direct) level indexes only the count.
+          Word w = inst;
+          ea = w & kAddrMask;
+          for (int level = 0; w & kIndirectBit; ++level) {
+            if (level >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);
+            if (w & kIndexBit) ea = (ea + x) & kAddrMask;
+            charge(clock, 1);
+            w = RD(ea);
+            ea = w & kAddrMask;
+          }
+          if (w & kIndexBit) ea = (ea & ~kShiftCountMask) | ((ea + x) & kShiftCountMask);
+          last_ea = ea;
+          const Word sub = (ea >> 11) & 7;
+          const bool valid = op7 == 066 ? (sub == 0 || sub == 4 || sub == 5)
+                                        : (sub == 0 || sub == 2 || sub == 4 || (sub == 6 && is930));
+          if (!valid) goto unassigned;
+          if (shift_per_position > 0)
+            charge(clock, static_cast<unsigned>(std::ceil((ea & kShiftCountMask) * shift_per_position)));
+          const Regs3 r = op7 == 066 ? shift_right({a, b, x, ov}, ea) : shift_left({a, b, x, ov}, ea);
+          a = r.a, b = r.b, x = r.x, ov = r.ov;
+          break;
+        }
+        case 070: SDS_EA(); if (!((a ^ RD(ea)) & b)) SKIP(); break;  // SKM
+        case 071: SDS_EA(); x = RD(ea); break;                       // LDX
+        case 072: SDS_EA(); if (!(a & RD(ea))) SKIP(); break;        // SKA
+        case 073:  // SKG: signed A > M
+          SDS_EA();
+          if (to_signed(a) > to_signed(RD(ea))) SKIP();
+          break;
+        case 074: {  // SKD: compare exponents (bits 15-23); X gets the difference of the whole
+                     // words, as SIMH does (sds_diag #37: "SKD sets all 24b of X")
+          SDS_EA();
+          const Word m = RD(ea);
+          if (to_signed(sext9(b)) < to_signed(sext9(m))) {
+            x = (m - b) & kWordMask;
+            SKIP();
+          } else {
+            x = (b - m) & kWordMask;
+          }
+          break;
+        }
+        case 075: SDS_EA(); b = RD(ea); break;  // LDB
+        case 076: SDS_EA(); a = RD(ea); break;  // LDA
+        case 077:  // EAX: X bits 10-23 <- EA, bits 0-9 kept (SIMH; 920 open)
+          SDS_EA();
+          x = (x & ~kAddrMask) | ea;
+          break;
+        case 0100 ... 0177:  // programmed operator: mark in 0, OV off, go to 0100+op
+          WR(0, MARK(loc) | kIndirectBit);
+          ov = false;
+          p = 0100 | (op7 & 077);
+          break;
+        default: goto unassigned;
+      }
+      goto executed;
+    unassigned:  // an unassigned opcode (or an invalid shift/EOD on this model)
+      if (unassigned_stops) SDS_STOP(StopReason::Unassigned, loc);
+      goto executed;
+    }
+#define SDS_RECORD()                                                                       \
+  if constexpr (kDebug) {                                                                  \
+    if (profiler_) profiler_->charge(loc, clock - c0, waited_ - w0);                       \
+    if (!history_.empty()) {                                                               \
+      history_[history_next_] = {loc, fetched, before.a, before.b, before.x, last_ea, before.ov}; \
+      history_next_ = (history_next_ + 1) % history_.size();                               \
+      history_filled_ = std::min(history_filled_ + 1, history_.size());                    \
+    }                                                                                      \
+  }
+    executed:
+      SDS_RECORD();
+      continue;
+    stopped:  // the instruction stopped the machine; stop_ is set
+      SDS_RECORD();
+      instructions_ += chunk - left;
+      SDS_SAVE();
+      goto out;
+#undef SDS_RECORD
+    }
+    instructions_ += chunk;
+    budget -= chunk;
+  }
+  SDS_SAVE();
+  stop_ = Stop{StopReason::StepDone, p, {}};
+out:
+  last_ea_ = last_ea;
+  return stop_;
+#undef SDS_EA
+#undef SDS_SLOW
+#undef SDS_STOP
+#undef MARK
+#undef SKIP
+#undef WR
+#undef RD
+#undef SDS_LOAD
+#undef SDS_SAVE
 }
 
 // EOM mode 2 (sds920.md §4.11, §7.2): the CPU's own system codes.

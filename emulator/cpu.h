@@ -157,27 +157,18 @@ class Cpu {
 
   template <bool kDebug>
   Stop run_loop(std::uint64_t max_instructions, Cycle cycle_limit);
-  // Executes `inst` fetched from `loc` (an EXU target keeps the EXU's location).
-  // Inlined into the run loop; EXU re-enters through the out-of-line execute_target().
-  inline Exec execute(Word inst, Word loc, int exu_depth);
-  Exec execute_target(Word inst, Word loc, int exu_depth);
-  // Effective address; false if the indirect limit was hit (stop_ is then set).
-  bool effective(Word inst, Word& ea);
-  bool effective_shift(Word inst, Word& ea);
   Exec io_wait(const IoStatus& st, Word loc);
+  [[gnu::noinline]] void store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock);
+  Exec buffer_in(Channel ch, Word ea, Word loc);  // WIM/YIM
+  Exec parallel_in(Word ea, Word loc);            // PIN
   Exec stop(StopReason why, Word p, std::string message = {});
-  Word mark(Word loc) const;  // the word BRM and POP save
-  void shift_left(Word inst, Word ea);
-  void shift_right(Word inst, Word ea);
-  void multiply(Word m);
-  void divide(Word m);
-  void register_change(Word inst);
   Exec system_sks(Word inst, Word loc);
   Exec system_eom(Word inst, Word loc);
 
-  // The one place where time is charged: n cycles of work, or standing still until a
-  // device is ready at cycle `until`.
-  void charge(unsigned n) { cycles_ += n; }
+  // The one place where time is charged: n cycles of work (to the run loop's clock, which
+  // it keeps in a local and stores to cycles_), or standing still until a device is
+  // ready at cycle `until`.
+  static void charge(Cycle& clock, unsigned n) { clock += n; }
   void wait_until(Cycle until) {
     if (until > cycles_) waited_ += until - cycles_, cycles_ = until;
   }

@@ -29,6 +29,9 @@ class CoreMemory {
     for (std::size_t a = size_; a < kMaxWords; ++a) w_[a] = 0;
   }
   Word read(Word addr) const { return addr < size_ ? w_[addr] : 0; }
+  // The CPU's read of a 14-bit address, without the size test: the words beyond size()
+  // are kept 0 (resize clears them, write ignores them), so it equals read().
+  Word fetch(Word addr) const { return w_[addr & (kMaxWords - 1)]; }
   void write(Word addr, Word v) {
     if (addr < size_) w_[addr] = v & kWordMask;
   }

@@ -485,6 +485,28 @@ TEST_F(CpuFixture, HaltAndMemorySize) {
   EXPECT_EQ(mem(010000), 0u);
 }
 
+// The CPU reads core without a size test (CoreMemory::fetch): words beyond the installed
+// size must read 0 however they got there, also as operands, indirect words and fetches.
+TEST_F(CpuFixture, NotInstalledWordsReadZero) {
+  put(010000, 05);
+  put(010001, 07600200);  // LDA 200, then out of reach
+  put(0200, 7);
+  cpu.memory().resize(4096);
+  r.a = 1;
+  one("LDA 10000");
+  EXPECT_EQ(r.a, 0u);
+  r.a = 1;
+  put(0201, 050000);  // LDA* 201 -> *10000, which reads 0: the operand is M[0]
+  put(0, 3);
+  one("LDA* 201");
+  EXPECT_EQ(r.a, 3u);
+  r.p = 010001;           // fetch beyond 4K: the word reads 0, HLT
+  EXPECT_EQ(cpu.step(1).reason, StopReason::Halt);
+  cpu.memory().resize(CoreMemory::kMaxWords);
+  EXPECT_EQ(mem(010000), 0u);
+  EXPECT_EQ(mem(010001), 0u);
+}
+
 TEST_F(CpuFixture, BreakpointsStopBeforeAndHistoryRecords) {
   put(0100, "LDA 200");
   put(0101, "ADD 200");
