@@ -71,7 +71,7 @@ void timing_table() {
     print_row(r, "");
   }
   struct F { const char* name; int span; };
-  const F fs[] = {{"SQRT", 20}, {"EXP", 5}, {"ALOG", 20}, {"SIN", 3}, {"COS", 3}, {"ATAN", 6}};
+  const F fs[] = {{"ABS", 20}, {"SQRT", 20}, {"EXP", 5}, {"ALOG", 20}, {"SIN", 3}, {"COS", 3}, {"ATAN", 6}};
   for (const F& f : fs) {
     Row r{f.name, {}};
     for (int i = 0; i < n / 4; ++i) {

@@ -205,24 +205,66 @@ Real39 sqrt(Real39 x) {
   return scale(y, e / 2);
 }
 
-// EXP: n = nearest(x * log2 e), r = (x - n*ln2hi) - n*ln2lo (|r| <= 0.35),
-// exp(r) by a degree-8 polynomial (Horner), times 2^n. The polynomial is the Taylor
-// series economized on [-ln2/2, ln2/2] with Chebyshev polynomials (0.43 units of bit 39
-// at most; tools/real39_coefficients.py), as 1960s libraries shortened their series:
-// four FLM+FLA pairs fewer than Taylor to r^12/12!, which ** (230SYS) pays 3300 times
-// an engine cycle in the memo's program.
+// The 920's registers for the fixed-point cores of EXP and ALOG (float39.h): words are
+// signed 24-bit values, A:B pairs signed 48-bit ones; each helper is one instruction.
+namespace fx {
+using i64 = std::int64_t;
+constexpr i64 kWord = i64{1} << 24;
+constexpr i64 word(i64 v) { v &= kWord - 1; return v >= kWord / 2 ? v - kWord : v; }  // mod 2^24
+constexpr i64 pair(i64 v) {  // mod 2^48
+  v &= (i64{1} << 48) - 1;
+  return v >= (i64{1} << 47) ? v - (i64{1} << 48) : v;
+}
+constexpr i64 mul(i64 a, i64 m) { return 2 * a * m; }  // MUL: A:B = 2am exactly
+constexpr i64 high(i64 ab) { return ab >> 24; }          // A of A:B
+constexpr i64 low(i64 ab) { return ab & (kWord - 1); }  // B of A:B, unsigned
+constexpr i64 join(i64 h, i64 l, int s) { return pair(h * kWord + l * (i64{1} << s)); }  // LDA l; CLB; RSH 24-s; ADD h
+}  // namespace fx
+
+// EXP in fixed point (float39.h): x*2^47 mod 2^48 minus n*ln2*2^47 mod 2^48 is r*2^47
+// exactly enough (|r| < 0.35), so no multiple-length subtraction carries; r as a pair
+// (H, L) = H*2^-23 + L*2^-44; exp(r)/2 by an economized degree-8 polynomial (Horner; the
+// two highest levels single words scaled by 2^16, 2^13, the rest pairs: three MULs a
+// level); times 2^(n+1).
 Real39 exp(Real39 x) {
+  using namespace fx;
   if (x.is_zero()) return kOne;
-  if (x.exponent() > 8) {  // |x| >= 256
+  const int e = x.exponent();
+  if (e > 8) {  // |x| >= 256
     if (x.negative()) return {};
     return overflow_result(false);
   }
-  const std::int32_t n = nearest(flm(x, kLog2e));
-  const Real39 fn = float_int(n);
-  const Real39 r = fls(fls(x, flm(fn, kLn2Hi)), flm(fn, kLn2Lo));
-  static constexpr std::array<Real39, 9> kC = {kExpC0, kExpC1, kExpC2, kExpC3, kExpC4,
-                                               kExpC5, kExpC6, kExpC7, kExpC8};
-  return scale(horner(kC, r), n);
+  const i64 p = x.fraction() * 512;  // the A:B image, exponent field cleared
+  i64 r = 0, n = 0;
+  if (e <= -2) {
+    r = p >> std::min(-e, 48);  // |x| < 1/4: n = 0, r = x
+  } else {
+    const i64 xh = high(p >> (8 - e));  // x * 2^15
+    n = (high(mul(xh, kExpL2e)) + (1 << 13)) >> 14;  // nearest(x log2 e), to 1.1E-4
+    r = e >= 0 ? pair(p << e) : p >> 1;
+  }
+  i64 rh = high(r), rl = low(r) >> 3;
+  rh = word(rh - low(mul(n, kExpG2) >> 1));  // n*G2*2^24 mod 2^48: the low word of n*G2
+  const i64 gw = mul(n, kExpGW);
+  rh = word(rh - high(gw));
+  rl = word(rl - (low(gw) >> 3) - (high(mul(n, kExpG0)) >> 3));
+  const i64 q7 = word(high(mul(rh, kExpQ8) >> 3) + kExpQ7);
+  const i64 p6 = mul(q7, rh) >> 13;
+  i64 qh = word(high(p6) + kExpQ6H), ql = word((low(p6) >> 3) + kExpQ6L);
+  static constexpr std::array<i64, 6> kH = {kExpQ5H, kExpQ4H, kExpQ3H, kExpQ2H, kExpQ1H, kExpQ0H};
+  static constexpr std::array<i64, 6> kL = {kExpQ5L, kExpQ4L, kExpQ3L, kExpQ2L, kExpQ1L, kExpQ0L};
+  for (std::size_t k = 0; k < 6; ++k) {
+    const i64 t = high(mul(qh, rl)) + high(mul(ql, rh)) + kL[k];
+    const i64 hh = mul(qh, rh);
+    qh = word(high(hh) + kH[k]);
+    ql = word((low(hh) >> 3) + t);
+  }
+  i64 q = join(qh, ql, 3);  // exp(r)/2 * 2^47, in [0.35, 0.71), rounded (kExpQ0L)
+  int ex = static_cast<int>(n) + 1;
+  if (q < (i64{1} << 46)) q *= 2, --ex;
+  if (ex > kExpMax) return overflow_result(false);
+  if (ex < kExpMin) return {};
+  return pack(q >> 9, ex);
 }
 
 // ALOG: x = m * 2^e, m in [sqrt(1/2), sqrt 2); z = (m-1)/(m+1), w = z*z;

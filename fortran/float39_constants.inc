@@ -69,3 +69,26 @@ constexpr Real39 kAtanC10 = Real39::from_words(030303774, 030303030);  // (-1)^k
 constexpr Real39 kHalf = Real39::from_words(000000000, 020000000);
 constexpr Real39 kOne = Real39::from_words(000000001, 020000000);
 constexpr Real39 kTen = Real39::from_words(000000004, 024000000);
+// The fixed-point cores' words (tools/real39_coefficients.py; plain integers, the same
+// DATA words in fortran/runtime/mathexp.s): log2(e)/2, ln2*2^47 in three parts, then
+// exp(r)/2's economized degree-8 coefficients (Q8, Q7 scaled by 2^16, 2^13; pairs H, L).
+constexpr std::int64_t kExpL2e = 6051102;  // 27052436
+constexpr std::int64_t kExpG2 = 5814540;  // 26134414
+constexpr std::int64_t kExpGW = -134028;  // 77372164
+constexpr std::int64_t kExpG0 = -2200846;  // 67465362
+constexpr std::int64_t kExpQ8 = 6840219;  // 32057633
+constexpr std::int64_t kExpQ7 = 6843074;  // 32065302
+constexpr std::int64_t kExpQ6H = 5826;  // 00013302
+constexpr std::int64_t kExpQ6L = -1288541;  // 73053243
+constexpr std::int64_t kExpQ5H = 34953;  // 00104211
+constexpr std::int64_t kExpQ5L = -1571670;  // 72002252
+constexpr std::int64_t kExpQ4H = 174763;  // 00525253
+constexpr std::int64_t kExpQ4L = -695749;  // 75261073
+constexpr std::int64_t kExpQ3H = 699051;  // 02525253
+constexpr std::int64_t kExpQ3L = -679234;  // 75321276
+constexpr std::int64_t kExpQ2H = 2097152;  // 10000000
+constexpr std::int64_t kExpQ2L = -50;  // 77777716
+constexpr std::int64_t kExpQ1H = 4194304;  // 20000000
+constexpr std::int64_t kExpQ1L = -179;  // 77777515
+constexpr std::int64_t kExpQ0H = 4194305;  // 20000001
+constexpr std::int64_t kExpQ0L = -2097136;  // 70000020

@@ -82,3 +82,44 @@ for name, cs in (("kExpC", exp_c), ("kLogC", log_c)):
     for k, c in enumerate(cs):
         lo, hi = words(c)
         print(f"constexpr Real39 {name}{k} = Real39::from_words({lo:09o}, {hi:09o});  // {float(c):.16g}")
+
+
+# ---------------------------------------------------------------------------------------
+# The fixed-point cores (float39.h: EXP and ALOG in fixed point): the same kind of
+# economized series, as 24-bit words for the 920's MUL. A "double" value v is a pair
+# (H, L) with v = H*2^-23 + L*2^-44; H = ceil(v*2^23) so that L lies in (-2^21, 0] and
+# the Horner sums of fortran/runtime/mathexp.s cannot leave a word.
+def word(v):
+    w = round(v)
+    assert -(2**23) <= w < 2**23, v
+    return w
+
+
+def double(v):
+    h = math.ceil(v * 2**23)
+    return word(h), word(round(v * 2**44) - h * 2**21)
+
+
+def octal(w):
+    return f"{w & 0o77777777:08o}"
+
+
+LN2 = F(6931471805599453094172321214581765680755, 10**40)
+# |r| <= ln2 * (1/2 + 2^-13) + the rounding of log2(e)/2 in a word: 0.3468.
+R_MAX = F(3468, 10000)
+expf_c = economize([F(1, math.factorial(k)) for k in range(17)], -R_MAX, R_MAX, 8)
+q = [c / 2 for c in expf_c]  # the core evaluates exp(r)/2 < 1
+g = LN2 * 2**47
+g2 = round(g / 2**24)
+gw = round((g - g2 * 2**24) / 2)
+g0 = g - g2 * 2**24 - 2 * gw
+fixed = [("kExpL2e", word(2**23 / (2 * LN2))), ("kExpG2", word(g2)), ("kExpGW", word(gw)),
+         ("kExpG0", word(g0 * 2**23)), ("kExpQ8", word(q[8] * 2**16 * 2**23)),
+         ("kExpQ7", word(q[7] * 2**13 * 2**23))]
+for k in range(6, -1, -1):
+    h, low = double(q[k])
+    if k == 0:
+        low += 16  # 2^-40: the result is rounded (half a unit of bit 39 below 1, a quarter above)
+    fixed += [(f"kExpQ{k}H", h), (f"kExpQ{k}L", low)]
+for name, w in fixed:
+    print(f"constexpr std::int64_t {name} = {w};  // {octal(w)}")

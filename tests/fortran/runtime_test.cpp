@@ -336,5 +336,41 @@ TEST_F(Library, FunctionsMatchTheTwinBitForBit) {
   }
 }
 
+// The fixed-point cores' branches and boundaries: EXP's |x| < 1/4 path (shift counts up
+// to 256), the nearest-n decision at odd multiples of ln2/2, the exponents at overflow and
+// underflow; ALOG around sqrt(1/2), at 1 (y = 0) and 1 +- 2^-38, the extreme exponents.
+TEST_F(Library, FixedPointEdgesMatchTheTwin) {
+  std::vector<Real39> xs;
+  const auto add = [&](Real39 v) {
+    for (int d = -2; d <= 2; ++d) {
+      const std::int64_t f = v.fraction() + d;
+      if (f == 0) continue;
+      const std::uint64_t u = static_cast<std::uint64_t>(f) & ((std::uint64_t{1} << 39) - 1);
+      const Real39 w = Real39::from_words(static_cast<Word>(((u & 077777) << 9) | (static_cast<unsigned>(v.exponent()) & 0777)),
+                                          static_cast<Word>(u >> 15));
+      xs.push_back(w);
+      xs.push_back(fln(w));
+    }
+  };
+  for (const long double v : {0.25L, 0.5L, 1.0L, 0.34657359L, 1.0397208L, 176.0L, 176.75L, 177.4L, 88.7L, 255.9L,
+                              0.70710678118654752L, 1.41421356237309505L, 0.99999999L, 2.0L, 1e-10L})
+    add(Real39::from_long_double(v));
+  for (const int e : {-256, -100, -49, -48, -47, -46, -10, -3, -2, -1, 0, 1, 8, 9, 255})
+    add(scale(Real39(0.75), e)), add(scale(Real39(0.5), e));
+  for (const Real39 x : xs) {
+    struct F { const char* name; Real39 (*twin)(Real39); };
+    for (const F& f : {F{"EXP", exp}, F{"ALOG", log}}) {
+      clear_overflow_indicator();
+      const Real39 want = f.twin(x);
+      const bool ind = overflow_indicator();
+      const auto got = h.call(f.name, {Harness::real(x)});
+      ASSERT_EQ(got.stop, StopReason::Halt) << f.name;
+      ASSERT_EQ(got.value, want) << f.name << "(" << octal_words(x) << " = " << x.to_long_double() << ") got "
+                                 << octal_words(got.value) << " want " << octal_words(want);
+      ASSERT_EQ(got.indicator, ind) << f.name << " " << octal_words(x);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sds::fortran
