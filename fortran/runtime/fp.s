@@ -16,14 +16,14 @@
 * KNOWN INACCURACIES: RT63'S OWN INSTRUCTION SEQUENCES WERE NOT AVAILABLE; THESE FOLLOW
 * ITS DESCRIPTION (TRUNCATION, NO AL*ML TERM, Q+(R-Q*ML)/MH), SO TIMES AND LAST BITS MAY
 * DIFFER FROM THE 1965 CODE. XDV BY ZERO SETS THE INDICATOR AND GIVES 0. THE OVERFLOW
-* INDICATOR (017) IS SET TO 1.
+* INDICATOR (017) IS SET TO 1. THE DOUBLE-LENGTH SUMS NEED ADD'S CARRY IN BIT 0 OF X
+* (CPUCONFIG::CARRY_INTO_X0, ON FOR BOTH MODELS; THE DIGITEK RUN-TIME NEEDS IT TOO).
 *
          IDENT  FP
 * ------------------------------------------------------------ HANDLERS
 LDPH     STX    SAVX
          CXA
-         STA    T1
-         ADD    T1
+         ADD    SAVX
          CAX
          EAX*   0
          LDA    1,2
@@ -32,8 +32,7 @@ LDPH     STX    SAVX
 STDH     STA    XH
          STX    SAVX
          CXA
-         STA    T1
-         ADD    T1
+         ADD    SAVX
          CAX
          EAX*   0
          LDA    XH
@@ -120,25 +119,12 @@ DPS1     CNA
          LDA    1,2
          EOR    K7777777
          STA    YH
+* THE LOW WORDS' CARRY: ADD PUTS IT IN BIT 0 OF X, ADC ADDS IT (X IS RESTORED AT EXIT)
 DPADD    LDA    XL
          ADD    YL
-         STA    RL
+         CAB
          LDA    XH
-         ADD    YH
-         STA    RH
-         SKN    XL
-         BRU    DP5
-         SKN    YL
-         BRU    DP6
-         BRU    DPCY
-DP5      SKN    YL
-         BRU    DPOUT
-DP6      SKN    RL
-         BRU    DPCY
-         BRU    DPOUT
-DPCY     MIN    RH
-DPOUT    LDA    RH
-         LDB    RL
+         ADC    YH
          BRU    EXIT
 DPMH     STX    SAVX
          EAX*   0
@@ -152,8 +138,7 @@ FLDH     STA    XH
          STB    XL
          STX    SAVX
          CXA
-         STA    T1
-         ADD    T1
+         ADD    SAVX
          CAX
          EAX*   0
          LDA    1,2
@@ -165,8 +150,7 @@ FLSH     STA    XH
          STB    XL
          STX    SAVX
          CXA
-         STA    T1
-         ADD    T1
+         ADD    SAVX
          CAX
          EAX*   0
          LDA    1,2
@@ -202,8 +186,7 @@ FZERO    CLA
 REALEA   DATA   0
          STX    SAVX
          CXA
-         STA    T1
-         ADD    T1
+         ADD    SAVX
          CAX
          EAX*   0
          BRR    REALEA
@@ -234,8 +217,7 @@ FLAH     STX    SAVX
          STA    XH
          STB    XL
          CXA
-         STA    T1
-         ADD    T1
+         ADD    SAVX
          CAX
          EAX*   0
          LDA    1,2
@@ -298,30 +280,17 @@ FA5      CAX
          RSH    1,2
          LDX    EY
          STX    EM
-* DOUBLE-LENGTH SUM: LOW WORDS UNSIGNED, CARRY INTO THE HIGH SUM (THE HALVED HIGH
-* WORDS CANNOT OVERFLOW)
-FASUM    STB    SL
-         ADD    RH
-         STA    RH
+* DOUBLE-LENGTH SUM: THE LOW WORDS FIRST; ADD LEAVES THEIR CARRY IN BIT 0 OF X AND ADC
+* ADDS IT TO THE HIGH WORDS (THE HALVED HIGH WORDS CANNOT OVERFLOW). RT63 ADDS SO TOO.
+FASUM    STA    SH
          CBA
          ADD    PL
-         STA    RL
-         SKN    PL
-         BRU    FA6
-         SKN    SL
-         BRU    FA7
-         BRU    FACY
-FA6      SKN    SL
-         BRU    FANORM
-FA7      SKN    RL
-         BRU    FACY
-         BRU    FANORM
-FACY     MIN    RH
+         CAB
+         LDA    SH
+         ADC    RH
 * X = EM + 1 (BRX *+1 ADDS ONE AND GOES ON EITHER WAY)
 FANORM   LDX    EM
          BRX    *+1
-         LDA    RH
-         LDB    RL
          BRM    NORM
          BRU    EXIT
 * ------------------------------------------------------------ FLM  (FLOAT39.H FLM)
@@ -329,13 +298,12 @@ FANORM   LDX    EM
 * XH/XL), THEIR EXPONENTS SUMMED IN PASSING; SGN GETS THE PRODUCT'S SIGN (Y'S, FLIPPED
 * FOR A NEGATIVE X). THE TWO CROSS PRODUCTS ARE SUMMED FIRST (BOTH BELOW 2**23, SO
 * THEIR SUM S IS EXACT AS AN UNSIGNED WORD), THEN ONE DOUBLE-LENGTH ADD OF S TO XH*YH:
-* THE SAME SUM AS TWO. 26 CYCLES FEWER THAN FORMING XH/XL, YH/YL FIRST (1432 US MEDIAN).
+* THE SAME SUM AS TWO; ITS LOW-WORD CARRY BY ADD AND ADC, AS RT63 DOES (BENCH_RUNTIME).
 FLMH     STX    SAVX
          STA    XH
          STB    XL
          CXA
-         STA    T1
-         ADD    T1
+         ADD    SAVX
          CAX
          EAX*   0
          LDA    1,2
@@ -381,23 +349,11 @@ FMXP     STA    XH
          LDA    XH
          MUL    YH
          RSH    1
-         STA    RH
-         STB    RL
-* RH:RL + S, S IN C2: A CARRY OUT OF THE LOW WORDS BY THEIR SIGNS (THE 920 HAS NO CARRY)
-         LDA    C2
-         ADD    RL
-         CAB
-         SKN    RL
-         BRU    FMR1
-         SKN    C2
-         BRU    FMR2
-         BRU    FMCY
-FMR1     SKN    C2
-         BRU    FMNC
-FMR2     SKA    K4000000
-         BRU    FMNC
-FMCY     MIN    RH
-FMNC     LDA    RH
+* + S (IN C2) DOUBLE-LENGTH: ADD THE LOW WORD (ITS CARRY GOES TO BIT 0 OF X), ADC 0
+         XAB
+         ADD    C2
+         XAB
+         ADC    K0
          LDX    T2
          BRM    NORM
          SKN    SGN
@@ -660,10 +616,9 @@ YL       DATA   0
 EX       DATA   0
 EY       DATA   0
 EM       DATA   0
-SL       DATA   0
+SH       DATA   0
 PL       DATA   0
 RH       DATA   0
-RL       DATA   0
 C2       DATA   0
 C3       DATA   0
 XLP      DATA   0
