@@ -334,44 +334,44 @@ NOMT1    HLT
 *
 * ---- argument passing (5.3): XFA/FFA first actual, XNA/FNA next; the callee's 201SYS,
 * XSD/FSD dummies and 202SYS. A table word = address (+ 01000000 when REAL).
+* The table-size check comes first (so an argument beyond it is dropped with ERR SIZE),
+* then the address: a REAL's index is doubled (2-word elements) before EAX*; X is kept.
 XFAP     LDA   071
          STA   015
-XNAP     CLA
-         BRU   ARGPUT
+XNAP     BRM   APROOM
+         STX   APX
+         EAX*  0
+         CXA
+         ETR   =037777
+         BRU   APPUT
 FFAP     LDA   071
          STA   015
-FNAP     LDA   =01000000
-ARGPUT   STA   APFLAG
+FNAP     BRM   APROOM
          STX   APX
-         LDA   APFLAG
-         SKE   =0
-         BRU   AP2
-         BRU   AP3
-AP2      LDA   APX
+         CXA
          ADD   APX
          CAX
-AP3      EAX*  0
-         STX   APA
-         LDX   APX
-* more actuals than the table holds (072): ERR SIZE, the argument is dropped
+         EAX*  0
+         CXA
+         ETR   =037777
+         MRG   =01000000
+APPUT    LDX   APX
+         STA*  015
+         MIN   015
+         BRR   0
+* APROOM: returns if the table (072 words at 071) has room for one more; else ERR SIZE
+* and back to the POP's caller
+APROOM   DATA  0
          LDA   015
          SUB   071
          ADD   =1
          SKG   APMAX
-         BRU   AP4
+         BRR   APROOM
          BRM   0401
          DATA  'SIZE'
          BRR   0
-AP4      LDA   APA
-         ETR   =037777
-         MRG   APFLAG
-         STA*  015
-         MIN   015
-         BRR   0
 APMAX    EQU   072
-APFLAG   DATA  0
 APX      DATA  0
-APA      DATA  0
 *
 PROLOG   DATA  0
          LDA   071
@@ -384,38 +384,40 @@ XSDP     CLA
          BRU   SDGET
 FSDP     LDA   =01000000
 SDGET    STA   SDFLAG
-         LDA   0
-         STA   SDMARK
          EAX*  0
-         STX   SDSLOT
-         LDA   SDSLOT
+         CXA
          ETR   =037777
          STA   SDSLOT
-         LDA   016
-         SKG   015
-         BRU   *+2
+* an actual left when 015 > 016; else ERR ARGN (location 0 keeps the POP's mark)
+         LDA   015
+         SKG   016
          BRU   SDNONE
-         SKE   015
-         BRU   SDHAVE
-SDNONE   BRM   0401
-         DATA  'ARGN'
-         BRR   SDMARK
-SDHAVE   LDA*  016
+         LDA*  016
          MIN   016
          STA   SDW
          ETR   =01000000
          SKE   SDFLAG
          BRU   SDBAD
          BRU   SDOK
-SDBAD    BRM   0401
+* the error paths keep the mark in SDMARK across the message typer
+SDNONE   LDA   0
+         STA   SDMARK
+         BRM   0401
+         DATA  'ARGN'
+         BRR   SDMARK
+SDBAD    LDA   0
+         STA   SDMARK
+         BRM   0401
          DATA  'ARGM'
+         LDA   SDMARK
+         STA   0
 SDOK     LDA   SDW
          ETR   =037777
          STA*  SDSLOT
          MIN   SDSLOT
          MRG   =020000000
          STA*  SDSLOT
-         BRR   SDMARK
+         BRR   0
 SDFLAG   DATA  0
 SDMARK   DATA  0
 SDSLOT   DATA  0
