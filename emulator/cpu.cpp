@@ -204,11 +204,12 @@ Regs3 shift_left(Regs3 r, Word ea) {
 
 }  // namespace
 
-// The hot loop: fetch, effective address (sds920.md §2.2, §2.3) and execute, one switch
-// on the P bit and opcode. kDebug adds breakpoints, history and the profile; both check
-// the instruction budget, the cycle limit (one compare per instruction, so that a program
-// can be run in slices of emulated time at full speed) and, once per chunk, the host's
-// stop request. `instructions` counts fetches from P: an EXU and its target count as one.
+// The hot loop: fetch, effective address (sds920.md §2.2, §2.3) and execute, a jump
+// through a table on the P bit and opcode. kDebug adds breakpoints, history and the
+// profile; both check the instruction budget, the cycle limit (one compare per
+// instruction, so that a program can be run in slices of emulated time at full speed)
+// and, once per chunk, the host's stop request. `instructions` counts fetches from P: an
+// EXU and its target count as one.
 //
 // A, B, X, P, OV and the clock live in locals for the whole run so that the compiler keeps
 // them in host registers: as members they were stored and reloaded around every core
@@ -278,6 +279,47 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
     last_ea = ea;                                                       \
   } while (0)
 
+  // Threaded dispatch: every handler ends in its own copy of the fetch and the indirect
+  // jump (SDS_NEXT), so the host predicts each jump from the instruction before it rather
+  // than sharing one jump for all. The debug loop goes back through `executed` instead.
+  static const void* const kOps[128] = {
+      &&op_000, &&op_001, &&op_002, &&unassigned, &&unassigned, &&unassigned, &&op_006, &&unassigned,  // 000
+      &&op_010, &&unassigned, &&op_012, &&op_013, &&op_014, &&unassigned, &&op_016, &&op_017,  // 010
+      &&op_020, &&unassigned, &&unassigned, &&op_023, &&unassigned, &&unassigned, &&unassigned, &&unassigned,  // 020
+      &&op_030, &&unassigned, &&op_032, &&op_033, &&unassigned, &&op_035, &&op_036, &&op_037,  // 030
+      &&op_040, &&op_041, &&unassigned, &&op_043, &&unassigned, &&unassigned, &&op_046, &&unassigned,  // 040
+      &&op_050, &&op_051, &&op_052, &&op_053, &&op_054, &&op_055, &&op_056, &&op_057,  // 050
+      &&op_060, &&op_061, &&op_062, &&op_063, &&op_064, &&op_065, &&op_066, &&op_067,  // 060
+      &&op_070, &&op_071, &&op_072, &&op_073, &&op_074, &&op_075, &&op_076, &&op_077,  // 070
+      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,  // 100-177
+      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
+      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
+      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
+      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
+      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
+      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
+      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
+  };
+  // The next instruction, as at the top of the loop: budget, cycle limit, fetch, charge.
+#define SDS_NEXT()                                                   \
+  do {                                                               \
+    if constexpr (!kDebug) {                                         \
+      if (left && clock < cycle_limit) [[likely]] {                  \
+        loc = p;                                                     \
+        inst = fetched = RD(loc);                                    \
+        p = (loc + 1) & kAddrMask;                                   \
+        --left;                                                      \
+        op7 = (inst >> 15) & 0177;                                   \
+        charge(clock, base_cycles_[op7]);                            \
+        goto* kOps[op7];                                             \
+      }                                                              \
+    }                                                                \
+    goto executed;                                                   \
+  } while (0)
+
+  Word loc = 0, fetched = 0, inst = 0, op7 = 0, ea = 0;
+  [[maybe_unused]] Registers before;  // the debug loop's record
+  [[maybe_unused]] Cycle c0 = 0, w0 = 0;
   while (budget) {
     if (interrupt_requested_) {
       SDS_SAVE();
@@ -287,7 +329,7 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
     const std::uint64_t chunk = budget < kChunk ? budget : kChunk;
     std::uint64_t left = chunk;
     while (left) {
-      const Word loc = p;
+      loc = p;
       if constexpr (kDebug) {  // a breakpoint before the time limit, as before
         if (!first && breakpoints_[loc]) {
           instructions_ += chunk - left;
@@ -303,37 +345,34 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
         stop(StopReason::CycleLimit, loc);
         goto out;
       }
-      const Word fetched = RD(loc);
+      inst = fetched = RD(loc);
       p = (loc + 1) & kAddrMask;
       --left;
-      Registers before;  // the debug loop's record, dead in the plain loop
-      Cycle c0 = 0, w0 = 0;
       if constexpr (kDebug) before = {a, b, x, p, ov}, c0 = clock, w0 = waited_;
-      Word inst = fetched;
-    dispatch: {
-      const Word op7 = (inst >> 15) & 0177;  // P bit + opcode
+    dispatch:  // P bit + opcode
+      op7 = (inst >> 15) & 0177;
       charge(clock, base_cycles_[op7]);
-      Word ea = 0;
-      switch (op7) {
-        case 000:  // HLT: P stays on the next word
+      goto* kOps[op7];
+    {
+        op_000:  // HLT: P stays on the next word
           SDS_STOP(StopReason::Halt, p);
-        case 001: SDS_EA(); p = ea; break;  // BRU
-        case 002: SDS_SLOW(system_eom(inst, loc)); break;  // EOM
-        case 006:  // EOD (930)
+        op_001: SDS_EA(); p = ea; SDS_NEXT();  // BRU
+        op_002: SDS_SLOW(system_eom(inst, loc)); SDS_NEXT();  // EOM
+        op_006:  // EOD (930)
           if (!is930) goto unassigned;
           SDS_SLOW(io_wait(bus_->eom(inst, cycles_), loc));
-          break;
-        case 010:  // MIY
-        case 012:  // MIW
+          SDS_NEXT();
+        op_010:  // MIY
+        op_012:  // MIW
           SDS_EA();
           SDS_SLOW(io_wait(bus_->to_buffer(op7 == 012 ? Channel::W : Channel::Y, RD(ea), cycles_), loc));
-          break;
-        case 013: SDS_EA(); SDS_SLOW(io_wait(bus_->pot(RD(ea), cycles_), loc)); break;  // POT
-        case 014: SDS_EA(); a &= RD(ea); break;  // ETR
-        case 016: SDS_EA(); a |= RD(ea); break;  // MRG
-        case 017: SDS_EA(); a ^= RD(ea); break;  // EOR
-        case 020: break;                          // NOP
-        case 023:  // EXU: execute M[EA] as if it stood here (at loc); a chain of EXUs
+          SDS_NEXT();
+        op_013: SDS_EA(); SDS_SLOW(io_wait(bus_->pot(RD(ea), cycles_), loc)); SDS_NEXT();  // POT
+        op_014: SDS_EA(); a &= RD(ea); SDS_NEXT();  // ETR
+        op_016: SDS_EA(); a |= RD(ea); SDS_NEXT();  // MRG
+        op_017: SDS_EA(); a ^= RD(ea); SDS_NEXT();  // EOR
+        op_020: SDS_NEXT();                          // NOP
+        op_023:  // EXU: execute M[EA] as if it stood here (at loc); a chain of EXUs
                    // is followed here, so the target's dispatch needs no depth count
           for (int depth = 0;; ++depth) {
             SDS_EA();
@@ -343,42 +382,51 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
             charge(clock, base_cycles_[023]);
           }
           goto dispatch;
-        case 030:  // YIM
-        case 032:  // WIM
+        op_030:  // YIM
+        op_032:  // WIM
           SDS_EA();
           SDS_SLOW(buffer_in(op7 == 032 ? Channel::W : Channel::Y, ea, loc));
-          break;
-        case 033: SDS_EA(); SDS_SLOW(parallel_in(ea, loc)); break;  // PIN
-        case 035: SDS_EA(); WR(ea, a); break;  // STA
-        case 036: SDS_EA(); WR(ea, b); break;  // STB
-        case 037: SDS_EA(); WR(ea, x); break;  // STX
-        case 040: SDS_SLOW(system_sks(inst, loc)); break;  // SKS
-        case 041:  // BRX: X+1; branch if bit 9 of the new X is set
+          SDS_NEXT();
+        op_033: SDS_EA(); SDS_SLOW(parallel_in(ea, loc)); SDS_NEXT();  // PIN
+        op_035: SDS_EA(); WR(ea, a); SDS_NEXT();  // STA
+        op_036: SDS_EA(); WR(ea, b); SDS_NEXT();  // STB
+        op_037: SDS_EA(); WR(ea, x); SDS_NEXT();  // STX
+        op_040: SDS_SLOW(system_sks(inst, loc)); SDS_NEXT();  // SKS
+        op_041:  // BRX: X+1; branch if bit 9 of the new X is set
           SDS_EA();
           x = (x + 1) & kWordMask;
           if (x & kIndirectBit) p = ea;
           else charge(clock, brx_no_branch_extra);
-          break;
-        case 043:  // BRM
+          SDS_NEXT();
+        op_043:  // BRM
           SDS_EA();
           WR(ea, MARK(loc));
           p = (ea + 1) & kAddrMask;
-          break;
-        case 046: register_change(inst, a, b, x); break;  // RCH
-        case 050: SDS_EA(); if (a == RD(ea)) SKIP(); break;  // SKE
-        case 051: {  // BRR
+          SDS_NEXT();
+        op_046: register_change(inst, a, b, x); SDS_NEXT();  // RCH
+        op_050: SDS_EA(); if (a == RD(ea)) SKIP(); SDS_NEXT();  // SKE
+        op_051: {  // BRR
           SDS_EA();
           const Word m = RD(ea);
           p = (m + 1) & kAddrMask;
           if (m & kSign) ov = true;
-          break;
+          SDS_NEXT();
         }
-        case 052: SDS_EA(); if (!(b & RD(ea))) SKIP(); break;     // SKB
-        case 053: SDS_EA(); if (RD(ea) & kSign) SKIP(); break;    // SKN
-        case 054:    // SUB
-        case 055:    // ADD
-        case 056:    // SUC
-        case 057: {  // ADC
+        op_052: SDS_EA(); if (!(b & RD(ea))) SKIP(); SDS_NEXT();     // SKB
+        op_053: SDS_EA(); if (RD(ea) & kSign) SKIP(); SDS_NEXT();    // SKN
+        op_055: {  // ADD, on its own: the frequent one
+          SDS_EA();
+          const Word m = RD(ea);
+          const std::uint32_t t = a + m;
+          const Word sum = t & kWordMask;
+          if (overflowed(a, m, sum)) ov = true;
+          if (carry_into_x0) x = (t > kWordMask) ? (x | kSign) : (x & ~kSign);
+          a = sum;
+          SDS_NEXT();
+        }
+        op_054:    // SUB
+        op_056:    // SUC
+        op_057: {  // ADC
           SDS_EA();
           const Word m = (op7 == 054 || op7 == 056) ? (~RD(ea) & kWordMask) : RD(ea);
           const bool with_carry = op7 >= 056;
@@ -389,53 +437,53 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
           if (overflowed(a, m, sum)) ov = true;
           if (with_carry || carry_into_x0) x = (t > kWordMask) ? (x | kSign) : (x & ~kSign);
           a = sum;
-          break;
+          SDS_NEXT();
         }
-        case 060: {  // SKR: M-1, skip if negative
+        op_060: {  // SKR: M-1, skip if negative
           SDS_EA();
           const Word m = RD(ea), t = (m + kWordMask) & kWordMask;
           if (overflowed(m, kWordMask, t)) ov = true;
           WR(ea, t);
           if (t & kSign) SKIP();
-          break;
+          SDS_NEXT();
         }
-        case 061: {  // MIN
+        op_061: {  // MIN
           SDS_EA();
           const Word m = RD(ea), t = (m + 1) & kWordMask;
           if (overflowed(m, 1, t)) ov = true;
           WR(ea, t);
-          break;
+          SDS_NEXT();
         }
-        case 062: {  // XMA
+        op_062: {  // XMA
           SDS_EA();
           const Word m = RD(ea);
           WR(ea, a);
           a = m;
-          break;
+          SDS_NEXT();
         }
-        case 063: {  // ADM
+        op_063: {  // ADM
           SDS_EA();
           const Word m = RD(ea), t = (m + a) & kWordMask;
           if (overflowed(m, a, t)) ov = true;
           WR(ea, t);
-          break;
+          SDS_NEXT();
         }
-        case 064: {  // MUL (arith.h, tested bit for bit)
+        op_064: {  // MUL (arith.h, tested bit for bit)
           SDS_EA();
           const AB r = multiply(a, RD(ea));
           a = r.a, b = r.b;
           if (r.overflow) ov = true;
-          break;
+          SDS_NEXT();
         }
-        case 065: {  // DIV
+        op_065: {  // DIV
           SDS_EA();
           const AB r = divide(a, b, RD(ea));
           a = r.a, b = r.b;
           if (r.overflow) ov = true;
-          break;
+          SDS_NEXT();
         }
-        case 066:    // RSH, RCY, LRSH
-        case 067: {  // LSH, LCY, NOD
+        op_066:    // RSH, RCY, LRSH
+        op_067: {  // LSH, LCY, NOD
           // Shift address, sds920.md §2.3: the last (direct) level indexes only the count.
           Word w = inst;
           ea = w & kAddrMask;
@@ -456,16 +504,16 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
             charge(clock, static_cast<unsigned>(std::ceil((ea & kShiftCountMask) * shift_per_position)));
           const Regs3 r = op7 == 066 ? shift_right({a, b, x, ov}, ea) : shift_left({a, b, x, ov}, ea);
           a = r.a, b = r.b, x = r.x, ov = r.ov;
-          break;
+          SDS_NEXT();
         }
-        case 070: SDS_EA(); if (!((a ^ RD(ea)) & b)) SKIP(); break;  // SKM
-        case 071: SDS_EA(); x = RD(ea); break;                       // LDX
-        case 072: SDS_EA(); if (!(a & RD(ea))) SKIP(); break;        // SKA
-        case 073:  // SKG: signed A > M
+        op_070: SDS_EA(); if (!((a ^ RD(ea)) & b)) SKIP(); SDS_NEXT();  // SKM
+        op_071: SDS_EA(); x = RD(ea); SDS_NEXT();                       // LDX
+        op_072: SDS_EA(); if (!(a & RD(ea))) SKIP(); SDS_NEXT();        // SKA
+        op_073:  // SKG: signed A > M
           SDS_EA();
           if (to_signed(a) > to_signed(RD(ea))) SKIP();
-          break;
-        case 074: {  // SKD: compare exponents (bits 15-23); X gets the difference of the whole
+          SDS_NEXT();
+        op_074: {  // SKD: compare exponents (bits 15-23); X gets the difference of the whole
                      // words, as SIMH does (sds_diag #37: "SKD sets all 24b of X")
           SDS_EA();
           const Word m = RD(ea);
@@ -475,26 +523,23 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
           } else {
             x = (b - m) & kWordMask;
           }
-          break;
+          SDS_NEXT();
         }
-        case 075: SDS_EA(); b = RD(ea); break;  // LDB
-        case 076: SDS_EA(); a = RD(ea); break;  // LDA
-        case 077:  // EAX: X bits 10-23 <- EA, bits 0-9 kept (SIMH; 920 open)
+        op_075: SDS_EA(); b = RD(ea); SDS_NEXT();  // LDB
+        op_076: SDS_EA(); a = RD(ea); SDS_NEXT();  // LDA
+        op_077:  // EAX: X bits 10-23 <- EA, bits 0-9 kept (SIMH; 920 open)
           SDS_EA();
           x = (x & ~kAddrMask) | ea;
-          break;
-        case 0100 ... 0177:  // programmed operator: mark in 0, OV off, go to 0100+op
+          SDS_NEXT();
+        op_pop:  // programmed operator: mark in 0, OV off, go to 0100+op
           WR(0, MARK(loc) | kIndirectBit);
           ov = false;
           p = 0100 | (op7 & 077);
-          break;
-        default: goto unassigned;
-      }
-      goto executed;
+          SDS_NEXT();
+    }
     unassigned:  // an unassigned opcode (or an invalid shift/EOD on this model)
       if (unassigned_stops) SDS_STOP(StopReason::Unassigned, loc);
-      goto executed;
-    }
+      SDS_NEXT();
 #define SDS_RECORD()                                                                       \
   if constexpr (kDebug) {                                                                  \
     if (profiler_) profiler_->charge(loc, clock - c0, waited_ - w0);                       \
@@ -522,6 +567,7 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
 out:
   last_ea_ = last_ea;
   return stop_;
+#undef SDS_NEXT
 #undef SDS_EA
 #undef SDS_SLOW
 #undef SDS_STOP
