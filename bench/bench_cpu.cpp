@@ -1,5 +1,8 @@
 // bench_cpu.cpp — emulated instructions per host second on the loops of ../shared/simh
 // (bench_add.sim, bench_muldiv.sim), cycle accounting on. items_per_second = instructions.
+// BM_PopLoop is shaped like the FORTRAN run-time's floating-point POPs that dominate
+// `sds920 reproduce` (fortran/runtime/fp.s: LDP, STD, an add): POP, vector BRU, EAX* 0
+// through the mark, indexed operands, RCH, shifts and BRR 0 back.
 #include <benchmark/benchmark.h>
 
 #include "emulator/cpu.h"
@@ -32,6 +35,50 @@ void run(benchmark::State& state, const char* op1, const char* op2, const char* 
   state.SetItemsProcessed(static_cast<std::int64_t>(total));
 }
 
+// X counts the inner loop (BRX), so each handler saves and restores it as fp.s does. The
+// second POP reaches its operand through a pointer word stepping over 8192 random words,
+// and branches and normalises (NOD) on it, so the host's branches are as unpredictable as
+// in the real run-time.
+void load_pop_loop(sds::Cpu& cpu) {
+  auto put = [&](sds::Word at, std::initializer_list<const char*> code) {
+    for (const char* text : code) cpu.memory().write(at++, *sds::assemble_instruction(text).word);
+  };
+  put(01000, {"LDX 1100", "LDA 1601", "STA 1600", "POP 25,1200", "NOP", "POP 27,1204",
+              "MIN 1600", "BRX 1003", "SKR 1101", "BRU 1000", "HLT"});
+  cpu.memory().write(01004, 012641600);  // POP 26,*1600
+  put(0125, {"BRU 1400"});
+  put(0126, {"BRU 1420"});
+  put(0127, {"BRU 1410"});
+  put(01400, {"STX 1500", "EAX* 0", "LDA 1,2", "LDB 0,2", "LDX 1500", "BRR 0"});  // LDP
+  put(01410, {"STX 1500", "EAX* 0", "STA 1,2", "STB 0,2", "LDX 1500", "BRR 0"});  // STD
+  put(01420, {"STX 1500", "EAX* 0", "LDA 0,2", "SKG 1501", "BRU 1430", "LDB 0,2", "NOD 27",
+              "BRU 1432", "CNA", "RSH 3", "LDX 1500", "BRR 0"});
+  cpu.memory().write(01100, 077760000);  // -8192
+  cpu.memory().write(01101, 07);
+  cpu.memory().write(01200, 0);
+  cpu.memory().write(01201, 01234567);
+  cpu.memory().write(01501, 0);
+  cpu.memory().write(01601, 020000);
+  std::uint32_t r = 12345;
+  for (sds::Word a = 020000; a < 040000; ++a) {
+    r = r * 1103515245u + 12345u;
+    cpu.memory().write(a, (r >> 8) >> (r & 017));  // random magnitudes, so NOD's count varies
+  }
+}
+
+void BM_PopLoop(benchmark::State& state) {
+  sds::Cpu cpu;
+  std::uint64_t total = 0;
+  for (auto _ : state) {
+    load_pop_loop(cpu);
+    cpu.regs().p = 01000;
+    const std::uint64_t before = cpu.instructions();
+    benchmark::DoNotOptimize(cpu.run());
+    total += cpu.instructions() - before;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(total));
+}
+
 void BM_AddLoop(benchmark::State& s) { run(s, "LDA 201", "ADD 202", "STA 201"); }
 void BM_MulDivLoop(benchmark::State& s) { run(s, "LDA 204", "MUL 205", "DIV 205"); }
 
@@ -39,4 +86,5 @@ void BM_MulDivLoop(benchmark::State& s) { run(s, "LDA 204", "MUL 205", "DIV 205"
 
 BENCHMARK(BM_AddLoop)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MulDivLoop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PopLoop)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
