@@ -267,20 +267,63 @@ Real39 exp(Real39 x) {
   return pack(q >> 9, ex);
 }
 
-// ALOG: x = m * 2^e, m in [sqrt(1/2), sqrt 2); z = (m-1)/(m+1), w = z*z;
-// ln m = 2z S(w), S the series 1 + w/3 + w^2/5 + ... economized to degree 5 on
-// [0, 0.02944] (0.015 units); ln x = e*ln2hi + (e*ln2lo + ln m).
+// ALOG in fixed point (float39.h): x = m * 2^e; y = m - 1 or 2m - 1 (then e - 1) exactly,
+// in [-0.293, 0.414]; y normalised (y = Y * 2^-k) keeps z = y/(2+y) to 40 bits however
+// near 1 x is: zq = (Y/4)/((2+y)/4) = z * 2^k by two DIVs (FLD's Q + (R - Q*ML)/MH);
+// W = 32 z^2; T = s1 w + ... + s5 w^5 by Horner in W (levels 5, 4 scaled words, 3..1
+// pairs); ln m = 2z(1 + T) = (zq + zq*T) * 2^(1-k); plus e*ln2 (a pair) at the scale of
+// e, both as word pairs (no carries), normalised once.
 Real39 log(Real39 x) {
+  using namespace fx;
   if (x.is_zero() || x.negative()) return overflow_result(true);
   int e = x.exponent();
-  Real39 m = mantissa(x);
-  if (m < kSqrtHalf) m = scale(m, 1), --e;
-  const Real39 z = fld(fls(m, kOne), fla(m, kOne));
-  const Real39 w = flm(z, z);
-  static constexpr std::array<Real39, 6> kC = {kLogC0, kLogC1, kLogC2, kLogC3, kLogC4, kLogC5};
-  const Real39 lnm = scale(flm(z, horner(kC, w)), 1);
-  const Real39 fe = float_int(e);
-  return fla(flm(fe, kLn2Hi), fla(flm(fe, kLn2Lo), lnm));
+  const i64 p = x.fraction() * 512;
+  i64 y = 0;
+  if (high(p) > kLogSqh) {
+    y = p - (i64{1} << 47);
+  } else {
+    y = (p - (i64{1} << 46)) * 2;
+    --e;
+  }
+  i64 lmh = 0, lml = 0;
+  int k = 1;
+  if (y != 0) {
+    const i64 d4 = (y >> 2) + (i64{1} << 46);  // (2 + y)/4
+    const i64 dh = high(d4), dl = low(d4) >> 1;
+    k = 0;
+    while (y >= -(i64{1} << 46) && y < (i64{1} << 46)) y *= 2, ++k;  // NOD
+    const i64 n1 = (y >> 2) >> 1;  // DIV's dividend: A:B without B's last bit
+    const i64 q1 = n1 / dh, r1 = n1 % dh;
+    const i64 t = word(r1 - high(mul(q1, dl)));
+    const i64 q2 = (t * (i64{1} << 21)) / dh;  // (t:0)/4 over the divisor's high word
+    const i64 z2 = mul(q1, q1);
+    const i64 w = (join(high(z2), word((low(z2) >> 3) + 2 * high(mul(q1, q2))), 3) >> std::min(2 * k - 2, 48)) << 3;
+    const i64 wh = high(w), wl = low(w) >> 3;
+    const i64 v4 = word(high(mul(wh, kLogV5) >> 5) + kLogV4);
+    const i64 p3 = mul(v4, wh) >> 23;
+    i64 vh = word(high(p3) + kLogV3H), vl = word((low(p3) >> 3) + kLogV3L);
+    static constexpr std::array<i64, 3> kH = {kLogV2H, kLogV1H, 0}, kL = {kLogV2L, kLogV1L, 0};
+    for (std::size_t j = 0; j < 3; ++j) {
+      const i64 s = high(mul(vh, wl)) + high(mul(vl, wh)) + kL[j];
+      const i64 hh = mul(vh, wh);
+      vh = word(high(hh) + kH[j]);
+      vl = word((low(hh) >> 3) + s);
+    }
+    const i64 hh = mul(q1, vh);  // zq * T
+    lmh = word(q1 + high(hh));
+    lml = word(q2 + (low(hh) >> 3) + high(mul(q1, vl)) + high(mul(q2, vh)));
+  }
+  if (e == 0) return normalise(join(lmh, lml, 3), 1 - k);
+  int c = 0;  // NOD of e in a word: e * 2^c in [2^22, 2^23) or [-2^23, -2^22)
+  i64 ew = e;
+  while (ew >= -(i64{1} << 22) && ew < (i64{1} << 22)) ew *= 2, ++c;
+  ew >>= 1;
+  const int b = 24 - c;  // |e * ln2 + ln m| * 2^-b < 1
+  const i64 e1 = mul(ew, kLogLn2H);
+  const i64 ls = join(lmh, lml, 3) >> std::min(k + b - 1, 48);
+  const i64 rh = word(high(e1) + high(ls));
+  const i64 rl = word((low(e1) >> 3) + high(mul(ew, kLogLn2L)) + (low(ls) >> 3));
+  return normalise(join(rh, rl, 3), b);
 }
 
 namespace {

@@ -56,17 +56,19 @@
 //     right-justified in w. E output: |x| = m * 10^p, 0.1 <= m < 1 (p estimated from the
 //     binary exponent, then corrected by one FLM/FLD by 10), t = m * 10^d + 0.5 (10^d
 //     -> p += 1), then `0.` d digits, `E`, blank or `-`, two digits.
-//   SQRT, ALOG, SIN, COS, ATAN, **: sequences of the operations above with the
-//     constants in float39.cpp (kConst...), see each function's comment there.
-//   EXP: fixed point on the 920's MUL, as 1965 libraries were written (FLM and FLA cost
-//     ~1.3 and ~0.9 ms, MUL 32 us). Values are 48-bit A:B fractions or word pairs
+//   SQRT, SIN, COS, ATAN: sequences of the operations above with the constants in
+//     float39.cpp (kConst...), see each function's comment there.
+//   EXP, ALOG: fixed point on the 920's MUL/DIV, as 1965 libraries were written (FLM and
+//     FLA cost ~1.4 and ~1 ms, MUL 32 us). Values are 48-bit A:B fractions or word pairs
 //     H*2^-23 + L*2^-44 (L a signed word: pairs add word by word, no carries; LDA L; CLB;
 //     RSH 21; ADD H joins one). A pair times a pair is MUL(H,H) exactly plus the high
 //     words of the two cross MULs; L of MUL(H,H) is its B shifted right 3 (RCY 3 with B
-//     clear: a logical shift). n = nearest(x log2 e) from x's high word (to 1E-4);
+//     clear: a logical shift). EXP: n = nearest(x log2 e) from x's high word (to 1E-4);
 //     r*2^47 = x*2^47 - n*ln2*2^47 modulo 2^48 (exact: the high bits cancel); exp(r)/2
-//     by an economized degree-8 polynomial, rounded, * 2^(n+1). Step for step in
-//     float39.cpp exp().
+//     by an economized degree-8 polynomial, rounded, * 2^(n+1). ALOG: y = m-1 or 2m-1,
+//     normalised, z = y/(2+y) by two DIVs, ln m = 2z(1 + T(z^2)) (T degree 5), + e*ln2 at
+//     e's scale, NORMALISE. Step for step in float39.cpp exp()/log(); 230SYS's ** is
+//     EXP(y * ALOG(x)) with one FLM.
 //
 // Known inaccuracies (choices where the 1965 run-time is not known, fortran2.md §11):
 //  - the exact instruction sequences of RT63 were not available; these algorithms follow
@@ -75,8 +77,8 @@
 //  - FLA of x and a tiny negative y (exponents 39..511 apart) gives x less one unit
 //    (the truncated sum), not x;
 //  - the function algorithms (Newton SQRT, Cody-Waite reduction + Taylor polynomials,
-//    EXP in fixed point) are ours, not Digitek's; accuracy: see the tables in README.md
-//    and fortran/runtime/README.md;
+//    EXP and ALOG in fixed point) are ours, not Digitek's; accuracy: see the table in
+//    README.md and fortran/runtime/README.md;
 //  - SQRT of a negative, ALOG of x <= 0 set the overflow indicator (SQRT uses |x|,
 //    ALOG returns the most negative value); SIN/COS lose accuracy for |x| > 51000;
 //  - operands are assumed normalised (every POP leaves them so; a word pair from an

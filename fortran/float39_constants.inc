@@ -1,6 +1,5 @@
 // float39_constants.inc — the run-time's REAL constants (low word, high word), generated
 // exactly (truncated towards zero) from 80-digit values; fortran/runtime/*.s holds the same words.
-// kExpC*/kLogC* are Chebyshev-economized series from tools/real39_coefficients.py.
 // Included inside an anonymous namespace of float39.cpp only.
 constexpr Real39 kTen1 = Real39::from_words(000000004, 024000000);  // 10^1
 constexpr Real39 kTen2 = Real39::from_words(000000007, 031000000);  // 10^2
@@ -11,25 +10,6 @@ constexpr Real39 kTen32 = Real39::from_words(065012153, 023561326);  // 10^32
 constexpr Real39 kTen64 = Real39::from_words(051177325, 030236017);  // 10^64
 constexpr Real39 kSqrtA = Real39::from_words(052525777, 026525252);  // SQRT first guess a + b*m on [0.25,1)
 constexpr Real39 kSqrtB = Real39::from_words(025252000, 025252525);
-constexpr Real39 kLog2e = Real39::from_words(045127001, 027052435);
-constexpr Real39 kLn2Hi = Real39::from_words(000000000, 026134413);  // ln 2, 23 bits: n*kLn2Hi exact for |n| < 2^16
-constexpr Real39 kLn2Lo = Real39::from_words(067465751, 037372163);
-constexpr Real39 kExpC0 = Real39::from_words(000000001, 020000000);  // 1.000000000000014 (economized degree 8)
-constexpr Real39 kExpC1 = Real39::from_words(077772000, 037777777);  // 0.9999999999797808
-constexpr Real39 kExpC2 = Real39::from_words(077774777, 037777777);  // 0.499999999994385
-constexpr Real39 kExpC3 = Real39::from_words(032116776, 025252525);  // 0.166666668910744
-constexpr Real39 kExpC4 = Real39::from_words(030427774, 025252525);  // 0.041666667040586
-constexpr Real39 kExpC5 = Real39::from_words(012554772, 021042040);  // 0.008333266093181814
-constexpr Real39 kExpC6 = Real39::from_words(073273767, 026602612);  // 0.001388880174511395
-constexpr Real39 kExpC7 = Real39::from_words(043121764, 032065240);  // 0.0001991586919570164
-constexpr Real39 kExpC8 = Real39::from_words(056660761, 032057574);  // 2.488446164335001e-05
-constexpr Real39 kSqrtHalf = Real39::from_words(046376000, 026501171);
-constexpr Real39 kLogC0 = Real39::from_words(000000001, 020000000);  // 1 (economized degree 5: 0.99999999999997, rounded up)
-constexpr Real39 kLogC1 = Real39::from_words(025316777, 025252525);  // 0.3333333333981894
-constexpr Real39 kLogC2 = Real39::from_words(042450776, 031463145);  // 0.1999999743793409
-constexpr Real39 kLogC3 = Real39::from_words(022203776, 022222416);  // 0.1428608383317339
-constexpr Real39 kLogC4 = Real39::from_words(061725775, 034304047);  // 0.110870954095495
-constexpr Real39 kLogC5 = Real39::from_words(061117775, 031062706);  // 0.09804449629861978
 constexpr Real39 kTwoOverPi = Real39::from_words(055623000, 024276301);
 constexpr Real39 kHalfPi1 = Real39::from_words(000000001, 031103755);  // pi/2 in three parts (Cody-Waite)
 constexpr Real39 kHalfPi2 = Real39::from_words(000000751, 024210264);
@@ -71,7 +51,8 @@ constexpr Real39 kOne = Real39::from_words(000000001, 020000000);
 constexpr Real39 kTen = Real39::from_words(000000004, 024000000);
 // The fixed-point cores' words (tools/real39_coefficients.py; plain integers, the same
 // DATA words in fortran/runtime/mathexp.s): log2(e)/2, ln2*2^47 in three parts, then
-// exp(r)/2's economized degree-8 coefficients (Q8, Q7 scaled by 2^16, 2^13; pairs H, L).
+// exp(r)/2's economized degree-8 coefficients (Q8, Q7 scaled by 2^16, 2^13; pairs H, L);
+// for ALOG (mathlog.s) sqrt(1/2)'s high word, ln2 as a pair, T's coefficients in W = 32w.
 constexpr std::int64_t kExpL2e = 6051102;  // 27052436
 constexpr std::int64_t kExpG2 = 5814540;  // 26134414
 constexpr std::int64_t kExpGW = -134028;  // 77372164
@@ -92,3 +73,14 @@ constexpr std::int64_t kExpQ1H = 4194304;  // 20000000
 constexpr std::int64_t kExpQ1L = -179;  // 77777515
 constexpr std::int64_t kExpQ0H = 4194305;  // 20000001
 constexpr std::int64_t kExpQ0L = -2097136;  // 70000020
+constexpr std::int64_t kLogSqh = 5931641;  // 26501171
+constexpr std::int64_t kLogLn2H = 5814540;  // 26134414
+constexpr std::int64_t kLogLn2L = -33507;  // 77676435
+constexpr std::int64_t kLogV5 = 6579655;  // 31062707
+constexpr std::int64_t kLogV4 = 7440424;  // 34304050
+constexpr std::int64_t kLogV3H = 37;  // 00000045
+constexpr std::int64_t kLogV3L = -896795;  // 74450345
+constexpr std::int64_t kLogV2H = 1639;  // 00003147
+constexpr std::int64_t kLogV2L = -1258731;  // 73145425
+constexpr std::int64_t kLogV1H = 87382;  // 00252526
+constexpr std::int64_t kLogV1L = -1398066;  // 72525316

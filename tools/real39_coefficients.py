@@ -1,21 +1,22 @@
 #!/usr/bin/env python3
-"""The EXP and ALOG polynomial coefficients of the run-time (fortran/float39_constants.inc,
-fortran/runtime/mathexp.s, mathlog.s), computed exactly with rational arithmetic.
+"""The fixed-point words of the run-time's EXP and ALOG (fortran/float39_constants.inc
+kExp*/kLog*, fortran/runtime/mathexp.s, mathlog.s), computed exactly with rational
+arithmetic.
 
 Example:  python3 tools/real39_coefficients.py
-  prints  constexpr Real39 kExpC0 = Real39::from_words(000000001, 020000000);  // 1.000000000000014
-          ...  (the same words as float39_constants.inc)
+  prints  constexpr std::int64_t kExpL2e = 6051102;  // 27052436
+          ...  (the same words as float39_constants.inc; octal as the DATA words)
 
 Method: Chebyshev economization, as 1960s libraries shortened their series: start from
 the Taylor series to degree 16 and remove the highest power by subtracting the matching
 multiple of the Chebyshev polynomial of the interval, which moves the error into the
 lower powers, spread evenly over the interval.
-  EXP: exp(r), r in [-ln2/2, ln2/2] (after n = nearest(x log2 e)), to degree 8
-       (economization error 0.43 units of bit 39).
+  EXP: exp(r), r in [-0.3468, 0.3468] (n = nearest(x log2 e) from x's high word), to
+       degree 8; the core evaluates exp(r)/2.
   ALOG: S(w) = 1 + w/3 + w^2/5 + ..., ln m = 2z S(z^2), w in [0, ((sqrt2-1)/(sqrt2+1))^2],
-       to degree 5 (0.015 units), its constant term then set to 1.
-Words: a 39-bit fraction truncated towards zero, 9-bit exponent (fortran2.md 4.2); the
-low word (fraction bits 24-38, exponent) first.
+       to degree 5 (0.015 units), its constant term then set to 1; the core uses
+       T = S - 1 in W = 32w.
+Words are 24-bit two's complement (printed as signed integers and octal).
 """
 from fractions import Fraction as F
 import math
@@ -53,42 +54,20 @@ def economize(c, lo, hi, degree):
     return c
 
 
-def words(v):
-    """(low, high) words of v, fraction truncated towards zero."""
-    neg, a, e = v < 0, abs(F(v)), 0
-    while a >= 1:
-        a, e = a / 2, e + 1
-    while a < F(1, 2):
-        a, e = a * 2, e - 1
-    f = math.floor(a * 2**38)
-    if neg:
-        f = -f
-        if f == -(2**38):
-            f, e = -(2**37), e + 1
-    f &= (1 << 39) - 1
-    return ((f & 0x7FFF) << 9) | (e & 0o777), f >> 15
-
-
 SQRT2 = F(14142135623730950488, 10**19)
-LN2_HALF = F(34657359027997265471, 10**20) + F(1, 10**8)  # a margin for r's rounding
 W_MAX = ((SQRT2 - 1) / (SQRT2 + 1)) ** 2 * F(1000001, 1000000)
 
-exp_c = economize([F(1, math.factorial(k)) for k in range(17)], -LN2_HALF, LN2_HALF, 8)
 log_c = economize([F(1, 2 * k + 1) for k in range(17)], F(0), W_MAX, 5)
-# S's constant term economizes to 1 - 2.7E-14, which would truncate a whole unit low;
-# 1 exactly keeps ALOG near 1 as accurate as the full series.
+# S's constant term economizes to 1 - 2.7E-14; the core takes it as 1 exactly (it adds
+# zq itself: ln m = 2z(1 + T)), which keeps ALOG near 1 as accurate as the full series.
 log_c[0] = F(1)
-for name, cs in (("kExpC", exp_c), ("kLogC", log_c)):
-    for k, c in enumerate(cs):
-        lo, hi = words(c)
-        print(f"constexpr Real39 {name}{k} = Real39::from_words({lo:09o}, {hi:09o});  // {float(c):.16g}")
 
 
 # ---------------------------------------------------------------------------------------
-# The fixed-point cores (float39.h: EXP and ALOG in fixed point): the same kind of
-# economized series, as 24-bit words for the 920's MUL. A "double" value v is a pair
+# The fixed-point cores (float39.h: EXP and ALOG in fixed point): the series above as
+# 24-bit words for the 920's MUL. A "double" value v is a pair
 # (H, L) with v = H*2^-23 + L*2^-44; H = ceil(v*2^23) so that L lies in (-2^21, 0] and
-# the Horner sums of fortran/runtime/mathexp.s cannot leave a word.
+# the Horner sums of mathexp.s and mathlog.s cannot leave a word.
 def word(v):
     w = round(v)
     assert -(2**23) <= w < 2**23, v
@@ -121,5 +100,19 @@ for k in range(6, -1, -1):
     if k == 0:
         low += 16  # 2^-40: the result is rounded (half a unit of bit 39 below 1, a quarter above)
     fixed += [(f"kExpQ{k}H", h), (f"kExpQ{k}L", low)]
+for name, w in fixed:
+    print(f"constexpr std::int64_t {name} = {w};  // {octal(w)}")
+
+# ALOG: ln m = 2z(1 + T), T = s1 w + ... + s5 w^5 (kLogC1..5 above), evaluated in
+# W = 32w < 1: t_j = s_j / 32^j; level 5 a word scaled by 2^28, level 4 by 2^23, levels
+# 3..1 pairs; ln2 as a pair for e*ln2; sqrt(1/2) as the high word that picks the branch.
+sqh = math.floor(F(70710678118654752440, 10**20) * 2**23)
+t = [c / F(32) ** j for j, c in enumerate(log_c)]
+lh, ll = double(LN2)
+fixed = [("kLogSqh", word(sqh)), ("kLogLn2H", lh), ("kLogLn2L", ll), ("kLogV5", word(t[5] * 2**28 * 2**23)),
+         ("kLogV4", word(t[4] * 2**23 * 2**23))]
+for k in (3, 2, 1):
+    h, low = double(t[k])
+    fixed += [(f"kLogV{k}H", h), (f"kLogV{k}L", low)]
 for name, w in fixed:
     print(f"constexpr std::int64_t {name} = {w};  // {octal(w)}")
