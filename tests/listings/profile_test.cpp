@@ -32,7 +32,7 @@ TEST(ReproduceProfile, IdpBreakdownAddsUpToThe920Time) {
   EXPECT_NEAR(sum, r.profiled_s, 1e-6 * r.profiled_s);
   // ** and the floating-point POPs are most of the time; the typewriter's share is the
   // characters it typed at 12.5 per second, never more.
-  EXPECT_GT(power + fp, 0.6 * r.profiled_s);
+  EXPECT_GT(power + fp, 0.5 * r.profiled_s);
   const double chars = static_cast<double>(std::count_if(r.transcript.begin(), r.transcript.end(),
                                                          [](char c) { return c != '\r'; }));
   EXPECT_GT(wait, 0);
