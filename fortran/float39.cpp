@@ -371,14 +371,33 @@ Real39 atan(Real39 x) {
 
 // ** (230SYS): 0**y = 0 for y > 0; otherwise EXP(y * ALOG(x)).
 Real39 pow(Real39 x, Real39 y) {
+  // An integral y below 2^23 (exponent 1..23, FIX and FLOAT give it back) is an INTEGER
+  // exponent, as in mathpow.s and the 1965 library; y = 0 is n = 0.
+  if (y.is_zero()) return powi(x, 0);
+  if (y.exponent() > 0 && y.exponent() <= 23) {
+    const std::int32_t n = fix(y);
+    if (float_int(n) == y) return powi(x, n);
+  }
   if (x.is_zero()) return y.is_zero() || y.negative() ? overflow_result(false) : Real39{};
   return exp(flm(y, log(x)));
 }
 
-std::int32_t ipow(std::int32_t i, std::int32_t j) {
-  const Real39 r = pow(float_int(i), float_int(j));
-  return nearest(r);
+// 230SYS with an INTEGER exponent (mathpow.s PWINT): r = 1; for m = |n| (unsigned, so
+// -2^23 works): r *= x when m is odd; m /= 2; x *= x while m > 0. A negative n: 1/r.
+Real39 powi(Real39 x, std::int32_t n) {
+  if (x.is_zero()) return n > 0 ? Real39{} : overflow_result(false);
+  std::uint32_t m = static_cast<std::uint32_t>(n < 0 ? -static_cast<std::int64_t>(n) : n) & 077777777;
+  Real39 r = Real39(1.0);
+  for (;;) {
+    if (m & 1) r = flm(r, x);
+    m >>= 1;
+    if (m == 0) break;
+    x = flm(x, x);
+  }
+  return n < 0 ? fld(Real39(1.0), r) : r;
 }
+
+std::int32_t ipow(std::int32_t i, std::int32_t j) { return nearest(powi(float_int(i), j)); }
 
 Real39 abs(Real39 x) { return x.negative() ? fln(x) : x; }
 Real39 sign(Real39 a, Real39 b) { return b.negative() ? fln(abs(a)) : abs(a); }

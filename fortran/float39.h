@@ -171,7 +171,8 @@ Real39 log(Real39 x);   // ALOG
 Real39 sin(Real39 x);
 Real39 cos(Real39 x);
 Real39 atan(Real39 x);
-Real39 pow(Real39 x, Real39 y);  // ** = EXP(y * ALOG(x)), as 230SYS
+Real39 pow(Real39 x, Real39 y);  // ** = EXP(y * ALOG(x)), as 230SYS; an integral y: powi
+Real39 powi(Real39 x, std::int32_t n);  // ** with an INTEGER exponent: repeated squaring (FLM)
 Real39 abs(Real39 x);
 Real39 sign(Real39 a, Real39 b);  // SIGN: |a| with the sign of b
 std::int32_t ipow(std::int32_t i, std::int32_t j);  // I**J through 230SYS, rounded

@@ -333,7 +333,40 @@ TEST_F(Library, FunctionsMatchTheTwinBitForBit) {
     ASSERT_EQ(h.call("POWER", {Harness::real(b), Harness::real(y)}).value, pow(b, y)) << octal_words(b) << " " << octal_words(y);
     const auto i1 = static_cast<std::int32_t>(g() % 20) + 1, j1 = static_cast<std::int32_t>(g() % 6);
     ASSERT_EQ(h.call("POWER", {Harness::integer(i1), Harness::integer(j1)}).a, from_signed(ipow(i1, j1))) << i1 << "**" << j1;
+    // REAL ** INTEGER, negative bases and exponents too: repeated squaring, bit for bit.
+    const Real39 xb = uni(-20, 20);
+    const auto n = static_cast<std::int32_t>(g() % 41) - 20;
+    clear_overflow_indicator();
+    const Real39 want = powi(xb, n);
+    const bool ind = overflow_indicator();
+    const auto got = h.call("POWER", {Harness::real(xb), Harness::integer(n)});
+    ASSERT_EQ(got.value, want) << octal_words(xb) << "**" << n;
+    ASSERT_EQ(got.indicator, ind) << octal_words(xb) << "**" << n;
   }
+}
+
+// An INTEGER exponent is multiplication, so a negative base works as FORTRAN means it,
+// exactly where the products are exact; 0**N, and the most negative N (unsigned halving).
+TEST_F(Library, PowerWithIntegerExponentMultiplies) {
+  auto pw = [&](Real39 x, std::int32_t n) { return h.call("POWER", {Harness::real(x), Harness::integer(n)}); };
+  EXPECT_EQ(pw(Real39(-2.0), 3).value, Real39(-8.0));
+  EXPECT_EQ(pw(Real39(-2.0), 2).value, Real39(4.0));
+  EXPECT_EQ(pw(Real39(1.5), 0).value, Real39(1.0));
+  EXPECT_EQ(pw(Real39(2.0), -2).value, Real39(0.25));
+  EXPECT_EQ(pw(Real39(3.0), 5).value, Real39(243.0));
+  EXPECT_EQ(pw(Real39(0.0), 3).value, Real39(0.0));
+  EXPECT_TRUE(pw(Real39(0.0), 0).indicator);
+  EXPECT_EQ(pw(Real39(1.0), -8388608).value, Real39(1.0));  // halts: the loop ends
+  // A REAL exponent of integral value is one too (the compiler passes X**2 as 2.0).
+  auto pr = [&](Real39 x, Real39 y) { return h.call("POWER", {Harness::real(x), Harness::real(y)}).value; };
+  EXPECT_EQ(pr(Real39(-2.0), Real39(2.0)), Real39(4.0));
+  EXPECT_EQ(pr(Real39(-2.0), Real39(-1.0)), Real39(-0.5));
+  EXPECT_EQ(pr(Real39(-7.0), Real39(0.0)), Real39(1.0));
+  EXPECT_EQ(pr(Real39(1.7), Real39(3.0)), powi(Real39(1.7), 3));
+  EXPECT_EQ(pr(Real39(1.7), Real39(2.5)), exp(Real39(2.5) * log(Real39(1.7))));
+  EXPECT_EQ(pr(Real39(1.7), Real39(16777216.0)), pow(Real39(1.7), Real39(16777216.0)));  // 2^24: EXP/ALOG
+  EXPECT_EQ(h.call("POWER", {Harness::integer(-2), Harness::integer(3)}).a, from_signed(-8));
+  EXPECT_EQ(ipow(-3, 3), -27);
 }
 
 // The fixed-point cores' branches and boundaries: EXP's |x| < 1/4 path (shift counts up
