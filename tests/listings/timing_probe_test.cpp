@@ -59,10 +59,15 @@ TEST(TimingProbe, OurRunTimeKeepsThe1965Pace) {
   const ProbeResult r = probe();
   ASSERT_TRUE(r.ok) << r.error;
   // The memo's program spends its time in ** and the arithmetic POPs (README "Timing").
-  // Load and store: within 25 % of Digitek's; add and multiply: within 70 %.
+  // Load and store: within 25 % of Digitek's; add and multiply: within 70 % (now 40-45 %).
   EXPECT_LT(row(r, "Z=X").ours_us, 1.25 * row(r, "Z=X").digitek_us);
   EXPECT_LT(row(r, "Z=X+Y").ours_us, 1.7 * row(r, "Z=X+Y").digitek_us);
   EXPECT_LT(row(r, "Z=X*Y").ours_us, 1.7 * row(r, "Z=X*Y").digitek_us);
+  // ** and its EXP and ALOG, once five times the 1965 library's, now in fixed point.
+  for (const char* s : {"Z=X**Y", "Z=EXP(X)", "Z=ALOG(X)"})
+    EXPECT_LT(row(r, s).ours_us, 1.1 * row(r, s).digitek_us) << s;
+  // An integral exponent is multiplication in both (under the EXP/ALOG path's time).
+  EXPECT_LT(row(r, "Z=X**2").ours_us, 0.8 * row(r, "Z=X**Y").ours_us);
 }
 
 }  // namespace
