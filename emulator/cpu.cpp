@@ -155,7 +155,7 @@ struct Regs3 {
   }
 }
 
-Regs3 shift_right(Regs3 r, Word ea) {
+[[gnu::always_inline]] inline Regs3 shift_right(Regs3 r, Word ea) {
   const Word sub = (ea >> 11) & 7;
   unsigned n = ea & kShiftCountMask;
   std::uint64_t ab = (std::uint64_t{r.a} << 24) | r.b;
@@ -174,7 +174,7 @@ Regs3 shift_right(Regs3 r, Word ea) {
   return r;
 }
 
-Regs3 shift_left(Regs3 r, Word ea) {
+[[gnu::always_inline]] inline Regs3 shift_left(Regs3 r, Word ea) {
   const Word sub = (ea >> 11) & 7;
   unsigned n = ea & kShiftCountMask;
   std::uint64_t ab = (std::uint64_t{r.a} << 24) | r.b;
