@@ -27,9 +27,9 @@
 //   FLA  x + y: a zero operand returns the other. Let ex >= ey (swap), d = min(ex-ey,
 //     48). Both 48-bit forms are halved (RSH 1, exact: 9 spare bits), y's is shifted
 //     right d more (RSH: what leaves bit 47 is lost, a negative y leaves ones), the two
-//     are added double-length (carry from the low words by sign tests: the 920 has no
-//     carry), NORMALISE(sum, ex + 1). Net effect: the sum to 2^-47 of x's scale, then
-//     truncated once, so cancellation (m - 1.0) is exact.
+//     are added double-length (the low words' carry by ADD into X bit 0, then ADC, as
+//     the 1963 run-time does), NORMALISE(sum, ex + 1). Net effect: the sum to 2^-47 of
+//     x's scale, then truncated once, so cancellation (m - 1.0) is exact.
 //   FLS  x - y = x + FLN(y).
 //   FLN  -x: exact (39-bit two's complement); a normalised value stays normalised.
 //   FLM  x * y: on magnitudes, sign applied at the end (truncation towards zero).
