@@ -3,6 +3,7 @@
 
 #include "emulator/cpu.h"
 #include "emulator/disasm.h"
+#include "emulator/isa.h"
 
 using namespace sds;
 
@@ -471,6 +472,33 @@ TEST_F(CpuFixture, UnassignedOpcodes) {
   c920.memory().write(0100, 00600000);
   c920.regs().p = 0100;
   EXPECT_EQ(c920.step(1).reason, StopReason::Unassigned);
+}
+
+// The run loop's handler table against the one ISA table: every primary opcode (and shift)
+// the table gives a model executes on that model (it may halt, wait or stall, but is not
+// unassigned), and every other primary opcode stops as unassigned, in both loops.
+TEST(CpuDecode, HandlersCoverExactlyTheIsaTablesPrimaryOpcodes) {
+  for (const CpuConfig& cfg : {CpuConfig::sds920(), CpuConfig::sds930()}) {
+    for (Word op = 0; op < 0100; ++op) {
+      bool listed = false;
+      Word word = op << 15;
+      // A primary row, or (066/067) the first shift row: the opcode with a valid sub-op.
+      for (const Instruction& in : isa::kTable)
+        if (!listed && in.opcode() == op && (in.models & cfg.model) &&
+            (in.primary() || in.form == Form::Shift))
+          listed = true, word = in.word;
+      for (bool debug : {false, true}) {
+        Cpu cpu(cfg);
+        cpu.memory().write(0100, word);
+        cpu.regs().p = 0100;
+        if (debug) cpu.set_breakpoint(07777, true);  // a breakpoint anywhere selects the debug loop
+        const Stop s = cpu.run(1);
+        EXPECT_EQ(s.reason == StopReason::Unassigned, !listed)
+            << "opcode " << std::oct << op << (cfg.model == k920 ? " on the 920" : " on the 930")
+            << (debug ? ", debug loop" : "");
+      }
+    }
+  }
 }
 
 TEST_F(CpuFixture, HaltAndMemorySize) {
