@@ -4,6 +4,7 @@
 //   sds920 disasm demo.rel   ->  "R 00000  07600004 R  LDA 4"
 //   sds920 disasm prog.img   ->  "01000  07600200  LDA 200"
 //   sds920 disasm flib_corrected -> per deck: DEF/REF names, then its words
+//   sds920 disasm hello.bo   ->  the Digitek compiler's items, then the unit as loaded
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
@@ -11,6 +12,8 @@
 #include "app/commands.h"
 #include "app/loader_files.h"
 #include "emulator/disasm.h"
+#include "fortran/runtime_abi.h"
+#include "loader/digitek_deck.h"
 #include "loader/console_load.h"
 
 namespace sds::app {
@@ -80,6 +83,26 @@ void add_disasm_command(CLI::App& app) {
     }
     if (bytes->size() % 160 != 0) {
       std::cerr << file << ": not an object file (SDSREL), image (SDSIMG), .ptp tape or CBN card deck\n";
+      return;
+    }
+    if (loader::looks_like_digitek_deck(*bytes)) {
+      // The original FORTRAN compiler's object deck: its items, then the unit as the
+      // FORTRAN loader lays it out.
+      auto r = loader::read_digitek_deck(*bytes, file);
+      for (const auto& e : r.errors) std::cerr << e << "\n";
+      bool ok = r.errors.empty();
+      std::cout << "FORTRAN OBJECT DECK " << file << ": " << r.units.size() << " units\n";
+      for (const auto& du : r.units) {
+        std::cout << loader::format_digitek_unit(du, [](Word pop) {
+          const auto* p = fortran::abi::pop_by_code(pop);
+          return p ? std::string(p->name) : std::string();
+        });
+        auto o = loader::digitek_to_object(du);
+        for (const auto& e : o.errors) std::cerr << e << "\n";
+        ok = ok && o.errors.empty();
+        print_unit(o.unit, m);
+      }
+      exit_status() = ok ? 0 : 1;
       return;
     }
     auto d = loader::read_standard_binary(*bytes, file);

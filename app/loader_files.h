@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "loader/digitek_deck.h"
 #include "loader/object.h"
 #include "loader/sds_binary.h"
 
@@ -34,7 +35,8 @@ inline bool write_bytes(const std::string& path, const void* data, std::size_t n
   return static_cast<bool>(out);
 }
 
-// Our object text or an SDS standard binary deck; errors are appended.
+// Our object text, an SDS standard binary deck or the Digitek FORTRAN compiler's object
+// deck; errors are appended.
 inline void read_units(const std::string& path, std::vector<loader::ObjectUnit>& units,
                        std::vector<std::string>& errors) {
   auto bytes = read_bytes(path);
@@ -51,6 +53,16 @@ inline void read_units(const std::string& path, std::vector<loader::ObjectUnit>&
   }
   if (bytes->size() % 160 != 0) {
     errors.push_back(path + ": neither an object file (SDSREL header) nor a CBN binary card deck");
+    return;
+  }
+  if (loader::looks_like_digitek_deck(*bytes)) {  // the original FORTRAN compiler's object deck
+    auto r = loader::read_digitek_deck(*bytes, path);
+    errors.insert(errors.end(), r.errors.begin(), r.errors.end());
+    for (const auto& du : r.units) {
+      auto o = loader::digitek_to_object(du);
+      errors.insert(errors.end(), o.errors.begin(), o.errors.end());
+      units.push_back(std::move(o.unit));
+    }
     return;
   }
   auto d = loader::read_standard_binary(*bytes, path);

@@ -3,6 +3,7 @@ add_library(sds_loader
   object.cpp
   assembler.cpp
   sds_binary.cpp
+  digitek_deck.cpp
   linker.cpp
   image.cpp
   console_load.cpp
