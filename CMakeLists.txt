@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(sds920 VERSION 0.1 LANGUAGES CXX)
 
 # One executable (sds920) with subcommands; one library per top-level folder.
-# Dependencies point one way: emulator <- loader <- fortran <- model/listings <- app.
+# Dependencies point one way: emulator <- loader <- fortran <- toolchain <- model/listings <- app.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -39,7 +39,7 @@ set(SDS_SHARED_DIR "${SDS_SHARED_DIR}" CACHE PATH "The project's ../shared folde
 
 # Which folders to build (all by default); a developer working on one part while others
 # are mid-change can build a subset, e.g. -DSDS_SUBDIRS="emulator;app".
-set(SDS_SUBDIRS "emulator;loader;fortran;model;listings;app" CACHE STRING "folders to build")
+set(SDS_SUBDIRS "emulator;loader;fortran;toolchain;model;listings;app" CACHE STRING "folders to build")
 foreach(dir ${SDS_SUBDIRS})
   if(EXISTS "${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt")
     add_subdirectory(${dir})

@@ -3,7 +3,7 @@
 file(GLOB SDS_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sds920 ${SDS_APP_SOURCES})
 target_link_libraries(sds920 PRIVATE sds_warnings sds_emulator)
-foreach(lib sds_loader sds_fortran sds_model sds_listings)
+foreach(lib sds_loader sds_fortran sds_toolchain sds_model sds_listings)
   if(TARGET ${lib})
     target_link_libraries(sds920 PRIVATE ${lib})
   endif()

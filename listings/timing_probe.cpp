@@ -11,6 +11,7 @@
 #include "fortran/go.h"
 #include "listings/session.h"
 #include "loader/image.h"
+#include "toolchain/digitek.h"
 
 namespace fs = std::filesystem;
 
@@ -55,10 +56,6 @@ bool clock_at_pauses(Session& s, std::map<int, double>& at, std::string& why) {
   return false;
 }
 
-// A console command that must work; the console's complaint otherwise.
-void must(Session& s, const std::string& cmd) {
-  if (!s.m.console().execute(cmd)) throw std::runtime_error("console: " + cmd + ": " + s.err.str());
-}
 
 std::map<int, double> run_ours(const ProbeOptions& o, const fs::path& src) {
   loader::LinkResult l = fortran::build_program({src}, o.root / "fortran/runtime");
@@ -71,38 +68,27 @@ std::map<int, double> run_ours(const ProbeOptions& o, const fs::path& src) {
   return at;
 }
 
-// The Digitek system as its operator ran it (sds-software golden S2 and S3): compile
-// from cards, punch the object deck; then FILL the loader, the deck, the library, the
-// two-card loader and the run-time; RUN at 1; RUN past LOADING COMPLETE.
-std::map<int, double> run_digitek(const ProbeOptions& o, const fs::path& src, const fs::path& dir) {
-  const fs::path decks = o.shared / "sds-software/decks/fortran";
-  for (const char* d : {"fort", "fldr", "flib_corrected", "ldr_2crd", "frun.bo"})
-    if (!fs::exists(decks / d)) throw std::runtime_error((decks / d).string() + ": no such deck");
-  const fs::path bo = dir / "probe.bo";
-  {
-    Session s(nullptr);
-    must(s, "att cr " + (decks / "fort").string() + "," + src.string());
-    must(s, "att -n cp " + bo.string());
-    for (int n = 1; n <= 4; ++n) s.sw(n, false);  // punch the deck, list the source
-    must(s, "boot cr");                           // SET PAPER / COMPILER READY
-    must(s, "c");                                 // compiles the unit, halts for the next
-    must(s, "det cp");
-    if (s.text().find("THE END") == std::string::npos &&
-        s.text().find("SUBPROGRAMS") == std::string::npos)
-      throw std::runtime_error("Digitek compiler: no allocation typed:\n" + s.text());
-  }
+// The Digitek system as its operator ran it (toolchain/digitek.h: golden S2 and S3):
+// compile from cards, punch the object deck; load it with the library, the two-card
+// loader and the run-time; then, from that memory, RUN at 1 and RUN past LOADING COMPLETE.
+std::map<int, double> run_digitek(const ProbeOptions& o, const std::string& source) {
+  const auto decks = toolchain::find_digitek_decks((o.shared / "sds-software/decks/fortran").string(), o.root);
+  if (!decks.ok()) throw std::runtime_error(decks.error);
+  const auto c = toolchain::digitek_compile(decks.dir, source, "probe.f");
+  if (!c.ok) throw std::runtime_error("Digitek compiler: " + c.error);
+  if (c.units.empty() || c.units[0].syntax_error)
+    throw std::runtime_error("Digitek compiler: the probe does not compile:\n" + c.typed);
+  const auto l = toolchain::digitek_load(decks.dir, {c.deck});
+  if (!l.ok) throw std::runtime_error("Digitek loader: " + l.error);
   Session s(nullptr);
-  must(s, "att cr " + (decks / "fldr").string() + "," + bo.string() + "," +
-              (decks / "flib_corrected").string() + "," + (decks / "ldr_2crd").string() + "," +
-              (decks / "frun.bo").string());
-  must(s, "boot cr");  // LOAD MAIN PROGRAM.
-  must(s, "c");        // loads; the two-card loader halts at 4 after the run-time
-  must(s, "dep p 1");
-  must(s, "c");  // LOADING COMPLETE
-  if (s.text().find("LOADING COMPLETE") == std::string::npos)
-    throw std::runtime_error("Digitek loader: no LOADING COMPLETE:\n" + s.text());
-  std::map<int, double> at;
+  s.m.cpu().memory().resize(8192);
+  loader::load_image(l.image, s.m.cpu());  // P = 1, the run-time's restart
   std::string why;
+  if (!run_to_halt(
+          s, [] { return true; }, why) ||
+      s.text().find("LOADING COMPLETE") == std::string::npos)
+    throw std::runtime_error("Digitek run-time: no LOADING COMPLETE: " + why + "\n" + s.text());
+  std::map<int, double> at;
   if (!clock_at_pauses(s, at, why)) throw std::runtime_error("Digitek run-time: " + why);
   return at;
 }
@@ -118,7 +104,7 @@ ProbeResult run_timing_probe(const ProbeOptions& o) {
     const fs::path src = dir / "probe.f";
     std::ofstream(src) << r.source;
     const auto ours = run_ours(o, src);
-    const auto dig = run_digitek(o, src, dir);
+    const auto dig = run_digitek(o, r.source);
     const std::size_t n = o.statements.size();
     for (const auto* at : {&ours, &dig})
       for (std::size_t k = 1; k <= n + 2; ++k)

@@ -1,0 +1,272 @@
+// digitek.cpp — see digitek.h.
+#include "toolchain/digitek.h"
+
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include "emulator/machine.h"
+
+namespace fs = std::filesystem;
+
+namespace sds::toolchain {
+namespace {
+
+// 920 time a compilation or a load may take before the run counts as hung: the memo's
+// main program types about 40,000 characters at 12.5 a second.
+constexpr double kMaxSeconds = 4 * 3600;
+
+std::string without_cr(const std::string& s) {
+  std::string t;
+  for (char c : s)
+    if (c != '\r') t += c;
+  return t;
+}
+
+// A scratch file for the card punch, removed on destruction.
+struct ScratchFile {
+  fs::path path;
+  explicit ScratchFile(const std::string& what) {
+    static std::atomic<int> n{0};
+    path = fs::temp_directory_path() /
+           ("sds920-" + what + "-" + std::to_string(::getpid()) + "-" + std::to_string(n++) + ".cbn");
+  }
+  ~ScratchFile() {
+    std::error_code ec;
+    fs::remove(path, ec);
+  }
+  std::vector<std::uint8_t> bytes() const {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  }
+};
+
+struct Operator {
+  std::ostringstream tty, err;
+  Machine m{tty, err};
+  explicit Operator(std::size_t memory) { m.cpu().memory().resize(memory); }
+  // RUN until the machine halts; false with `why` for any other stop, or when the reader
+  // has been empty for 10 minutes of 920 time (a deck waiting for cards that will not come).
+  bool run(std::string& why) {
+    const double slice = 60, idle = 600;
+    const double start = m.cpu().seconds();
+    double empty_since = -1;
+    for (;;) {
+      const Cycle limit = m.cpu().cycles() + static_cast<Cycle>(slice / (m.cpu().config().cycle_us * 1e-6));
+      Stop s = m.run(limit);
+      if (s.reason == StopReason::Halt) return true;
+      if (s.reason != StopReason::CycleLimit) {
+        why = m.console().stop_message(s) + " " + err.str();
+        return false;
+      }
+      const double now = m.cpu().seconds();
+      if (m.card_reader().hopper() == 0) {
+        if (empty_since < 0) empty_since = now;
+        if (now - empty_since >= idle) {
+          why = "the reader has been empty for 10 minutes of 920 time and the machine has not halted (P " +
+                octal(m.cpu().regs().p, 5) + "): waiting for cards that are not there";
+          return false;
+        }
+      }
+      if (now - start >= kMaxSeconds) {
+        why = "no halt within 4 hours of 920 time (P " + octal(m.cpu().regs().p, 5) + ")";
+        return false;
+      }
+    }
+  }
+  std::string typed() const { return without_cr(tty.str()); }
+};
+
+std::vector<io::Card> deck_cards(const fs::path& p) { return io::read_deck(p.string()); }
+
+}  // namespace
+
+DeckSearch find_digitek_decks(const std::string& option, const fs::path& source_root) {
+  DeckSearch d;
+  std::string how;
+  if (!option.empty()) {
+    d.dir = option;
+    how = "--decks " + option;
+  } else if (const char* e = std::getenv(kDigitekDecksEnv); e && *e) {
+    d.dir = e;
+    how = std::string("$") + kDigitekDecksEnv + " = " + e;
+  } else {
+    d.dir = source_root / ".." / "shared" / "sds-software" / "decks" / "fortran";
+    how = "the default " + d.dir.lexically_normal().string();
+  }
+  for (const char* deck : kDigitekDecks)
+    if (!fs::exists(d.dir / deck)) {
+      d.error = "the Digitek FORTRAN II deck '" + std::string(deck) + "' is not in " + d.dir.string() + " (" + how +
+                "). The original compiler, loader, library and run-time decks (PAL 850957: fort, fldr, "
+                "flib_corrected, ldr_2crd, frun.bo) come from Ken Rector's SDS software kit "
+                "(github.com/kenrector/sds-kit, fortransa/); name their folder with --decks DIR or $" +
+                kDigitekDecksEnv + ".";
+      return d;
+    }
+  return d;
+}
+
+DigitekCompile digitek_compile(const fs::path& decks, const std::string& source, const std::string& name,
+                               bool list_all) {
+  DigitekCompile r;
+  try {
+    Operator op(8192);
+    std::vector<io::Card> cards = deck_cards(decks / "fort");
+    const std::size_t compiler_cards = cards.size();
+    for (io::Card& c : io::text_to_cards(source, name)) cards.push_back(std::move(c));
+    const std::size_t source_cards = cards.size() - compiler_cards;
+    op.m.card_reader().attach_cards(std::move(cards), {(decks / "fort").string(), name});
+    ScratchFile punch("digitek-deck");
+    if (!op.m.console().execute("att -n cp " + punch.path.string()))
+      throw std::runtime_error("cannot punch to " + punch.path.string() + ": " + op.err.str());
+    op.m.cpu().set_breakpoint_switch(1, false);  // punch the object deck
+    op.m.cpu().set_breakpoint_switch(2, !list_all);
+    op.m.cpu().set_breakpoint_switch(3, false);
+    op.m.cpu().set_breakpoint_switch(4, false);
+    if (std::string e = op.m.fill("cr"); !e.empty()) throw std::runtime_error(e);
+    std::string why;
+    if (!op.run(why)) throw std::runtime_error("the compiler deck did not start: " + why);
+    if (op.typed().find("COMPILER READY") == std::string::npos)
+      throw std::runtime_error("the compiler did not type COMPILER READY:\n" + op.typed());
+    std::size_t from = op.typed().size();
+    while (op.m.card_reader().hopper() > 0) {
+      if (!op.run(why)) throw std::runtime_error("compiling unit " + std::to_string(r.units.size() + 1) + ": " + why);
+      const std::string t = op.typed();
+      DigitekUnitListing u;
+      u.listing = t.substr(from);
+      const auto ready = u.listing.rfind("COMPILER READY");
+      if (ready == std::string::npos)
+        throw std::runtime_error("unit " + std::to_string(r.units.size() + 1) +
+                                 " did not end at COMPILER READY:\n" + u.listing);
+      u.listing.erase(ready);
+      while (!u.listing.empty() && u.listing.front() == '\n') u.listing.erase(0, 1);
+      u.syntax_error = u.listing.find("\nSYNTAX") != std::string::npos;
+      r.units.push_back(std::move(u));
+      from = t.size();
+    }
+    if (source_cards == 0) throw std::runtime_error(name + ": no cards");
+    op.m.console().execute("det cp");
+    r.typed = op.typed();
+    r.deck = punch.bytes();
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.error = e.what();
+  }
+  return r;
+}
+
+const DigitekMapLine* DigitekLoad::find(const std::string& name) const {
+  for (const DigitekMapLine& l : map)
+    if (l.name == name) return &l;
+  return nullptr;
+}
+
+std::vector<DigitekMapLine> parse_digitek_map(const std::string& typed) {
+  // "NAME      ENTRY ORIGIN   LAST SIZE/10 COMMON   BASE": right-aligned fields ending in
+  // the header's columns; "=   100   03261" label lines come before their unit's line.
+  std::vector<DigitekMapLine> out;
+  std::vector<std::pair<int, Word>> labels;
+  std::istringstream in(typed);
+  std::string line;
+  bool in_map = false;
+  auto field = [](const std::string& l, std::size_t end, std::size_t width) {
+    if (l.size() < end - width) return std::string();
+    std::string f = l.substr(end - width, width);
+    const auto a = f.find_first_not_of(' '), b = f.find_last_not_of(' ');
+    return a == std::string::npos ? std::string() : f.substr(a, b - a + 1);
+  };
+  auto oct = [](const std::string& s) { return static_cast<Word>(std::stoul(s, nullptr, 8)); };
+  while (std::getline(in, line)) {
+    if (line.rfind("NAME      ENTRY", 0) == 0) {
+      in_map = true;
+      continue;
+    }
+    if (!in_map) continue;
+    if (line.size() > 1 && line[0] == '=') {
+      std::istringstream ls(line.substr(1));
+      int label = 0;
+      std::string addr;
+      if (ls >> label >> addr) labels.push_back({label, oct(addr)});
+      continue;
+    }
+    if (line.size() < 36 || line[0] == ' ') continue;
+    DigitekMapLine m;
+    m.name = field(line, 8, 8);
+    const std::string entry = field(line, 15, 6), origin = field(line, 22, 6), last = field(line, 29, 6),
+                      size = field(line, 37, 8), common = field(line, 44, 7), base = field(line, 51, 7);
+    if (entry.empty() || origin.empty() || last.empty() || size.empty()) continue;
+    try {
+      m.entry = oct(entry);
+      m.origin = oct(origin);
+      m.last = oct(last);
+      m.size = std::stoi(size);
+      if (!common.empty()) m.common = oct(common);
+      if (!base.empty()) m.base = oct(base);
+    } catch (const std::exception&) {
+      continue;
+    }
+    m.labels = std::move(labels);
+    labels.clear();
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+DigitekLoad digitek_load(const fs::path& decks, const std::vector<std::vector<std::uint8_t>>& objects,
+                         const DigitekLoadOptions& o) {
+  DigitekLoad r;
+  try {
+    Operator op(o.memory_words);
+    std::vector<io::Card> cards = deck_cards(decks / "fldr");
+    std::vector<std::string> names = {(decks / "fldr").string()};
+    for (std::size_t k = 0; k < objects.size(); ++k) {
+      const std::string n = "object deck " + std::to_string(k + 1);
+      for (io::Card& c : io::cbn_to_cards(objects[k], n)) cards.push_back(std::move(c));
+      names.push_back(n);
+    }
+    std::vector<const char*> after = {"flib_corrected"};
+    if (o.run_time) after.insert(after.end(), {"ldr_2crd", "frun.bo"});
+    for (const char* d : after) {
+      for (io::Card& c : deck_cards(decks / d)) cards.push_back(std::move(c));
+      names.push_back((decks / d).string());
+    }
+    op.m.card_reader().attach_cards(std::move(cards), names);
+    op.m.cpu().set_breakpoint_switch(1, false);  // maps on the typewriter
+    op.m.cpu().set_breakpoint_switch(2, o.map);
+    op.m.cpu().set_breakpoint_switch(3, o.label_map);
+    op.m.cpu().set_breakpoint_switch(4, false);
+    if (std::string e = op.m.fill("cr"); !e.empty()) throw std::runtime_error(e);
+    std::string why;
+    if (!op.run(why)) throw std::runtime_error("the loader deck did not start: " + why);
+    if (!op.run(why)) throw std::runtime_error("loading: " + why + "\n" + op.typed());
+    r.typed = op.typed();
+    if (r.typed.find("LOAD MAIN PROGRAM.") == std::string::npos)
+      throw std::runtime_error("the loader did not type LOAD MAIN PROGRAM.:\n" + r.typed);
+    r.map = parse_digitek_map(r.typed);
+    if (const auto m = r.typed.find("MISSING SUBPROGRAMS:"); m != std::string::npos) {
+      std::istringstream in(r.typed.substr(m + 20));
+      for (std::string w; in >> w && w != "LOAD";) r.missing.push_back(w);
+      std::string list;
+      for (const auto& n : r.missing) list += " " + n;
+      throw std::runtime_error("the loader asks for missing subprograms:" + list);
+    }
+    if (const auto bad = r.typed.find("ILLEGAL INPUT"); bad != std::string::npos)
+      throw std::runtime_error("the loader rejected the input: " + r.typed.substr(bad));
+    if (o.run_time && op.m.cpu().regs().p != 5)
+      throw std::runtime_error("the load did not end at the two-card loader's halt (P " +
+                               octal(op.m.cpu().regs().p, 5) + "):\n" + r.typed);
+    r.image = loader::Image(o.memory_words);
+    for (Word a = 0; a < o.memory_words; ++a) r.image.set(a, op.m.cpu().memory().read(a));
+    r.image.start = 1;
+    r.ok = true;
+  } catch (const std::exception& e) {
+    r.error = e.what();
+  }
+  return r;
+}
+
+}  // namespace sds::toolchain
