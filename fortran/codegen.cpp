@@ -761,7 +761,7 @@ void Gen::io_items(const std::vector<IoItem>& items) {
         o.indexed = true;
       }
       emit(op_with(e.type == Type::Real ? "FFA" : "XFA", o), simple_operand_text(o), e.name);
-      emit("XNA", int_k(n), "element count");
+      emit("XNA", std::to_string(n), "element count (the address field is the count, as the original's)");
       emit("BRM*", sys(abi::kSysArrayItem), "233SYS: whole array");
       continue;
     }

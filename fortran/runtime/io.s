@@ -273,8 +273,9 @@ EL1      CLA
          STA   ERRSLT
          BRR   ENDLST
 *
-* ---- 233SYS: a whole array in the list: XFA/FFA a; XNA =n ---------------------------------
-* The argument table holds the first element (+ the REAL flag) and the count's address.
+* ---- 233SYS: a whole array in the list: XFA/FFA a; XNA n ----------------------------------
+* The argument table holds the first element (+ the REAL flag) and the count, which the
+* compiled code puts in the XNA's address field (as the original compiler does).
 ARRAY    DATA  0
          LDA   071
          STA   ARA
@@ -289,8 +290,7 @@ ARRAY    DATA  0
          STA   IOEA
          MIN   ARA
          LDA*  ARA
-         STA   ARA
-         LDA*  ARA
+         ETR   =037777
          STA   ARN
          LDA   071
          STA   015

@@ -290,7 +290,8 @@ TEST(FortranCodegen, DoLoopAndIoList) {
   auto c = code_of(r.assembly);
   EXPECT_TRUE(contains_sequence(c, {"STA J", "BRU ZZG1", "MIN J"})) << join(c);
   EXPECT_TRUE(contains_sequence(c, {"ADD 024", "SKG J", "BRU ZZG3"})) << join(c);
-  EXPECT_TRUE(contains_sequence(c, {"BRM* 0214", "DATA ZZL100", "XIO I", "FIO X", "LDX ZZK*", "FFA A-2,2", "XNA ZZK*", "BRM* 0233"})) << join(c);
+  // the element count in the XNA's address field, as the original compiler punches it
+  EXPECT_TRUE(contains_sequence(c, {"BRM* 0214", "DATA ZZL100", "XIO I", "FIO X", "LDX ZZK*", "FFA A-2,2", "XNA 5", "BRM* 0233"})) << join(c);
   EXPECT_TRUE(contains_sequence(c, {"BRM* 0233", "BRM* 0223"}));
   // FORMAT text inline with ( ) as [ ]
   EXPECT_NE(r.assembly.find("BCD    16,[I5,F10.4,5F6.2]"), std::string::npos) << r.assembly;

@@ -521,7 +521,7 @@ TEST(RuntimeIo, AcceptTapeReadsARecordUpToCarriageReturn) {
 }
 
 TEST(RuntimeIo, WholeArrayInAList) {
-  IoRun r(" BRM* 0214\n DATA F1\n LDX =0\n XFA A\n XNA =3\n BRM* 0233\n BRM* 0223\n HLT\n" + format_at("F1", "[3I3]") +
+  IoRun r(" BRM* 0214\n DATA F1\n LDX =0\n XFA A\n XNA 3\n BRM* 0233\n BRM* 0223\n HLT\n" + format_at("F1", "[3I3]") +
           "A DATA 1,2,3\n");
   EXPECT_EQ(r.typed, "  1  2  3\r\n");
 }
