@@ -687,7 +687,10 @@ class Assembler {
     Reloc r;
     std::string ext;
     address_field(l, col, v, field, r, ext);
-    emit(l, field, r, ext);
+    // bits 0-8 written in the value stay (DATA 04000000+END: a compiled unit's link
+    // word); a negative offset is only the field (DATA A-1), a COMMON address too
+    const Word high = v.v > 0 && r != Reloc::Common ? static_cast<Word>(v.v) & 077700000 : 0;
+    emit(l, high | field, r, ext);
   }
 
   void pass2() {

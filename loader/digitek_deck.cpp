@@ -312,7 +312,7 @@ DigitekObject digitek_to_object(const DigitekUnit& u) {
   auto [n0, n1] = digitek_pack_name(u.name);
   word(1, n0, Reloc::None);
   word(2, n1, Reloc::None);
-  for (Word k = 0; Word p : {u.tv, u.temps, u.arrays_at, u.ints_at, u.reals_at}) word(3 + k++, base + p, Reloc::Relative);
+  for (Word k = 0; Word p : {u.tv, u.slots, u.arrays_at, u.ints_at, u.reals_at}) word(3 + k++, base + p, Reloc::Relative);
   if (u.main) ob.start = StartAddress{Reloc::Relative, 8, {}};
   else ob.defs.push_back({u.name, 8, true});
   ob.refs = u.externals;
@@ -418,9 +418,10 @@ std::string format_digitek_unit(const DigitekUnit& u, const std::function<std::s
       return "POP " + octal(pop, 3);
     }
     const Word op = opcode_of(w);
+    if (op == 0 && (w & kDigitekMark)) return "DATA";  // a word holding an address (FORMAT, DO variable)
     for (const Instruction& in : isa::kTable)
       if (in.primary() && in.opcode() == op) return std::string(in.mnemonic);
-    return op == 0 ? "DATA" : "OP " + octal(op, 2);
+    return "OP " + octal(op, 2);
   };
   for (std::size_t k = 0; k < u.code.size(); ++k) {
     const Word w = u.code[k];

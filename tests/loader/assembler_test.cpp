@@ -108,6 +108,24 @@ TEST(Assembler, PopdDefinesProgrammedOperators) {
   EXPECT_EQ(disassemble(w[0]), "POP 31,200,2");
 }
 
+TEST(Assembler, RelocatableDataKeepsTheBitsAboveTheAddress) {
+  // a compiled unit's link word: its kind in the top bits, the next unit's origin
+  auto u = must_assemble(
+      "         IDENT  T\n"
+      "         REF    EXT\n"
+      "ORG      DATA   04000000+END,02000000+END,END-1,EXT+1,010000000+EXT\n"
+      "END      EQU    *\n"
+      "         END\n");
+  auto w = rel_words(u);
+  ASSERT_EQ(w.size(), 5u);
+  EXPECT_EQ(w[0], 04000005u);
+  EXPECT_EQ(w[1], 02000005u);
+  EXPECT_EQ(w[2], 4u);  // a negative offset is the field alone
+  EXPECT_EQ(w[3], 1u);
+  EXPECT_EQ(w[4], 010000000u);
+  EXPECT_EQ(u.words[4].reloc, Reloc::External);
+}
+
 TEST(Assembler, CommonDefRefAndExternalOffsets) {
   auto u = must_assemble(
       "         IDENT  MAIN\n"
