@@ -81,8 +81,10 @@ struct Stmt {
   std::vector<ArrayDecl> arrays;
   std::vector<std::pair<std::string, SourcePos>> names;
   std::vector<std::vector<ExprPtr>> groups;
-  // FORMAT: the text from '(' to the matching ')', blanks kept
+  // FORMAT: the text from '(' to the matching ')', blanks kept (a continued card's up to
+  // column 72), and the number of cards it took
   std::string format_text;
+  int format_cards = 1;
   // I/O
   IoKind io = IoKind::Read;
   int format_label = 0;

@@ -1,11 +1,12 @@
-// codegen.cpp — phase 5 of the FORTRAN compiler: analysed unit to assembly text.
+// codegen.cpp — phase 5 of the FORTRAN compiler: analysed unit to code (codegen.h).
 //
 //   "      Y(I)=Y(I)+H*T" -> LDP H / FLM T / LDX I / FLA Y-2,2 / LDX I / STD Y-2,2
 //
-// Known inaccuracies: as codegen.h (temporary-area rule inferred; IF and multi-term
-// chains are same-length reconstructions).
+// Known inaccuracies: those the differential tests against the original compiler still
+// report (tests/fortran/digitek_diff_test.cpp).
 #include "fortran/codegen.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <functional>
@@ -15,6 +16,7 @@
 
 #include "emulator/isa.h"
 #include "fortran/runtime_abi.h"
+#include "loader/charset.h"
 
 namespace sds::fortran {
 
@@ -37,6 +39,7 @@ namespace {
 
 using K = Stmt::Kind;
 using RK = Expr::RefKind;
+using loader::DigitekArea;
 
 std::string oct(std::uint32_t v) {
   char b[16];
@@ -81,23 +84,61 @@ ExprPtr bin(char op, ExprPtr l, ExprPtr r) {
   return b;
 }
 
+// What an instruction's address field names; read off twice, for the deck's symbolic
+// address and for the assembly operand.
+struct Target {
+  enum class Kind : std::uint8_t { None, Abs, Scalar, Elem, IntConst, RealConst, Label, Temp, Slot, Transfer };
+  Kind kind = Kind::None;
+  const Symbol* sym = nullptr;  // Scalar (not a dummy), Elem (the element base of a local or COMMON array)
+  int n = 0;                    // Abs: the value; a constant's place; a label key; a word offset; a TV entry
+  std::string text;             // Abs: as the assembly writes it
+};
+Target abs_target(std::uint32_t v, std::string text) { return {Target::Kind::Abs, nullptr, static_cast<int>(v), std::move(text)}; }
+Target label_target(int key) { return {Target::Kind::Label, nullptr, key, {}}; }
+
+// One line of generated code.
 struct Line {
-  std::string label, op, operand, comment;
-  int words = 1;
+  enum class Kind : std::uint8_t { Insn, Words, Define, StmtLabel };
+  Kind kind = Kind::Insn;
+  std::string op;            // Insn: ISA mnemonic, POP name, or DATA (a word holding the target)
+  bool ind = false, idx = false;
+  Target t;
+  std::vector<Word> words;   // Words: literal words (FORMAT text)
+  std::string text;          // Words: the characters they hold
+  std::string comment;
+  int label = 0;             // Define, StmtLabel: the label key
 };
 
 // An addressable memory operand: `setup` runs just before the instruction (LDX ...);
-// `clobbers` says whether the setup uses A/B (then the operand cannot be used while a
-// value is being accumulated).
+// `clobbers` says whether the setup uses A (then the operand cannot be used while a value
+// is being accumulated).
 struct Operand {
-  std::string addr;
-  bool indirect = false;
-  bool indexed = false;
+  Target t;
+  bool ind = false, idx = false;
   std::vector<Line> setup;
   bool clobbers = false;
   Type type = Type::Real;
   std::string note;
 };
+
+Line insn(std::string op, Target t = {}, bool ind = false, bool idx = false, std::string comment = {}) {
+  Line l;
+  l.op = std::move(op);
+  l.t = std::move(t);
+  l.ind = ind;
+  l.idx = idx;
+  l.comment = std::move(comment);
+  return l;
+}
+
+// The SDS code of a FORMAT character as the original stores it: ( ) as [ ] (fortran2.md
+// §1 item 8), blank as the typewriter space 012.
+Word format_char(char c) {
+  if (c == '(') return 035;
+  if (c == ')') return 055;
+  if (c == ' ') return 012;
+  return loader::to_sds(c).value_or(012);
+}
 
 class Gen {
  public:
@@ -108,258 +149,382 @@ class Gen {
   const Sema& s_;
   Diagnostics& d_;
   const Stmt* cur_ = nullptr;
+  const StmtFunc* cur_sf_ = nullptr;
   std::vector<Line> code_;
   std::string p_;  // prefix of generated names, chosen to avoid every FORTRAN name
-  int gen_ = 0;
-  std::map<std::pair<int, std::string>, std::string> consts_;  // (kind, value) -> label
-  std::vector<Line> pool_;
-  std::set<std::string> pops_used_;
   std::map<const Symbol*, std::string> names_;
-  std::string entry_;
+  bool main_ = true;
 
   void err(SourcePos p, const std::string& m) { d_.error(p, m, cur_ ? cur_->card : std::string{}); }
 
-  void emit(std::string op, std::string operand = {}, std::string comment = {}, std::string label = {}) {
-    if (abi::find_pop(op) || (op.back() == '*' && abi::find_pop(op.substr(0, op.size() - 1))))
-      pops_used_.insert(op.back() == '*' ? op.substr(0, op.size() - 1) : op);
-    code_.push_back({std::move(label), std::move(op), std::move(operand), std::move(comment), 1});
-  }
-  void emit_lines(const std::vector<Line>& ls) {
-    for (const Line& l : ls) emit(l.op, l.operand, l.comment, l.label);
-  }
-  void define(const std::string& label) { code_.push_back({label, "EQU", "*", {}, 0}); }
-  std::string fresh() { return p_ + "G" + std::to_string(++gen_); }
-  std::string stmt_label(int n) const { return p_ + "L" + std::to_string(n); }
-  std::string base() const { return p_ + "BASE"; }
-  std::string tv(const Symbol* ext) const {
-    for (std::size_t i = 0; i < s_.externals.size(); ++i)
-      if (s_.externals[i] == ext) return base() + (i ? "+" + std::to_string(i) : "");
-    return base();
-  }
-  static std::string sys(std::uint32_t slot) { return oct(slot); }
-  std::string name(const Symbol* s) const { return names_.at(s); }
-  std::string sf_slot(const Expr& e) const;
-  std::string sf_link(const Symbol* f) const;
-
-  // Temporaries: first fit, released in reverse order (free_temp counts words: 2 per
-  // real, 1 per integer), subscript ones (keep) at the statement's end. Reals and
-  // integers have separate areas and an integer temporary takes a 2-word slot; a unit
-  // that uses ** reserves 4 more words. That rule reproduces the original's temporary
-  // areas for all six units we could check (goldens S1, S2, S4 and the memo's main
-  // program: 2, 0, 6, 6, 0, 0 and 8 words); its reason is not known (fortran2.md §5.1).
-  struct Pool {
-    std::vector<bool> used;
-    int max = 0;
-    int take(int words) {
-      int at = 0;
-      for (;; ++at) {
-        bool fits = true;
-        for (int i = at; i < at + words && fits; ++i)
-          fits = i >= static_cast<int>(used.size()) || !used[static_cast<std::size_t>(i)];
-        if (fits) break;
-      }
-      if (static_cast<int>(used.size()) < at + words) used.resize(static_cast<std::size_t>(at + words), false);
-      for (int i = at; i < at + words; ++i) used[static_cast<std::size_t>(i)] = true;
-      max = std::max(max, at + words);
-      return at;
-    }
-    void give(int at, int words) {
-      for (int i = at; i < at + words; ++i) used[static_cast<std::size_t>(i)] = false;
-    }
-  };
-  static constexpr int kIntHandle = 100000;  // temp(t) >= this: the integer area
-  Pool real_pool_, int_pool_;
-  bool uses_power_ = false;
-  struct Held { bool integer; int at; };
-  std::vector<Held> stack_;
-  int alloc_temp(int words, bool keep = false) {
-    bool integer = words == 1;
-    int at = integer ? int_pool_.take(2) : real_pool_.take(2);
-    if (!keep) stack_.push_back({integer, at});
-    return integer ? kIntHandle + at : at;
-  }
-  void free_temp(int words) {
-    while (words > 0 && !stack_.empty()) {
-      Held h = stack_.back();
-      stack_.pop_back();
-      (h.integer ? int_pool_ : real_pool_).give(h.at, 2);
-      words -= h.integer ? 1 : 2;
-    }
-  }
-  void reset_temps() {
-    real_pool_.used.clear();
-    int_pool_.used.clear();
-    stack_.clear();
-  }
-  int temp_words() const { return real_pool_.max + int_pool_.max + (uses_power_ ? 4 : 0); }
-  std::string temp(int t) const {
-    if (t >= kIntHandle) return p_ + "TI" + (t > kIntHandle ? "+" + std::to_string(t - kIntHandle) : "");
-    return p_ + "T" + (t ? "+" + std::to_string(t) : "");
+  // ---- labels: statement numbers (key n > 0) and internal ones (key < 0), each with the
+  // deck's code given at its first reference or definition.
+  int internals_ = 0;
+  std::map<int, int> label_code_;
+  int new_label() { return -(++internals_); }
+  void touch(int key) { label_code_.try_emplace(key, static_cast<int>(label_code_.size())); }
+  std::string label_name(int key) const {
+    if (key == entry_ && !main_) return entry_name_;  // a subprogram's entry is its DEF
+    return p_ + (key > 0 ? "L" : "G") + std::to_string(key > 0 ? key : -key);
   }
 
-  std::string int_k(std::int32_t v) {
-    auto key = std::make_pair(0, std::to_string(v));
-    auto it = consts_.find(key);
-    if (it != consts_.end()) return it->second;
-    std::string l = p_ + "K" + std::to_string(consts_.size() + 1);
-    consts_[key] = l;
-    pool_.push_back({l, "DATA", std::to_string(v), "integer constant", 1});
-    return l;
+  // ---- the constant pool: integers, then reals, each in the order first met.
+  std::vector<std::int32_t> ints_;
+  std::vector<std::pair<Word, Word>> reals_;  // (low, high)
+  std::vector<long double> real_values_;
+  std::map<std::int32_t, int> int_at_;
+  std::map<std::pair<Word, Word>, int> real_at_;
+  std::map<std::pair<int, int>, std::string> const_name_;  // (0 int / 1 real, place) -> ZZKn
+  int int_k(std::int32_t v) {
+    auto [it, fresh] = int_at_.try_emplace(v, static_cast<int>(ints_.size()));
+    if (fresh) {
+      ints_.push_back(v);
+      const_name_[{0, it->second}] = p_ + "K" + std::to_string(const_name_.size() + 1);
+    }
+    return it->second;
   }
-  std::string real_k(long double v, SourcePos pos) {
+  int real_k(long double v, SourcePos pos) {
     std::uint32_t lo = 0, hi = 0;
     if (!real_words(v, lo, hi)) err(pos, "real constant out of range (about 4.3E-78 to 5.8E76)");
-    auto key = std::make_pair(1, oct(lo) + "," + oct(hi));
-    auto it = consts_.find(key);
-    if (it != consts_.end()) return it->second;
-    std::string l = p_ + "K" + std::to_string(consts_.size() + 1);
-    consts_[key] = l;
-    char note[64];
-    std::snprintf(note, sizeof note, "%.12Lg", v);
-    pool_.push_back({l, "DATA", key.second, std::string("real ") + note + ", low word first", 2});
-    return l;
+    auto [it, fresh] = real_at_.try_emplace({lo, hi}, static_cast<int>(reals_.size()));
+    if (fresh) {
+      reals_.push_back({lo, hi});
+      real_values_.push_back(v);
+      const_name_[{1, it->second}] = p_ + "K" + std::to_string(const_name_.size() + 1);
+    }
+    return it->second;
   }
+  Target int_t(std::int32_t v) { return {Target::Kind::IntConst, nullptr, int_k(v), {}}; }
+  Target real_t(long double v, SourcePos pos) { return {Target::Kind::RealConst, nullptr, real_k(v, pos), {}}; }
+  void prepool(const Stmt& st);
 
-  // operands
+  // ---- scalar codes (order of first appearance in the code), arrays (DIMENSION order),
+  // dummy slots (word offsets).
+  std::map<const Symbol*, int> scalar_code_;
+  std::vector<const Symbol*> int_order_, real_order_;
+  std::vector<const Symbol*> arrays_;
+  std::map<const Symbol*, int> array_at_;
+  std::map<const Symbol*, int> slot_;                       // unit dummies
+  std::map<std::pair<const StmtFunc*, int>, int> sf_slot_;  // statement-function dummies
+  int slot_words_ = 0;
+  void note_scalar(const Symbol* s) {
+    if (!s || s->kind != Symbol::Kind::Variable || s->array() || scalar_code_.count(s)) return;
+    auto& order = s->type == Type::Int ? int_order_ : real_order_;
+    scalar_code_[s] = static_cast<int>(order.size());
+    order.push_back(s);
+  }
+  void scan_codes();
+  void leftover_codes();
+  void plan_slots();
+  int dummy_slot(const Symbol* s) const { return slot_.at(s); }
+
+  // ---- temporaries: 2-word cells, integers and reals alike, a new one for each value a
+  // statement parks (the original does not reuse them within a statement)
+  int temps_now_ = 0;
+  int temp_max_ = 0;
+  int alloc_temp(bool keep = false) {
+    (void)keep;
+    temp_max_ = std::max(temp_max_, temps_now_ + 1);
+    return 2 * temps_now_++;
+  }
+  void free_temps(int) {}
+  void reset_temps() { temps_now_ = 0; }
+  static Target temp_t(int off) { return {Target::Kind::Temp, nullptr, off, {}}; }
+
+  // ---- emission
+  void emit(Line l) {
+    if (l.t.kind == Target::Kind::Label) touch(l.t.n);
+    code_.push_back(std::move(l));
+  }
+  void emit(std::string op, Target t = {}, bool ind = false, bool idx = false, std::string comment = {}) {
+    emit(insn(std::move(op), std::move(t), ind, idx, std::move(comment)));
+  }
+  void emit_op(const std::string& op, const Operand& o) {
+    emit_lines(o.setup);
+    emit(op, o.t, o.ind, o.idx, o.note);
+  }
+  void emit_lines(const std::vector<Line>& ls) {
+    for (const Line& l : ls) emit(l);
+  }
+  void define(int key) {
+    touch(key);
+    Line l;
+    l.kind = Line::Kind::Define;
+    l.label = key;
+    code_.push_back(std::move(l));
+  }
+  void sys(std::uint32_t slot) { emit("BRM", abs_target(slot, oct(slot)), true, false, abi::sys_routine_name(slot)); }
+
+  // ---- operands
   bool subscript_simple(const Expr& sub) const {
     return sub.kind == Expr::Kind::Int ||
            (sub.kind == Expr::Kind::Ref && sub.ref == RK::Scalar && sub.type == Type::Int);
   }
+  int displacement(const Symbol* s) const {  // 1 + d1 + d1*d2 ...: the linear subscript of the first element
+    int k = 1, mul = 1;
+    for (std::size_t i = 1; i < s->dims.size(); ++i) {
+      mul *= s->dims[i - 1];
+      k += mul;
+    }
+    return k;
+  }
+  Target scalar_t(const Symbol* s, bool& ind) const {
+    if (s->dummy) {
+      ind = true;
+      return {Target::Kind::Slot, s, dummy_slot(s), {}};
+    }
+    ind = false;
+    return {Target::Kind::Scalar, s, 0, {}};
+  }
+  // The element base of an array: X holds the linear subscript (doubled by real POPs).
+  void element_base(Operand& o, const Symbol* s) {
+    if (s->dummy) {
+      // the slot's second word: the actual's address with the index tag (§5.3)
+      o.t = {Target::Kind::Slot, s, dummy_slot(s) + 1, {}};
+      o.ind = true;
+      o.idx = false;
+    } else {
+      o.t = {Target::Kind::Elem, s, 0, {}};
+      o.idx = true;
+    }
+  }
+  void index_to_x(const Expr& e, std::vector<Line>& out, bool keep, int* kept_temp);
   std::optional<Operand> operand(const Expr& e, Type ctx, bool allow_clobber);
-  Operand element(const Expr& e, bool allow_clobber, bool& ok);
-  Operand whole_array(const Expr& e);
+  std::optional<Operand> element(const Expr& e, bool allow_clobber);
+  Operand first_element(const Symbol* s);
   bool direct(const Expr& e, Type ctx) { return operand(e, ctx, false).has_value(); }
-  void index_to_x(const Expr& e, std::vector<Line>& out, int adjust);
 
-  // expressions
+  // ---- expressions: load_value leaves the value or its negation in A (A:B) and says
+  // which; load negates when needed
   void load(const Expr& e, Type want);
-  void load_int(const Expr& e);
-  void load_real(const Expr& e);
+  bool load_value(const Expr& e, Type want);
+  void load_int(const Expr& e) { load(e, Type::Int); }
   void apply(char op, const Operand& o, Type mode);
-  struct Term { const Expr* e; bool neg; };
+  struct Term {
+    const Expr* e;
+    bool neg;
+  };
   void flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out);
-  void flatten_product(const Expr& e, bool div, std::vector<Term>& out);
-  void chain(const std::vector<Term>& terms, bool sum, Type mode);
+  void flatten_product(const Expr& e, std::vector<Term>& out, bool& sign);
+  void flatten_product_factor(const Expr& e, std::vector<Term>& out, bool& sign);
+  bool chain(const std::vector<Term>& terms, bool sum, Type mode);
+  bool fold(const std::vector<Term>& terms, const std::vector<bool>& simple, std::size_t i, bool sum, Type mode);
   void power(const Expr& e);
-  struct Arg { Operand o; Type type; };
-  void call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out, int& temp_words);
+  struct Arg {
+    Operand o;
+    Type type;
+  };
+  void call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out, int& temps);
   void pass(const std::vector<Arg>& args);
   void call(const Expr& e);
-  void store(const Expr& target, Type value_type, int pre_index_temp);
+  void store(const Expr& target, Type value_type, int kept_temp);
 
-  // statements
+  // ---- statements
   void statement(const Stmt& st);
   void io(const Stmt& st);
   void io_items(const std::vector<IoItem>& items);
-  struct Loop { int end; std::string incr, exit; };
+  struct Loop {
+    int end = 0, incr = 0, exit = 0;
+  };
   std::vector<Loop> loops_;
+  std::vector<int> sf_link_;  // label key of each statement function's link word
+  int entry_ = 0;             // label key of a subprogram's entry (its return link)
+  std::string entry_name_;
   void loop_head(const Expr& var, const Expr& m1, const Expr& m2, const Expr* m3, Loop& lp);
   void stmt_func(const StmtFunc& f);
+  void format(const Stmt& st);
 
-  std::string simple_operand_text(const Operand& o) const {
-    return o.addr + (o.indexed ? ",2" : "");
-  }
-  std::string op_with(const std::string& op, const Operand& o) const { return op + (o.indirect ? "*" : ""); }
+  // ---- output
+  std::string operand_text(const Line& l, const Layout& lay) const;
+  Word item(const Line& l) const;
+  Word digitek_address(const Target& t) const;
 };
 
-std::string Gen::sf_slot(const Expr& e) const {
-  for (const StmtFunc& f : s_.stmt_funcs)
-    if (f.stmt == cur_) return p_ + "D" + std::to_string(f.first_slot + e.sf_index);
-  return base();
-}
+// ------------------------------------------------------------------ codes, slots, pool
 
-std::string Gen::sf_link(const Symbol* f) const {
-  for (std::size_t i = 0; i < s_.stmt_funcs.size(); ++i)
-    if (s_.stmt_funcs[i].sym == f) return p_ + "F" + std::to_string(i + 1);
-  return base();
+// Source order: the name, then its subscripts or arguments; operands left to right.
+void walk(const Expr& e, const std::function<void(const Expr&)>& f) {
+  f(e);
+  for (const auto& a : e.args) walk(*a, f);
+  if (e.lhs) walk(*e.lhs, f);
+  if (e.rhs) walk(*e.rhs, f);
 }
-
-void Gen::index_to_x(const Expr& e, std::vector<Line>& out, int adjust) {
-  // linear subscript i + d1*j + d1*d2*k, computed in A at run time (even for constants,
-  // fortran2.md §5.2), then copied to X; `adjust` is subtracted for dummy arrays.
-  const Symbol* s = e.sym;
-  ExprPtr lin = clone(*e.args[0]);
-  int mul = 1;
-  for (std::size_t i = 1; i < e.args.size(); ++i) {
-    mul *= s->dims[i - 1];
-    lin = bin('+', bin('*', int_const(mul), clone(*e.args[i])), std::move(lin));
+void walk_items(const std::vector<IoItem>& items, const std::function<void(const Expr&)>& f) {
+  for (const IoItem& it : items) {
+    if (it.is_do) {
+      walk_items(it.items, f);
+      for (const Expr* x : {it.var.get(), it.m1.get(), it.m2.get(), it.m3.get()})
+        if (x) walk(*x, f);
+    } else if (it.ref) {
+      walk(*it.ref, f);
+    }
   }
-  if (adjust) lin = bin('-', std::move(lin), int_const(adjust));
+}
+// Every expression of a statement in the order it is written.
+void walk_stmt(const Stmt& st, const std::function<void(const Expr&)>& f) {
+  switch (st.kind) {
+    case K::Assign:
+    case K::StmtFunc:
+      if (st.kind == K::Assign) walk(*st.lhs, f);
+      walk(*st.rhs, f);
+      break;
+    case K::Do:
+      for (const Expr* x : {st.do_var.get(), st.m1.get(), st.m2.get(), st.m3.get()})
+        if (x) walk(*x, f);
+      break;
+    case K::Io:
+      if (st.rhs) walk(*st.rhs, f);
+      walk_items(st.items, f);
+      break;
+    case K::Call:
+      for (const auto& a : st.args) walk(*a, f);
+      break;
+    default:
+      if (st.rhs) walk(*st.rhs, f);
+      break;
+  }
+}
+
+void Gen::scan_codes() {
+  const Symbol* self = main_ ? nullptr : s_.find(s_.ast->name);
+  if (self) note_scalar(self);  // the unit's name first; its dummies where the code names them
+  for (const Stmt& st : s_.ast->stmts) {
+    walk_stmt(st, [&](const Expr& e) {
+      if (e.kind == Expr::Kind::Ref && e.sym && (e.ref == RK::Scalar || e.ref == RK::Unresolved)) note_scalar(e.sym);
+    });
+    if (st.kind == K::Dimension)
+      for (const auto& a : st.arrays)
+        if (const Symbol* s = s_.find(a.name); s && s->array() && !array_at_.count(s)) {
+          array_at_[s] = static_cast<int>(arrays_.size());
+          arrays_.push_back(s);
+        }
+  }
+}
+
+// Names that are in COMMON or EQUIVALENCE but not in the code get their codes after
+// the others, in the order of those statements (the original's tables end with them).
+void Gen::leftover_codes() {
+  for (const Stmt& st : s_.ast->stmts) {
+    if (st.kind == K::Common)
+      for (const auto& [name, pos] : st.names) note_scalar(s_.find(name));
+    if (st.kind == K::Equivalence)
+      for (const auto& g : st.groups)
+        for (const auto& e : g) note_scalar(s_.find(e->name));
+  }
+}
+
+void Gen::plan_slots() {
+  int at = 0;
+  for (const Symbol* d : s_.dummies) {
+    slot_[d] = at;
+    at += 2;
+  }
+  for (const Stmt& st : s_.ast->stmts) {
+    if (st.kind == K::Equivalence && !st.groups.empty()) {
+      // the original reserves 2 words per name of an EQUIVALENCE statement's first group,
+      // up to and including its first subscripted name (observed; its use is unknown)
+      int n = 0;
+      for (const auto& e : st.groups[0]) {
+        ++n;
+        if (e->has_args) break;
+      }
+      at += 2 * n;
+    }
+    if (st.kind == K::StmtFunc)
+      for (const StmtFunc& f : s_.stmt_funcs)
+        if (f.stmt == &st)
+          for (std::size_t k = 0; k < f.dummies.size(); ++k) {
+            sf_slot_[{&f, static_cast<int>(k)}] = at;
+            at += 2;
+          }
+  }
+  slot_words_ = at;
+}
+
+// The original pools a statement's constants as it reads it, in written order.
+void Gen::prepool(const Stmt& st) {
+  switch (st.kind) {
+    case K::Dimension:
+      // the multipliers of a subscript's linear form (d1, d2)
+      for (const auto& a : st.arrays)
+        for (std::size_t i = 0; i + 1 < a.dims.size(); ++i) int_k(a.dims[i]);
+      return;
+    case K::IfSenseSwitch:
+    case K::IfSenseLight:
+    case K::SenseLight: int_k(st.number); return;
+    case K::Pause:
+    case K::Stop:
+    case K::Equivalence:
+    case K::Common:
+    case K::Format:
+      return;
+    default: walk_stmt(st, [&](const Expr& x) {
+      if (x.kind == Expr::Kind::Int) int_k(x.ival);
+      else if (x.kind == Expr::Kind::Real) real_k(x.rval, x.pos);
+    });
+  }
+}
+
+// ------------------------------------------------------------------ operands
+
+// The linear subscript i + d1*(j + d2*k), in Horner's order from the last subscript, into
+// A at run time (even for constants, fortran2.md §5.2), then a temporary and X; a dummy
+// array's X is then moved back by the first element's subscript (EAX).
+void Gen::index_to_x(const Expr& e, std::vector<Line>& out, bool keep, int* kept_temp) {
+  const Symbol* s = e.sym;
+  const std::size_t n = e.args.size();
+  ExprPtr lin = clone(*e.args[n - 1]);
+  for (std::size_t i = n - 1; i-- > 0;) lin = bin('+', bin('*', std::move(lin), int_const(s->dims[i])), clone(*e.args[i]));
   std::vector<Line> saved;
   saved.swap(code_);
   load_int(*lin);
-  // the original goes through a temporary (U(I)=U(I+1) is 7 words in its map)
-  int t = alloc_temp(1, true);
-  emit("STA", temp(t), "subscript");
-  emit("LDX", temp(t));
+  int t = alloc_temp(keep);
+  emit("STA", temp_t(t), false, false, "subscript");
+  if (kept_temp) *kept_temp = t;
+  else emit("LDX", temp_t(t));
   saved.swap(code_);
   for (Line& l : saved) out.push_back(std::move(l));
+  if (!keep) free_temps(1);
 }
 
-Operand Gen::element(const Expr& e, bool allow_clobber, bool& ok) {
+std::optional<Operand> Gen::element(const Expr& e, bool allow_clobber) {
   Operand o;
   const Symbol* s = e.sym;
   o.type = s->type;
-  o.indexed = true;
   o.note = e.name + "(...)";
-  int k = 1, mul = 1;
-  for (std::size_t i = 1; i < s->dims.size(); ++i) {
-    mul *= s->dims[i - 1];
-    k += mul;
-  }
-  const int w = s->elem_words();
-  bool simple = e.args.size() == 1 && subscript_simple(*e.args[0]);
-  if (s->dummy) {
-    // the slot's second word holds the actual address with the index tag (§5.3): the
-    // instruction goes indirect through it unindexed, X applies at the tagged word
-    o.addr = name(s) + "+1";
-    o.indirect = true;
-    o.indexed = false;
-    if (simple) {
-      const Expr& sub = *e.args[0];
-      if (sub.kind == Expr::Kind::Int) {
-        o.setup.push_back({"", "LDX", int_k(sub.ival - 1), "subscript - 1", 1});
-      } else {
-        o.setup.push_back({"", sub.sym->dummy ? "LDX*" : "LDX", name(sub.sym), "", 1});
-        o.setup.push_back({"", "EAX", "-1,2", "X = subscript - 1", 1});
-      }
-    } else {
-      if (!allow_clobber) {
-        ok = false;
-        return o;
-      }
-      index_to_x(e, o.setup, k);
-      o.clobbers = true;
-    }
-    return o;
-  }
-  o.addr = name(s) + "-" + std::to_string(w * k);
+  const bool simple = e.args.size() == 1 && subscript_simple(*e.args[0]);
   if (simple) {
     const Expr& sub = *e.args[0];
-    if (sub.kind == Expr::Kind::Int)
-      o.setup.push_back({"", "LDX", int_k(sub.ival), "", 1});
-    else
-      o.setup.push_back({"", sub.sym->dummy ? "LDX*" : "LDX", name(sub.sym), "", 1});
-    return o;
+    if (sub.kind == Expr::Kind::Int) {
+      o.setup.push_back(insn("LDX", int_t(sub.ival)));
+    } else {
+      bool ind = false;
+      Target t = scalar_t(sub.sym, ind);
+      o.setup.push_back(insn("LDX", t, ind));
+    }
+  } else {
+    if (!allow_clobber) return std::nullopt;
+    index_to_x(e, o.setup, false, nullptr);
+    o.clobbers = true;
   }
-  if (!allow_clobber) {
-    ok = false;
-    return o;
-  }
-  index_to_x(e, o.setup, 0);
-  o.clobbers = true;
+  if (s->dummy)
+    o.setup.push_back(insn("EAX", abs_target(static_cast<Word>(-displacement(s)) & kAddrMask,
+                                             std::to_string(-displacement(s))),
+                           false, true, "X = subscript - first"));
+  element_base(o, s);
   return o;
 }
 
-Operand Gen::whole_array(const Expr& e) {
+// A whole array as an actual argument or list item: its first element, A(1,1,1).
+Operand Gen::first_element(const Symbol* s) {
   Operand o;
-  o.type = e.sym->type;
-  if (e.sym->dummy) {
-    o.addr = name(e.sym);
-    o.indirect = true;
-  } else {
-    o.addr = name(e.sym);
-  }
+  o.type = s->type;
+  o.note = s->name;
+  const int k = displacement(s);
+  o.setup.push_back(insn("LDX", int_t(k), false, false, "first element"));
+  if (s->dummy)
+    o.setup.push_back(insn("EAX", abs_target(static_cast<Word>(-k) & kAddrMask, std::to_string(-k)), false, true));
+  element_base(o, s);
   return o;
 }
 
@@ -368,52 +533,56 @@ std::optional<Operand> Gen::operand(const Expr& e, Type ctx, bool allow_clobber)
   switch (e.kind) {
     case Expr::Kind::Int:
       if (ctx == Type::Real) {
-        o.addr = real_k(static_cast<long double>(e.ival), e.pos);
+        int_k(e.ival);
+        o.t = real_t(static_cast<long double>(e.ival), e.pos);
         o.type = Type::Real;
       } else {
-        o.addr = int_k(e.ival);
+        o.t = int_t(e.ival);
         o.type = Type::Int;
       }
       return o;
     case Expr::Kind::Real:
-      o.addr = real_k(e.rval, e.pos);
+      o.t = real_t(e.rval, e.pos);
       o.type = Type::Real;
       return o;
     case Expr::Kind::Ref:
       switch (e.ref) {
         case RK::Scalar:
-          o.addr = name(e.sym);
-          o.indirect = e.sym->dummy;
+          o.t = scalar_t(e.sym, o.ind);
           o.type = e.sym->type;
+          o.note = e.sym->name;
           return o;
         case RK::SfDummy:
-          o.addr = sf_slot(e);
-          o.indirect = true;
+          o.t = {Target::Kind::Slot, nullptr, sf_slot_.at({cur_sf_, e.sf_index}), {}};
+          o.ind = true;
           o.type = e.type;
           return o;
-        case RK::Element: {
-          bool ok = true;
-          Operand el = element(e, allow_clobber, ok);
-          if (!ok) return std::nullopt;
-          return el;
-        }
+        case RK::Element: return element(e, allow_clobber);
         default: return std::nullopt;
       }
     default: return std::nullopt;
   }
 }
 
-// A chain of + and - (or, for reals, * and /) is compiled as the original did
-// (fortran2.md §3.4 "operand order may be rearranged"; sizes checked against the memo's
-// INTRKPMC label map, golden S4): the complex terms are computed from the last to the
-// first, all but the leftmost parked in temporaries; the leftmost stays in the
-// accumulator, the temporaries are combined into it, then the simple terms are applied
-// straight from memory in their written order. A subtracted accumulator is negated (FLN)
-// before the simple terms: X - Y*Z gives  LDP Y; FLM Z; FLN; FLA X.
+// ------------------------------------------------------------------ expressions
+
+// A chain of + and - (or, for reals, of *) along the left spine of the tree — a
+// parenthesised right operand is one term, a quotient x/y one term — is compiled as the
+// original does (fortran2.md §3.4 "operand order may be rearranged"; observed on its
+// decks) by folding it from the right: t1 op (t2 op (... tn)). A part made of simple
+// operands only is loaded from its first and done left to right; a simple term before
+// the rest is applied after it; a complex term before a complex rest waits for the rest
+// in a temporary:
+//   R = 0.0 - 0.5*B/A              LDP .5; FLM B; FLD A; FLS 0.0; FLN      (golden S1)
+//   PN=U(4)+U(2)-U(1)+H*H*1.25*(W(4)+0.4*W(3)+W(2))
+//        .4*W(3), +W(2), +W(4), *1.25, *H, *H, -U(1), +U(2), +U(4)        (golden S4)
+//   Q(I)=B(J)*Q(I)+3.*T-D(J)*Z(I)  D*Z to T0; 3.*T, FLS T0 to T2; B*Q, FLA T2
+// A negation is not done where it is written: the accumulator carries a sign, sums turn
+// their operations, and one FLN (CNA) is done where the value is used (`load`).
 void Gen::flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out) {
   if (e.type == mode && e.kind == Expr::Kind::Bin && (e.op == '+' || e.op == '-')) {
     flatten_sum(*e.lhs, neg, mode, out);
-    flatten_sum(*e.rhs, e.op == '-' ? !neg : neg, mode, out);
+    out.push_back({e.rhs.get(), e.op == '-' ? !neg : neg});
     return;
   }
   if (e.type == mode && e.kind == Expr::Kind::Neg) {
@@ -423,17 +592,30 @@ void Gen::flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out
   out.push_back({&e, neg});
 }
 
-void Gen::flatten_product(const Expr& e, bool div, std::vector<Term>& out) {
-  if (e.type == Type::Real && e.kind == Expr::Kind::Bin && (e.op == '*' || (e.op == '/' && !div))) {
-    flatten_product(*e.lhs, div, out);
-    if (e.op == '*') flatten_product(*e.rhs, div, out);
-    else out.push_back({e.rhs.get(), true});
+// Factors of a real product along its left spine; a negated factor turns `sign`.
+void Gen::flatten_product(const Expr& e, std::vector<Term>& out, bool& sign) {
+  const Expr* x = &e;
+  while (x->kind == Expr::Kind::Neg && x->type == Type::Real) {
+    sign = !sign;
+    x = x->lhs.get();
+  }
+  if (x->type == Type::Real && x->kind == Expr::Kind::Bin && x->op == '*') {
+    flatten_product(*x->lhs, out, sign);
+    flatten_product_factor(*x->rhs, out, sign);
     return;
   }
-  out.push_back({&e, div});
+  out.push_back({x, false});
+}
+void Gen::flatten_product_factor(const Expr& e, std::vector<Term>& out, bool& sign) {
+  const Expr* x = &e;
+  while (x->kind == Expr::Kind::Neg && x->type == Type::Real) {
+    sign = !sign;
+    x = x->lhs.get();
+  }
+  out.push_back({x, false});
 }
 
-void Gen::chain(const std::vector<Term>& terms, bool sum, Type mode) {
+bool Gen::chain(const std::vector<Term>& terms, bool sum, Type mode) {
   std::vector<bool> simple(terms.size());
   for (std::size_t i = 0; i < terms.size(); ++i) {
     const Expr& x = *terms[i].e;
@@ -441,70 +623,62 @@ void Gen::chain(const std::vector<Term>& terms, bool sum, Type mode) {
     simple[i] = direct(x, mode) && !(mode == Type::Real && x.type == Type::Int && x.kind != Expr::Kind::Int &&
                                      x.kind != Expr::Kind::Ref);
   }
-  // the accumulator term: the leftmost complex one that may sit in A:B (a divisor may not)
-  int acc = -1;
-  for (std::size_t i = 0; i < terms.size(); ++i)
-    if (!simple[i] && (sum || !terms[i].neg)) {
-      acc = static_cast<int>(i);
-      break;
-    }
-  const int w = mode == Type::Real ? 2 : 1;
-  std::vector<std::pair<std::size_t, int>> parked;  // term, temporary
-  for (std::size_t k = terms.size(); k-- > 0;) {
-    if (simple[k] || static_cast<int>(k) == acc) continue;
-    load(*terms[k].e, mode);
-    int t = alloc_temp(w);
-    emit(mode == Type::Real ? "STD" : "STA", temp(t), "temporary");
-    parked.push_back({k, t});
-  }
-  bool acc_neg = false;
-  std::size_t first_simple = terms.size();
-  if (acc >= 0) {
-    load(*terms[static_cast<std::size_t>(acc)].e, mode);
-    acc_neg = sum && terms[static_cast<std::size_t>(acc)].neg;
-  } else {
-    for (std::size_t i = 0; i < terms.size(); ++i)
-      if (simple[i]) {
-        first_simple = i;
-        break;
-      }
-    load(*terms[first_simple].e, mode);
-    acc_neg = terms[first_simple].neg;  // a product chain starts with a multiplier
-  }
-  auto op_for = [&](bool neg) -> char {
-    if (sum) return neg == acc_neg ? '+' : '-';
-    return neg ? '/' : '*';
-  };
-  // temporaries in written order
-  std::sort(parked.begin(), parked.end());
-  for (const auto& [k, t] : parked) {
-    Operand to;
-    to.addr = temp(t);
-    to.type = mode;
-    apply(op_for(terms[k].neg), to, mode);
-  }
-  for (std::size_t i = parked.size(); i-- > 0;) free_temp(w);
-  if (acc_neg) {
-    emit(mode == Type::Real ? "FLN" : "CNA", "", "negate");
-    acc_neg = false;
-  }
-  for (std::size_t i = 0; i < terms.size(); ++i) {
-    if (!simple[i] || i == first_simple) continue;
-    auto o = *operand(*terms[i].e, mode, false);
-    apply(sum ? (terms[i].neg ? '-' : '+') : (terms[i].neg ? '/' : '*'), o, mode);
-  }
+  return fold(terms, simple, 0, sum, mode);
 }
 
-void Gen::load(const Expr& e, Type want) {
-  if (want == Type::Real) {
-    load_real(e);
-  } else {
-    load_int(e);
+// terms[i..]: A = +-(their signed sum or product); returns whether A holds the negation.
+bool Gen::fold(const std::vector<Term>& terms, const std::vector<bool>& simple, std::size_t i, bool sum, Type mode) {
+  const std::size_t n = terms.size();
+  auto all_simple = [&](std::size_t from) {
+    for (std::size_t j = from; j < n; ++j)
+      if (!simple[j]) return false;
+    return true;
+  };
+  auto apply_term = [&](std::size_t j, bool neg) {
+    auto o = *operand(*terms[j].e, mode, false);
+    apply(sum ? (terms[j].neg == neg ? '+' : '-') : '*', o, mode);
+  };
+  auto value = [&](std::size_t j) {  // A = +-(term j's signed value)
+    if (simple[j]) {
+      auto o = *operand(*terms[j].e, mode, false);
+      emit_op(mode == Type::Int ? "LDA" : o.type == Type::Int ? "LTF" : "LDP", o);
+      return sum && terms[j].neg;
+    }
+    bool neg = load_value(*terms[j].e, mode);
+    return sum ? neg != terms[j].neg : neg;
+  };
+  if (all_simple(i)) {
+    bool neg = value(i);
+    for (std::size_t j = i + 1; j < n; ++j) apply_term(j, neg);
+    return neg;
   }
+  if (simple[i]) {
+    bool neg = fold(terms, simple, i + 1, sum, mode);
+    apply_term(i, neg);
+    return neg;
+  }
+  if (i + 1 == n || all_simple(i + 1)) {
+    bool neg = value(i);
+    for (std::size_t j = i + 1; j < n; ++j) apply_term(j, neg);
+    return neg;
+  }
+  const bool rest_neg = fold(terms, simple, i + 1, sum, mode);
+  const int t = alloc_temp();
+  emit(mode == Type::Real ? "STD" : "STA", temp_t(t), false, false, "temporary");
+  bool neg = value(i);
+  Operand to;
+  to.t = temp_t(t);
+  to.type = mode;
+  if (sum) {
+    apply(rest_neg == neg ? '+' : '-', to, mode);
+  } else {
+    apply('*', to, mode);
+    neg = neg != rest_neg;
+  }
+  return neg;
 }
 
 void Gen::apply(char op, const Operand& o, Type mode) {
-  emit_lines(o.setup);
   std::string m;
   if (mode == Type::Int) {
     m = op == '+' ? "ADD" : op == '-' ? "SUB" : op == '*' ? "XMP" : "XDV";
@@ -513,119 +687,121 @@ void Gen::apply(char op, const Operand& o, Type mode) {
   } else {
     m = op == '+' ? "FLA" : op == '-' ? "FLS" : op == '*' ? "FLM" : "FLD";
   }
-  emit(op_with(m, o), simple_operand_text(o), o.note);
+  emit_op(m, o);
 }
 
-void Gen::load_int(const Expr& e) {
-  if (auto o = operand(e, Type::Int, true)) {
-    emit_lines(o->setup);
-    emit(op_with("LDA", *o), simple_operand_text(*o), o->note);
-    return;
+void Gen::load(const Expr& e, Type want) {
+  if (load_value(e, want)) emit(want == Type::Real ? "FLN" : "CNA", {}, false, false, "negate");
+}
+
+bool Gen::load_value(const Expr& e, Type want) {
+  if (want == Type::Int) {
+    if (auto o = operand(e, Type::Int, true)) {
+      emit_op("LDA", *o);
+      return false;
+    }
+  } else if (auto o = operand(e, Type::Real, true)) {
+    emit_op(o->type == Type::Int ? "LTF" : "LDP", *o);
+    return false;
+  }
+  if (want == Type::Real && e.type == Type::Int) {
+    // an integer subexpression in a real context: compute it, then float it (§3.4)
+    load(e, Type::Int);
+    int t = alloc_temp();
+    emit("STA", temp_t(t), false, false, "temporary");
+    emit("LTF", temp_t(t), false, false, "float it");
+    free_temps(1);
+    return false;
   }
   switch (e.kind) {
-    case Expr::Kind::Neg:
-      load_int(*e.lhs);
-      emit("CNA", "", "negate");
-      return;
+    case Expr::Kind::Neg: return !load_value(*e.lhs, want);
     case Expr::Kind::Bin: {
       if (e.op == '^') {
         power(e);
-        return;
+        return false;
       }
       if (e.op == '+' || e.op == '-') {
         std::vector<Term> terms;
-        flatten_sum(e, false, Type::Int, terms);
-        chain(terms, true, Type::Int);
-        return;
+        flatten_sum(e, false, want, terms);
+        return chain(terms, true, want);
+      }
+      if (want == Type::Real && e.op == '*') {
+        std::vector<Term> terms;
+        bool sign = false;
+        flatten_product(e, terms, sign);
+        return chain(terms, false, want) != sign;
+      }
+      if (want == Type::Real) {
+        // x / y: a simple divisor after x; a complex one first, into a temporary
+        const Expr* y = e.rhs.get();
+        bool yneg = false;
+        while (y->kind == Expr::Kind::Neg && y->type == Type::Real) {
+          yneg = !yneg;
+          y = y->lhs.get();
+        }
+        if (auto o = operand(*y, Type::Real, false); o && !(y->type == Type::Int && y->kind == Expr::Kind::Bin)) {
+          bool neg = load_value(*e.lhs, want);
+          apply('/', *o, want);
+          return neg != yneg;
+        }
+        yneg = yneg != load_value(*y, want);
+        const int t = alloc_temp();
+        emit("STD", temp_t(t), false, false, "temporary");
+        bool neg = load_value(*e.lhs, want);
+        Operand to;
+        to.t = temp_t(t);
+        to.type = want;
+        apply('/', to, want);
+        return neg != yneg;
       }
       // integer * and / keep their written order: reordering would change truncation
       bool commutative = e.op == '*';
       auto r = operand(*e.rhs, Type::Int, false);
       if (r) {
-        load_int(*e.lhs);
+        bool neg = load_value(*e.lhs, Type::Int);
         apply(e.op, *r, Type::Int);
-        return;
+        return neg;
       }
       auto l = operand(*e.lhs, Type::Int, false);
       if (l && commutative) {
-        load_int(*e.rhs);
+        bool neg = load_value(*e.rhs, Type::Int);
         apply(e.op, *l, Type::Int);
-        return;
+        return neg;
       }
-      load_int(*e.rhs);
-      int t = alloc_temp(1);
-      emit("STA", temp(t), "temporary");
-      load_int(*e.lhs);
+      load(*e.rhs, Type::Int);
+      int t = alloc_temp();
+      emit("STA", temp_t(t), false, false, "temporary");
+      bool neg = load_value(*e.lhs, Type::Int);
       Operand to;
-      to.addr = temp(t);
+      to.t = temp_t(t);
       to.type = Type::Int;
       apply(e.op, to, Type::Int);
-      free_temp(1);
-      return;
+      free_temps(1);
+      return neg;
     }
     case Expr::Kind::Ref:
       if (e.ref == RK::FunctionCall || e.ref == RK::StmtFuncCall) {
         call(e);
-        return;
+        return false;
       }
       break;
     default: break;
   }
   err(e.pos, "cannot compute this expression");
-}
-
-void Gen::load_real(const Expr& e) {
-  if (auto o = operand(e, Type::Real, true)) {
-    emit_lines(o->setup);
-    emit(op_with(o->type == Type::Int ? "LTF" : "LDP", *o), simple_operand_text(*o), o->note);
-    return;
-  }
-  if (e.type == Type::Int) {
-    // an integer subexpression in a real context: compute it, then float it (§3.4)
-    load_int(e);
-    int t = alloc_temp(1);
-    emit("STA", temp(t), "temporary");
-    emit("LTF", temp(t), "float it");
-    free_temp(1);
-    return;
-  }
-  switch (e.kind) {
-    case Expr::Kind::Neg:
-      load_real(*e.lhs);
-      emit("FLN", "", "negate");
-      return;
-    case Expr::Kind::Bin: {
-      if (e.op == '^') {
-        power(e);
-        return;
-      }
-      std::vector<Term> terms;
-      bool sum = e.op == '+' || e.op == '-';
-      if (sum) flatten_sum(e, false, Type::Real, terms);
-      else flatten_product(e, false, terms);
-      chain(terms, sum, Type::Real);
-      return;
-    }
-    case Expr::Kind::Ref:
-      if (e.ref == RK::FunctionCall || e.ref == RK::StmtFuncCall) {
-        call(e);
-        return;
-      }
-      break;
-    default: break;
-  }
-  err(e.pos, "cannot compute this expression");
+  return false;
 }
 
 // x**y: always 230SYS through slot 0230 (fortran2.md §3.4): FFA x; FNA y; BRM* 0230.
 // In a real expression an integer exponent (or base) is passed as a real.
 void Gen::power(const Expr& e) {
-  uses_power_ = true;
   Type mode = e.type;
-  std::vector<Arg> args;
+  // the exponent first, then the base (the original's order when both need computing)
+  std::vector<Arg> args(2);
   int temps = 0;
-  for (const Expr* x : {e.lhs.get(), e.rhs.get()}) {
-    Arg a;
+  const Expr* xs[] = {e.lhs.get(), e.rhs.get()};
+  for (int k = 1; k >= 0; --k) {
+    const Expr* x = xs[k];
+    Arg& a = args[static_cast<std::size_t>(k)];
     a.type = mode;
     std::optional<Operand> o;
     if (x->type == mode || x->kind == Expr::Kind::Int) o = operand(*x, mode, true);
@@ -633,35 +809,33 @@ void Gen::power(const Expr& e) {
       a.o = *o;
     } else {
       load(*x, mode);
-      int t = alloc_temp(mode == Type::Real ? 2 : 1);
-      temps += mode == Type::Real ? 2 : 1;
-      emit(mode == Type::Real ? "STD" : "STA", temp(t), "temporary");
-      a.o.addr = temp(t);
+      int t = alloc_temp();
+      ++temps;
+      emit(mode == Type::Real ? "STD" : "STA", temp_t(t), false, false, "temporary");
+      a.o.t = temp_t(t);
       a.o.type = mode;
     }
-    args.push_back(a);
   }
   pass(args);
-  emit("BRM*", sys(abi::kSysPower), "230SYS: **");
-  free_temp(temps);
+  sys(abi::kSysPower);
+  free_temps(temps);
 }
 
-void Gen::call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out, int& temp_words) {
+void Gen::call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out, int& temps) {
   for (const auto& ap : args) {
     const Expr& a = *ap;
     Arg g;
     g.type = a.type;
     if (a.kind == Expr::Kind::Ref && a.ref == RK::WholeArray) {
-      g.o = whole_array(a);
+      g.o = first_element(a.sym);
     } else if (auto o = operand(a, a.type, true)) {
       g.o = *o;
     } else {
       load(a, a.type);
-      int w = a.type == Type::Real ? 2 : 1;
-      int t = alloc_temp(w);
-      temp_words += w;
-      emit(a.type == Type::Real ? "STD" : "STA", temp(t), "argument value");
-      g.o.addr = temp(t);
+      int t = alloc_temp();
+      ++temps;
+      emit(a.type == Type::Real ? "STD" : "STA", temp_t(t), false, false, "argument value");
+      g.o.t = temp_t(t);
     }
     out.push_back(std::move(g));
   }
@@ -670,9 +844,7 @@ void Gen::call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out, int
 void Gen::pass(const std::vector<Arg>& args) {
   for (std::size_t i = 0; i < args.size(); ++i) {
     const Arg& a = args[i];
-    emit_lines(a.o.setup);
-    std::string m = a.type == Type::Real ? (i ? "FNA" : "FFA") : (i ? "XNA" : "XFA");
-    emit(op_with(m, a.o), simple_operand_text(a.o), a.o.note);
+    emit_op(a.type == Type::Real ? (i ? "FNA" : "FFA") : (i ? "XNA" : "XFA"), a.o);
   }
 }
 
@@ -682,58 +854,64 @@ void Gen::call(const Expr& e) {
   call_args(e.args, args, temps);
   pass(args);
   if (e.ref == RK::StmtFuncCall) {
-    emit("BRM", sf_link(e.sym), "statement function " + e.name);
+    for (std::size_t i = 0; i < s_.stmt_funcs.size(); ++i)
+      if (s_.stmt_funcs[i].sym == e.sym)
+        emit("BRM", label_target(sf_link_[i]), false, false, "statement function " + e.name);
   } else {
-    emit("BRM*", tv(e.sym), e.name);
+    for (std::size_t i = 0; i < s_.externals.size(); ++i)
+      if (s_.externals[i] == e.sym) emit("BRM", {Target::Kind::Transfer, nullptr, static_cast<int>(i), {}}, true, false, e.name);
   }
-  free_temp(temps);
+  free_temps(temps);
 }
 
 // Stores A (integer) or A:B (real) of type `value_type` into `target`.
-void Gen::store(const Expr& target, Type value_type, int pre_index_temp) {
+void Gen::store(const Expr& target, Type value_type, int kept_temp) {
   Operand o;
-  if (target.ref == RK::Element && pre_index_temp >= 0) {
-    o.addr = target.sym->dummy ? name(target.sym) + "+1" : name(target.sym);
-    // address part of element(): recompute the folded offset
-    bool ok = true;
-    Operand el = element(target, true, ok);
-    o = el;
-    o.setup.clear();
-    o.setup.push_back({"", "LDX", temp(pre_index_temp), "saved subscript", 1});
+  if (kept_temp >= 0) {
+    o.type = target.sym->type;
+    o.setup.push_back(insn("LDX", temp_t(kept_temp), false, false, "the subscript"));
+    if (target.sym->dummy) {
+      const int k = displacement(target.sym);
+      o.setup.push_back(insn("EAX", abs_target(static_cast<Word>(-k) & kAddrMask, std::to_string(-k)), false, true));
+    }
+    element_base(o, target.sym);
   } else {
-    auto op = operand(target, target.type, false);
-    o = *op;
+    o = *operand(target, target.type, false);
   }
-  emit_lines(o.setup);
   std::string m;
   if (target.type == Type::Int) m = value_type == Type::Int ? "STA" : "XST";
   else m = value_type == Type::Real ? "STD" : "FST";
-  emit(op_with(m, o), simple_operand_text(o), target.name);
+  o.note = target.name;
+  emit_op(m, o);
 }
+
+// ------------------------------------------------------------------ statements
 
 void Gen::loop_head(const Expr& var, const Expr& m1, const Expr& m2, const Expr* m3, Loop& lp) {
   // DO, FORTRAN II one-trip (§5.4): I = m1; BRU body; incr: ...; body ...; BRU incr; exit
   auto v = *operand(var, Type::Int, false);
   load_int(m1);
-  emit("STA", simple_operand_text(v), var.name);
-  std::string body = fresh();
-  lp.incr = fresh();
-  lp.exit = fresh();
-  emit("BRU", body);
+  emit("STA", v.t, v.ind, false, var.name);
+  const int body = new_label();
+  lp.incr = new_label();
+  lp.exit = new_label();
+  emit("BRU", label_target(body));
   auto lim = *operand(m2, Type::Int, false);
   bool unit_step = !m3 || (m3->kind == Expr::Kind::Int && m3->ival == 1);
   if (unit_step) {
-    emit("MIN", simple_operand_text(v), var.name + " + 1", lp.incr);
-    emit(op_with("LDA", lim), simple_operand_text(lim), "limit");
-    emit("ADD", oct(abi::kConstOne), "+1 (run-time constant 1)");
-    emit("SKG", simple_operand_text(v), "limit+1 > " + var.name + ": go on");
-    emit("BRU", lp.exit);
+    define(lp.incr);
+    emit("MIN", v.t, v.ind, false, var.name + " + 1");
+    emit_op("LDA", lim);
+    emit("ADD", abs_target(abi::kConstOne, oct(abi::kConstOne)), false, false, "+1 (run-time constant 1)");
+    emit("SKG", v.t, v.ind, false, "limit+1 > " + var.name + ": go on");
+    emit("BRU", label_target(lp.exit));
   } else {
     auto step = *operand(*m3, Type::Int, false);
-    emit(op_with("LDA", step), simple_operand_text(step), "step", lp.incr);
-    emit(op_with("DOX", lim), simple_operand_text(lim), "add step, test limit");
-    emit("DATA", v.addr, "address of " + var.name);
-    emit("BRU", lp.exit);
+    define(lp.incr);
+    emit_op("LDA", step);
+    emit_op("DOX", lim);
+    emit("DATA", v.t, false, false, "address of " + var.name);
+    emit("BRU", label_target(lp.exit));
   }
   define(body);
 }
@@ -744,25 +922,20 @@ void Gen::io_items(const std::vector<IoItem>& items) {
       Loop lp;
       loop_head(*it.var, *it.m1, *it.m2, it.m3.get(), lp);
       io_items(it.items);
-      emit("BRU", lp.incr);
+      emit("BRU", label_target(lp.incr));
       define(lp.exit);
       continue;
     }
     const Expr& e = *it.ref;
     if (e.ref == RK::WholeArray) {
-      // whole array: first element, element count, 233SYS (§5.4 TYPE pattern)
-      // the original addresses the first element as A(1): LDX =1; FFA A-2,2 (§5.4)
-      Operand o = whole_array(e);
+      // whole array: first element, element count, 233SYS (§5.4 TYPE pattern); the count
+      // is the address of the XNA, as the original has it
+      Operand o = first_element(e.sym);
       int n = 1;
       for (int d : e.sym->dims) n *= d;
-      if (!e.sym->dummy) {
-        emit("LDX", int_k(1), "first element");
-        o.addr = name(e.sym) + "-" + std::to_string(e.sym->elem_words());
-        o.indexed = true;
-      }
-      emit(op_with(e.type == Type::Real ? "FFA" : "XFA", o), simple_operand_text(o), e.name);
-      emit("XNA", std::to_string(n), "element count (the address field is the count, as the original's)");
-      emit("BRM*", sys(abi::kSysArrayItem), "233SYS: whole array");
+      emit_op(e.type == Type::Real ? "FFA" : "XFA", o);
+      emit("XNA", abs_target(static_cast<Word>(n), std::to_string(n)), false, false, "element count");
+      sys(abi::kSysArrayItem);
       continue;
     }
     auto o = operand(e, e.type, true);
@@ -770,8 +943,7 @@ void Gen::io_items(const std::vector<IoItem>& items) {
       err(e.pos, "not a variable");
       continue;
     }
-    emit_lines(o->setup);
-    emit(op_with(e.type == Type::Real ? "FIO" : "XIO", *o), simple_operand_text(*o), e.name);
+    emit_op(e.type == Type::Real ? "FIO" : "XIO", *o);
   }
 }
 
@@ -783,102 +955,133 @@ void Gen::io(const Stmt& st) {
       {IoKind::PunchTape, abi::kSysPunchTape}, {IoKind::ReadInputTape, abi::kSysReadInputTape},
       {IoKind::WriteOutputTape, abi::kSysWriteOutputTape}, {IoKind::ReadTape, abi::kSysReadTape},
       {IoKind::WriteTape, abi::kSysWriteTape}};
-  std::uint32_t sl = slot.at(st.io);
   if (st.rhs) load_int(*st.rhs);
-  emit("BRM*", sys(sl), abi::sys_routine_name(sl));
-  if (st.format_label) emit("DATA", stmt_label(st.format_label), "FORMAT " + std::to_string(st.format_label));
+  sys(slot.at(st.io));
+  if (st.format_label) emit("DATA", label_target(st.format_label), false, false, "FORMAT " + std::to_string(st.format_label));
   io_items(st.items);
-  emit("BRM*", sys(abi::kSysEndOfList), "223SYS: end of list");
+  sys(abi::kSysEndOfList);
 }
 
 void Gen::stmt_func(const StmtFunc& f) {
   // BRU over; link: 0; BRM* 0201; FSD slot..; BRM* 0202; body; BRR link (§5.4)
-  std::string over = fresh();
-  std::string link = sf_link(f.sym);
-  emit("BRU", over, "around statement function " + f.sym->name);
-  emit("DATA", "0", "return link", link);
-  emit("BRM*", sys(abi::kSysPrologue), "201SYS: start argument fetch");
-  for (std::size_t i = 0; i < f.dummies.size(); ++i) {
-    Expr d;
-    d.sf_index = static_cast<int>(i);
-    emit(f.dummy_types[i] == Type::Real ? "FSD" : "XSD", sf_slot(d), f.dummies[i]);
-  }
-  emit("BRM*", sys(abi::kSysArgCheck), "202SYS: all arguments used");
+  const int over = new_label();
+  std::size_t index = 0;
+  while (&s_.stmt_funcs[index] != &f) ++index;
+  const int link = sf_link_[index];
+  emit("BRU", label_target(over), false, false, "around statement function " + f.sym->name);
+  define(link);
+  emit("DATA", abs_target(0, "0"), false, false, "return link");
+  sys(abi::kSysPrologue);
+  cur_sf_ = &f;
+  for (std::size_t i = 0; i < f.dummies.size(); ++i)
+    emit(f.dummy_types[i] == Type::Real ? "FSD" : "XSD",
+         {Target::Kind::Slot, nullptr, sf_slot_.at({&f, static_cast<int>(i)}), {}}, false, false, f.dummies[i]);
+  sys(abi::kSysArgCheck);
   load(*f.stmt->rhs, f.sym->type);
-  emit("BRR", link, "return");
+  cur_sf_ = nullptr;
+  emit("BRR", label_target(link), false, false, "return");
+  define(over);
+}
+
+void Gen::format(const Stmt& st) {
+  // BRU over; the text, 4 characters a word; over. The original's text area is one
+  // character longer than the text, with 8 more for every card continued (its columns
+  // 73-80), rounded down to words: blanks fill the rest.
+  const std::string& text = st.format_text;
+  const std::size_t length = text.size() + 8 * static_cast<std::size_t>(st.format_cards - 1);
+  const std::size_t words = length / 4 + 1;
+  Line l;
+  l.kind = Line::Kind::Words;
+  l.text = text;
+  for (std::size_t w = 0; w < words; ++w) {
+    Word v = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      const std::size_t i = 4 * w + k;
+      v = (v << 6) | (i < text.size() ? format_char(text[i]) : 012);
+    }
+    l.words.push_back(v);
+  }
+  const int over = new_label();
+  emit("BRU", label_target(over), false, false, "FORMAT");
+  code_.push_back(std::move(l));
   define(over);
 }
 
 void Gen::statement(const Stmt& st) {
   cur_ = &st;
   reset_temps();
-  if (st.label && st.kind != K::Format) define(stmt_label(st.label));
+  prepool(st);
+  if (st.label) {
+    define(st.label);
+    Line l;
+    l.kind = Line::Kind::StmtLabel;
+    l.label = st.label;
+    code_.push_back(std::move(l));
+  }
+  if (st.kind == K::Do) touch(st.do_end);  // the loop's end is named before its code
   switch (st.kind) {
     case K::Assign: {
       const Expr& t = *st.lhs;
-      int pre = -1;
+      int kept = -1;
       if (t.ref == RK::Element && !direct(t, t.type)) {
-        // the subscript needs A: compute it before the value and keep it (§5.4)
-        bool ok = true;
-        Operand el = element(t, true, ok);
-        emit_lines(el.setup);
-        pre = alloc_temp(1, true);
-        emit("STX", temp(pre), "subscript of " + t.name);
+        // the subscript needs A: it is computed before the value and kept (§5.4)
+        std::vector<Line> setup;
+        index_to_x(t, setup, true, &kept);
+        emit_lines(setup);
       }
       Type vt = st.rhs->type;
       load(*st.rhs, vt);
-      store(t, vt, pre);
+      store(t, vt, kept);
       break;
     }
     case K::StmtFunc:
       for (const StmtFunc& f : s_.stmt_funcs)
         if (f.stmt == &st) stmt_func(f);
       break;
-    case K::Goto: emit("BRU", stmt_label(st.labels[0])); break;
+    case K::Goto: emit("BRU", label_target(st.labels[0])); break;
     case K::ComputedGoto: {
       auto o = *operand(*st.rhs, Type::Int, false);
-      emit(op_with("LDA", o), simple_operand_text(o), st.rhs->name);
-      emit("BRM*", sys(abi::kSysComputedGoTo), "206SYS: computed GO TO");
-      emit("DATA", std::to_string(st.labels.size()), "number of branches");
-      for (int l : st.labels) emit("BRU", stmt_label(l));
+      emit_op("LDA", o);
+      sys(abi::kSysComputedGoTo);
+      emit("DATA", abs_target(static_cast<Word>(st.labels.size()), std::to_string(st.labels.size())), false, false,
+           "number of branches");
+      for (int l : st.labels) emit("BRU", label_target(l));
       break;
     }
     case K::AssignedGoto: {
       auto o = *operand(*st.rhs, st.rhs->type, false);
-      emit(op_with(st.rhs->type == Type::Int ? "AGX" : "AGF", o), simple_operand_text(o), "assigned GO TO");
+      emit_op(st.rhs->type == Type::Int ? "AGX" : "AGF", o);
       break;
     }
     case K::AssignLabel: {
       auto o = *operand(*st.rhs, st.rhs->type, false);
-      emit(op_with(st.rhs->type == Type::Int ? "ALX" : "ALF", o), simple_operand_text(o), "ASSIGN");
-      emit("BRU", stmt_label(st.labels[0]), "the label assigned");
+      emit_op(st.rhs->type == Type::Int ? "ALX" : "ALF", o);
+      emit("BRU", label_target(st.labels[0]), false, false, "the label assigned");
       break;
     }
     case K::ArithIf: {
       load(*st.rhs, st.rhs->type);
-      // the sign and zero-ness of A decide for integers and (normalised) reals alike
-      std::string n1 = stmt_label(st.labels[0]), n2 = stmt_label(st.labels[1]), n3 = stmt_label(st.labels[2]);
-      // always five words, whatever labels coincide (INTRKPMC's label map, golden S4)
-      emit("SKA", oct(abi::kConstSignBit), "A >= 0 ?");
-      emit("BRU", n1, "negative");
-      emit("SKG", oct(abi::kConstZero), "A > 0 ?");
-      emit("BRU", n2, "zero");
-      emit("BRU", n3, "positive");
+      // the sign and zero-ness of A decide for integers and (normalised) reals alike;
+      // always five words, whatever labels coincide
+      emit("SKA", abs_target(abi::kConstSignBit, oct(abi::kConstSignBit)), false, false, "A >= 0 ?");
+      emit("BRU", label_target(st.labels[0]), false, false, "negative");
+      emit("SKG", abs_target(abi::kConstZero, oct(abi::kConstZero)), false, false, "A > 0 ?");
+      emit("BRU", label_target(st.labels[1]), false, false, "zero");
+      emit("BRU", label_target(st.labels[2]), false, false, "positive");
       break;
     }
     case K::IfSenseSwitch:
     case K::IfSenseLight: {
       bool sw = st.kind == K::IfSenseSwitch;
-      emit("LDA", int_k(st.number), sw ? "switch number" : "light number");
-      std::uint32_t sl = sw ? abi::kSysIfSenseSwitch : abi::kSysIfSenseLight;
-      emit("BRM*", sys(sl), abi::sys_routine_name(sl));
-      emit("BRU", stmt_label(st.labels[0]), sw ? "set" : "on");
-      emit("BRU", stmt_label(st.labels[1]), sw ? "reset" : "off");
+      emit("LDA", int_t(st.number), false, false, sw ? "switch number" : "light number");
+      sys(sw ? abi::kSysIfSenseSwitch : abi::kSysIfSenseLight);
+      emit("BRU", label_target(st.labels[0]), false, false, sw ? "set" : "on");
+      emit("BRU", label_target(st.labels[1]), false, false, sw ? "reset" : "off");
       break;
     }
     case K::SenseLight:
-      emit("LDA", int_k(st.number), "light number");
-      emit("BRM*", sys(abi::kSysSenseLight), "227SYS: SENSE LIGHT");
+      emit("LDA", int_t(st.number), false, false, "light number");
+      sys(abi::kSysSenseLight);
       break;
     case K::Do: {
       Loop lp;
@@ -888,48 +1091,38 @@ void Gen::statement(const Stmt& st) {
       break;
     }
     case K::Pause:
-      emit("HLT", "", "PAUSE");
-      emit("NOP", std::to_string(st.number), "PAUSE number, shown at the halt");
+      emit("HLT", {}, false, false, "PAUSE");
+      emit("NOP", abs_target(static_cast<Word>(st.number), std::to_string(st.number)), false, false,
+           "PAUSE number, shown at the halt");
       break;
     case K::Stop:
-    case K::End:
-      emit("BRM*", sys(abi::kSysStop), st.kind == K::Stop ? "203SYS: STOP" : "203SYS: END");
-      break;
+    case K::End: sys(abi::kSysStop); break;
     case K::Return: {
       const Symbol* self = s_.find(s_.ast->name);
-      emit(self->type == Type::Real ? "LDP" : "LDA", name(self), "value of " + self->name);
-      emit("BRR", entry_, "RETURN");
+      bool ind = false;
+      Target t = scalar_t(self, ind);
+      emit(self->type == Type::Real ? "LDP" : "LDA", t, ind, false, "value of " + self->name);
+      emit("BRR", label_target(entry_), false, false, "RETURN");
       break;
     }
-    case K::Format: {
-      std::string over = fresh();
-      std::string text = st.format_text;
-      for (char& c : text) {
-        if (c == '(') c = '[';
-        else if (c == ')') c = ']';
-      }
-      emit("BRU", over, "FORMAT", stmt_label(st.label));
-      code_.push_back({"", "BCD", std::to_string(text.size()) + "," + text, {},
-                       static_cast<int>((text.size() + 3) / 4)});
-      define(over);
-      break;
-    }
+    case K::Format: format(st); break;
     case K::Io: io(st); break;
     case K::Rewind:
     case K::Backspace:
-    case K::EndFile: {
+    case K::EndFile:
       load_int(*st.rhs);
-      std::uint32_t sl = st.kind == K::Rewind ? abi::kSysRewind : st.kind == K::Backspace ? abi::kSysBackspace : abi::kSysEndFile;
-      emit("BRM*", sys(sl), abi::sys_routine_name(sl));
+      sys(st.kind == K::Rewind ? abi::kSysRewind : st.kind == K::Backspace ? abi::kSysBackspace : abi::kSysEndFile);
       break;
-    }
     case K::Call: {
       std::vector<Arg> args;
       int temps = 0;
       call_args(st.args, args, temps);
       pass(args);
-      emit("BRM*", tv(s_.find(st.name)), "CALL " + st.name);
-      free_temp(temps);
+      const Symbol* f = s_.find(st.name);
+      for (std::size_t i = 0; i < s_.externals.size(); ++i)
+        if (s_.externals[i] == f)
+          emit("BRM", {Target::Kind::Transfer, nullptr, static_cast<int>(i), {}}, true, false, "CALL " + st.name);
+      free_temps(temps);
       break;
     }
     default: break;  // declarations, CONTINUE, FREQUENCY: no code
@@ -937,15 +1130,93 @@ void Gen::statement(const Stmt& st) {
   // DO ranges ending here, innermost first
   if (st.label) {
     while (!loops_.empty() && loops_.back().end == st.label) {
-      emit("BRU", loops_.back().incr, "DO " + std::to_string(st.label));
+      emit("BRU", label_target(loops_.back().incr), false, false, "DO " + std::to_string(st.label));
       define(loops_.back().exit);
       loops_.pop_back();
     }
   }
 }
 
+// ------------------------------------------------------------------ output
+
+// The deck's symbolic address of a target (loader/digitek_deck.h).
+Word Gen::digitek_address(const Target& t) const {
+  using loader::digitek_address;
+  switch (t.kind) {
+    case Target::Kind::Scalar:
+      return digitek_address(t.sym->type == Type::Int ? DigitekArea::Int : DigitekArea::Real,
+                             static_cast<Word>(2 * scalar_code_.at(t.sym)));
+    case Target::Kind::Elem: return digitek_address(DigitekArea::Array, static_cast<Word>(5 * array_at_.at(t.sym)));
+    case Target::Kind::IntConst: return digitek_address(DigitekArea::IntConst, static_cast<Word>(t.n));
+    case Target::Kind::RealConst: return digitek_address(DigitekArea::RealConst, static_cast<Word>(2 * t.n));
+    case Target::Kind::Label: return digitek_address(DigitekArea::Label, static_cast<Word>(label_code_.at(t.n)));
+    case Target::Kind::Temp: return digitek_address(DigitekArea::Temp, static_cast<Word>(t.n));
+    case Target::Kind::Slot: return digitek_address(DigitekArea::Slot, static_cast<Word>(t.n));
+    case Target::Kind::Transfer: return digitek_address(DigitekArea::Transfer, static_cast<Word>(2 * t.n));
+    default: return 0;
+  }
+}
+
+// The machine word or the deck's item of an instruction line.
+Word Gen::item(const Line& l) const {
+  Word w = 0;
+  bool pop = false;
+  if (l.op == "DATA") {
+    w = 0;
+  } else if (const abi::Pop* p = abi::find_pop(l.op)) {
+    w = p->code << 15;
+    pop = true;
+  } else {
+    for (const Instruction& in : isa::kTable)
+      if (in.mnemonic == l.op) {
+        w = in.word;
+        break;
+      }
+  }
+  const bool symbolic = l.t.kind != Target::Kind::None && l.t.kind != Target::Kind::Abs;
+  if (symbolic && !pop) {
+    // the integer partners of LDP, STD, FLA, FLS are punched as POPs 0124, 0106, 0130, 0134
+    static const std::pair<const char*, Word> pseudo[] = {{"LDA", 0124}, {"STA", 0106}, {"ADD", 0130}, {"SUB", 0134}};
+    for (const auto& [m, code] : pseudo)
+      if (l.op == m) w = code << 15;
+  }
+  if (l.op == "CNA") w = 0146u << 15;  // the integer partner of FLN, punched as POP 0146
+  if (l.ind) w |= kIndirectBit;
+  if (l.idx) w |= kIndexBit;
+  if (l.t.kind == Target::Kind::Abs) w |= static_cast<Word>(l.t.n) & kAddrMask;
+  else if (symbolic) w |= loader::kDigitekMark | digitek_address(l.t);
+  return w & kWordMask;
+}
+
+std::string Gen::operand_text(const Line& l, const Layout& lay) const {
+  const Target& t = l.t;
+  std::string s;
+  switch (t.kind) {
+    case Target::Kind::None: return {};
+    case Target::Kind::Abs: s = t.text; break;
+    case Target::Kind::Scalar: s = names_.at(t.sym); break;
+    case Target::Kind::Elem: {
+      const int k = t.sym->elem_words() * displacement(t.sym);
+      s = names_.at(t.sym) + "-" + std::to_string(k);
+      break;
+    }
+    case Target::Kind::IntConst: s = const_name_.at({0, t.n}); break;
+    case Target::Kind::RealConst: s = const_name_.at({1, t.n}); break;
+    case Target::Kind::Label: s = label_name(t.n); break;
+    case Target::Kind::Temp: s = p_ + "T" + (t.n ? "+" + std::to_string(t.n) : ""); break;
+    case Target::Kind::Slot:
+      if (t.sym) s = names_.at(t.sym) + (t.n % 2 ? "+1" : "");
+      else s = p_ + "S+" + std::to_string(t.n);
+      break;
+    case Target::Kind::Transfer: s = p_ + "BASE" + (t.n ? "+" + std::to_string(t.n) : ""); break;
+  }
+  (void)lay;
+  return s + (l.idx ? ",2" : "");
+}
+
 CodeGen Gen::run() {
   const UnitAst& ast = *s_.ast;
+  main_ = ast.kind == UnitAst::Kind::Main;
   // a prefix no FORTRAN name of this unit starts with
   for (const char* cand : {"ZZ", "ZQ", "QZ", "XZ", "ZX", "QQ", "XX", "QX", "XQ", "ZY"}) {
     bool clash = false;
@@ -962,74 +1233,196 @@ CodeGen Gen::run() {
     bool reserved = sym->kind != Symbol::Kind::External && (abi::find_pop(n) || sym->is_unit_name || n == ast.name);
     names_[sym.get()] = reserved ? p_ + "V" + std::to_string(++vn) : n;
   }
-  bool main = ast.kind == UnitAst::Kind::Main;
-  entry_ = main ? p_ + "GO" : ast.name;
+  scan_codes();
+  plan_slots();
+  for (std::size_t i = 0; i < s_.stmt_funcs.size(); ++i) sf_link_.push_back(0);
 
-  if (!main) {
-    emit("DATA", "0", "entry: return link", entry_);
-    emit("BRM*", sys(abi::kSysPrologue), "201SYS: start argument fetch");
-    for (const Symbol* d : s_.dummies)
-      emit(d->type == Type::Real ? "FSD" : "XSD", name(d), "dummy " + d->name);
-    emit("BRM*", sys(abi::kSysArgCheck), "202SYS: argument count");
-  } else {
+  if (!main_) {
+    entry_ = new_label();
+    entry_name_ = ast.name;
     define(entry_);
+    emit("DATA", abs_target(0, "0"), false, false, "entry: return link");
+    if (!s_.dummies.empty()) {
+      sys(abi::kSysPrologue);
+      for (const Symbol* d : s_.dummies)
+        emit(d->type == Type::Real ? "FSD" : "XSD", {Target::Kind::Slot, d, dummy_slot(d), {}}, false, false,
+             "dummy " + d->name);
+      sys(abi::kSysArgCheck);
+    }
   }
-  for (const Stmt& st : ast.stmts) statement(st);
+  for (const Stmt& st : ast.stmts) {
+    if (st.kind == K::StmtFunc)
+      for (std::size_t i = 0; i < s_.stmt_funcs.size(); ++i)
+        if (s_.stmt_funcs[i].stmt == &st) sf_link_[i] = new_label();
+    statement(st);
+  }
   cur_ = nullptr;
+  leftover_codes();
 
   CodeGen out;
-  out.temp_words = temp_words();
-  out.layout = layout(s_, out.temp_words);
+  out.temp_words = slot_words_ - 2 * static_cast<int>(s_.dummies.size()) + 2 * temp_max_;
+  std::vector<const Symbol*> scalars = int_order_;
+  scalars.insert(scalars.end(), real_order_.begin(), real_order_.end());
+  out.layout = layout(s_, out.temp_words, &scalars);
   const Layout& l = out.layout;
+  // PROGRAM ALLOCATION: the local names EQUIVALENCE mentions (in its order), the other
+  // local arrays (DIMENSION order), the integer and the real scalars in code order
+  {
+    std::set<const Symbol*> seen;
+    auto add = [&](const Symbol* s) {
+      if (s && s->kind == Symbol::Kind::Variable && !s->in_common && seen.insert(s).second)
+        out.program_allocation.push_back(s);
+    };
+    for (const Stmt& st : ast.stmts)
+      if (st.kind == K::Equivalence)
+        for (const auto& g : st.groups)
+          for (const auto& e : g) add(s_.find(e->name));
+    for (const Symbol* a : arrays_) add(a);
+    for (const Symbol* x : int_order_) add(x);
+    for (const Symbol* x : real_order_) add(x);
+  }
 
-  // assemble the unit text
-  std::vector<Line> u;
+  // ---- the deck (loader/digitek_deck.h)
+  loader::DigitekUnit& dk = out.deck;
+  dk.main = main_;
+  dk.name = main_ ? std::string(abi::kMainName) : ast.name;
+  for (const Line& x : code_) {
+    switch (x.kind) {
+      case Line::Kind::Define:
+        dk.code.push_back(loader::kDigitekMark | (0403u << 15) | digitek_address(label_target(x.label)));
+        break;
+      case Line::Kind::StmtLabel: dk.code.push_back((0160u << 15) | static_cast<Word>(x.label)); break;
+      case Line::Kind::Words:
+        dk.code.push_back((011u << 15) | static_cast<Word>(x.words.size()));
+        dk.code.insert(dk.code.end(), x.words.begin(), x.words.end());
+        break;
+      case Line::Kind::Insn:
+        if (x.op == "BRM" && x.ind && x.t.kind == Target::Kind::Abs && !x.idx)
+          dk.code.push_back((005u << 15) | static_cast<Word>(x.t.n));  // BRM* 0nnn: the routine nnnSYS
+        else
+          dk.code.push_back(item(x));
+        break;
+    }
+  }
+  std::vector<Word> pool;
+  for (std::int32_t v : ints_) pool.push_back(static_cast<Word>(v) & kWordMask);
+  for (const auto& [lo, hi] : reals_) pool.insert(pool.end(), {lo, hi});
+  dk.code.push_back((011u << 15) | static_cast<Word>(pool.size()));
+  dk.code.insert(dk.code.end(), pool.begin(), pool.end());
+  for (const Symbol* a : arrays_) {
+    const int k = a->elem_words() * displacement(a);
+    if (a->dummy) dk.arrays.push_back(0);
+    else if (a->in_common) dk.arrays.push_back(loader::kDigitekMark | ((a->common_addr - static_cast<Word>(k)) & kAddrMask));
+    else dk.arrays.push_back(static_cast<Word>(l.addr.at(a) - k) & kAddrMask);
+  }
+  std::set<const Symbol*> roots;
+  for (const auto& [n, sym] : s_.symbols)
+    if (sym->equiv_root) roots.insert(sym->equiv_root);
+  auto where = [&](const Symbol* s) -> std::optional<Word> {
+    if (s->dummy) return Word{0};
+    if (s->in_common) return Word{077700000} | (s->common_addr & 077777);
+    if (s->equiv_root || roots.count(s)) return static_cast<Word>(l.addr.at(s));
+    return std::nullopt;
+  };
+  for (std::size_t i = 0; i < int_order_.size(); ++i)
+    if (auto w = where(int_order_[i])) dk.ints.push_back({static_cast<Word>(i), *w});
+  for (std::size_t i = 0; i < real_order_.size(); ++i)
+    if (auto w = where(real_order_[i])) dk.reals.push_back({static_cast<Word>(2 * i), *w});
+  dk.int_consts = static_cast<Word>(ints_.size());
+  dk.real_const_words = static_cast<Word>(2 * reals_.size());
+  dk.tv = 0;
+  dk.slots = static_cast<Word>(l.tv);
+  dk.temps = static_cast<Word>(l.tv + slot_words_);
+  dk.arrays_at = static_cast<Word>(l.arrays);
+  dk.ints_at = static_cast<Word>(l.ints);
+  dk.reals_at = static_cast<Word>(l.reals);
+  dk.end = static_cast<Word>(l.size);
+  dk.common = s_.common_low <= abi::kCommonTop ? abi::kCommonTop + 1 - s_.common_low : 0;
+  for (const Symbol* x : s_.externals) dk.externals.push_back(x->name);
+
+  // ---- the assembly text
+  struct Text {
+    std::string label, op, operand, comment;
+    int words = 1;
+  };
+  std::vector<Text> u;
   auto add = [&](std::string label, std::string op, std::string operand, std::string comment, int words) {
     u.push_back({std::move(label), std::move(op), std::move(operand), std::move(comment), words});
   };
-  std::string title = main ? std::string(abi::kMainName) : ast.name;
-  add("", "IDENT", main ? "MAIN" : ast.name, main ? "the main program, $$$$$$$$" : "", 0);
-  for (const auto& p : pops_used_) add(p, "POPD", oct(abi::find_pop(p)->code), std::string(abi::find_pop(p)->meaning), 0);
+  std::string title = main_ ? std::string(abi::kMainName) : ast.name;
+  add("", "IDENT", main_ ? "MAIN" : ast.name, main_ ? "the main program, $$$$$$$$" : "", 0);
+  std::set<std::string> pops;
+  for (const Line& x : code_)
+    if (x.kind == Line::Kind::Insn && abi::find_pop(x.op)) pops.insert(x.op);
+  for (const auto& p : pops) add(p, "POPD", oct(abi::find_pop(p)->code), std::string(abi::find_pop(p)->meaning), 0);
   for (const Symbol* x : s_.externals) add("", "REF", x->name, x->called ? "subroutine" : "function", 0);
-  if (!main) add("", "DEF", ast.name, "", 0);
+  if (!main_) add("", "DEF", ast.name, "", 0);
   if (s_.common_low <= abi::kCommonTop)
     add("", "COMMON", oct(abi::kCommonTop + 1 - s_.common_low), "words of COMMON used", 0);
-  for (const Symbol* c : s_.common_listing) add(name(c), "CEQU", oct(c->common_addr), "COMMON", 0);
+  for (const Symbol* c : s_.common_listing) add(names_.at(c), "CEQU", oct(c->common_addr), "COMMON", 0);
   // header, §5.1
-  add(p_ + "ORG", "DATA", oct((main ? abi::kUnitMain : abi::kUnitSubprogram) << 18) + "+" + p_ + "END",
-      main ? "main program; origin of the next unit" : "subprogram; origin of the next unit", 1);
+  add(p_ + "ORG", "DATA", oct((main_ ? abi::kUnitMain : abi::kUnitSubprogram) << 18) + "+" + p_ + "END",
+      main_ ? "main program; origin of the next unit" : "subprogram; origin of the next unit", 1);
   std::string nm = title;
   nm.resize(8, ' ');
-  add("", "BCD", "8," + nm, "name", 2);
-  add("", "DATA", base(), "BASE", 1);
-  add("", "DATA", base() + "+" + std::to_string(l.tv), "temporaries", 1);
-  add("", "DATA", base() + "+" + std::to_string(l.arrays), "arrays", 1);
-  add("", "DATA", base() + "+" + std::to_string(l.ints), "integer scalars", 1);
-  add("", "DATA", base() + "+" + std::to_string(l.reals), "real scalars", 1);
-  for (Line& c : code_) u.push_back(std::move(c));
-  for (Line& c : pool_) u.push_back(std::move(c));
+  const auto [n0, n1] = loader::digitek_pack_name(title);
+  if (title.size() >= 8) add("", "BCD", "8," + nm, "name", 2);
+  else add("", "DATA", oct(n0) + "," + oct(n1), "name " + title + " (typewriter blanks)", 2);
+  const std::string base = p_ + "BASE";
+  add("", "DATA", base, "BASE", 1);
+  add("", "DATA", base + "+" + std::to_string(l.tv), "after the transfer vector: dummy slots, temporaries", 1);
+  add("", "DATA", base + "+" + std::to_string(l.arrays), "arrays", 1);
+  add("", "DATA", base + "+" + std::to_string(l.ints), "integer scalars", 1);
+  add("", "DATA", base + "+" + std::to_string(l.reals), "real scalars", 1);
+  if (main_) add(p_ + "GO", "EQU", "*", "", 0);
+  for (const Line& x : code_) {
+    switch (x.kind) {
+      case Line::Kind::Define: add(label_name(x.label), "EQU", "*", "", 0); break;
+      case Line::Kind::StmtLabel: break;
+      case Line::Kind::Words: {
+        // BCD for whole words of text without blanks (SYMBOL's BCD blank is 060), DATA for the rest
+        std::size_t plain = 0;
+        while (4 * (plain + 1) <= x.text.size() && x.text.substr(4 * plain, 4).find(' ') == std::string::npos) ++plain;
+        std::string shown;
+        for (char c : x.text) shown += c == '(' ? '[' : c == ')' ? ']' : c;
+        if (plain) add("", "BCD", std::to_string(4 * plain) + "," + shown.substr(0, 4 * plain), {}, static_cast<int>(plain));
+        for (std::size_t w = plain; w < x.words.size(); ++w) {
+          std::string part = 4 * w < shown.size() ? shown.substr(4 * w, 4) : std::string();
+          add("", "DATA", oct(x.words[w]), part.empty() ? "blanks" : "'" + part + "'", 1);
+        }
+        break;
+      }
+      case Line::Kind::Insn: {
+        std::string op = x.op + (x.ind ? "*" : "");
+        add("", op, operand_text(x, l), x.comment, 1);
+        break;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < ints_.size(); ++i)
+    add(const_name_.at({0, static_cast<int>(i)}), "DATA", std::to_string(ints_[i]), "integer constant", 1);
+  for (std::size_t i = 0; i < reals_.size(); ++i) {
+    char note[64];
+    std::snprintf(note, sizeof note, "%.12Lg", real_values_[i]);
+    add(const_name_.at({1, static_cast<int>(i)}), "DATA", oct(reals_[i].first) + "," + oct(reals_[i].second),
+        std::string("real ") + note + ", low word first", 2);
+  }
   // data area
   for (std::size_t i = 0; i < s_.externals.size(); ++i)
-    add(i ? "" : base(), "DATA", s_.externals[i]->name, "transfer vector: " + s_.externals[i]->name, 1);
-  if (s_.externals.empty()) add(base(), "EQU", "*", "", 0);
-  add(p_ + "T", "EQU", base() + "+" + std::to_string(l.tv), "temporaries: reals", 0);
-  add(p_ + "TI", "EQU", base() + "+" + std::to_string(l.tv + real_pool_.max), "temporaries: integers", 0);
-  for (const auto& [sym, a] : l.addr) add(name(sym), "EQU", base() + "+" + std::to_string(a), sym->name, 0);
-  for (const StmtFunc& f : s_.stmt_funcs)
-    for (std::size_t i = 0; i < f.dummies.size(); ++i) {
-      int k = f.first_slot + static_cast<int>(i);
-      add(p_ + "D" + std::to_string(k), "EQU", base() + "+" + std::to_string(l.slots + 2 * k),
-          "slot of " + f.dummies[i] + " in " + f.sym->name, 0);
-    }
-  if (l.size - l.tv > 0) add("", "BSS", std::to_string(l.size - l.tv), "temporaries, slots, variables", l.size - l.tv);
+    add(i ? "" : base, "BRU", s_.externals[i]->name, "transfer vector: the loader's BRU " + s_.externals[i]->name, 1);
+  if (s_.externals.empty()) add(base, "EQU", "*", "", 0);
+  add(p_ + "S", "EQU", base + "+" + std::to_string(l.tv), "dummy slots", 0);
+  add(p_ + "T", "EQU", base + "+" + std::to_string(l.tv + slot_words_), "temporaries", 0);
+  for (const auto& [sym, a] : l.addr) add(names_.at(sym), "EQU", base + "+" + std::to_string(a), sym->name, 0);
+  if (l.size - l.tv > 0) add("", "BSS", std::to_string(l.size - l.tv), "slots, temporaries, variables", l.size - l.tv);
   add(p_ + "END", "EQU", "*", "", 0);
-  add("", "END", main ? entry_ : "", "", 0);
+  add("", "END", main_ ? p_ + "GO" : "", "", 0);
 
   int words = 0, code_words = 0;
   bool in_data = false;
   const std::string lab = p_ + "L";
-  for (const Line& x : u) {
-    if (x.label == base()) in_data = true;
+  for (const Text& x : u) {
+    if (x.label == base) in_data = true;
     if (x.label.rfind(lab, 0) == 0 && x.label.size() > lab.size() &&
         x.label.find_first_not_of("0123456789", lab.size()) == std::string::npos)
       out.labels[std::stoi(x.label.substr(lab.size()))] = words;
@@ -1038,7 +1431,7 @@ CodeGen Gen::run() {
   }
   out.words = words;
   out.code_words = code_words;
-  for (const Line& x : u) {
+  for (const Text& x : u) {
     std::string line = x.label;
     line.resize(std::max<std::size_t>(9, line.size() + 1), ' ');
     line += x.op;

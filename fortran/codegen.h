@@ -1,30 +1,31 @@
-// codegen.h — phase 5: one analysed unit to assembly text (docs/ASSEMBLY.md).
+// codegen.h — phase 5: one analysed unit to code, as the original compiler's object deck
+// (loader/digitek_deck.h) and as assembly text (docs/ASSEMBLY.md).
 //
 //   CodeGen out = generate(sema, diags);
 //   "      K = Y"          ->  LDP  Y  /  XST  K                   (fortran2.md §5.4)
 //   "      A(I) = X*Y"     ->  LDP  X  /  FLM  Y  /  LDX  I  /  STD  A-2,2
 //   "      SENSE LIGHT 3"  ->  LDA  ZZK1  /  BRM*  0227      (ZZK1  DATA 3, the pool)
+//   out.deck.code: 52500000 50400000 ... (LDP REAL 0, XST INT 0: the original's items)
 //   out.layout.addr[U] == 020, out.words == whole unit incl. the 8-word header
 //
-// The unit is laid out as §5.1: link word, name, the five BASE pointers, the entry, the
-// code (FORMAT text and statement functions in line), the constant pool, then the data
-// area at BASE (transfer vector, temporaries, dummy slots, arrays, integers, reals).
-// Statement code follows the table of §5.4; the machine is known only through
-// emulator/isa.h mnemonics and the run-time through fortran/runtime_abi.h.
+// Every instruction is generated once, with a symbolic target (a scalar, an array's
+// element base, a constant of the pool, a label, a temporary, a dummy slot, a transfer
+// vector entry, an absolute address); the deck's items and the assembly's operands are
+// both read off it, so `sds920 asm` of the text and the FORTRAN loader's reading of the
+// deck give the same words (tests/fortran/digitek_diff_test.cpp checks it).
 //
-// Expression strategy: an operand that needs no register to address (a scalar, a
-// constant, a one-subscript element indexed by a constant or a variable) is used
-// straight from memory; otherwise the right operand is computed first and parked in a
-// temporary, then the left one, then `op temporary` — the order the original shows for
-// `SQRT(A(4))+ABS(-2.)`. Temporaries are reused from statement to statement.
+// The unit is laid out as the original compiler lays it out and its loader places it
+// (fortran2.md §5.1, observed on the original's decks): the 8-word header, the code
+// (FORMAT text and statement functions in line), the constant pool (integers, then
+// reals), then at BASE the transfer vector, the dummy slots (the unit's dummies, a
+// scratch of 2 words per name of each EQUIVALENCE statement's first group up to its
+// first subscripted name, the statement functions' dummies), the temporaries (2 words
+// each, integers and reals alike), the local arrays in DIMENSION order, the integer and
+// the real scalars in the order the code first names them.
 //
-// Checked against the original: unit sizes and every statement label's address in the
-// 1966 loader's map for INTRKPMC (465 words), ACCEL (151), hello (18) and the goldens'
-// helper units; the memo's main program gets the memo's 8 temporaries.
-// Known inaccuracies: the size rule of the temporary area is inferred from those units
-// (see alloc_temp); the exact instructions of arithmetic IF (SKA 025 / SKG 023, five
-// words as the original) and of chains with several complex terms are reconstructions
-// of the same length, not copies; integer * and / are never reordered.
+// Checked against the original compiler, running on the emulated 920: the deck's items
+// word for word for the listings, the corpus and generated programs (the differential
+// tests); what is still not the original's is listed there.
 #pragma once
 
 #include <map>
@@ -32,16 +33,19 @@
 
 #include "fortran/diagnostics.h"
 #include "fortran/sema.h"
+#include "loader/digitek_deck.h"
 
 namespace sds::fortran {
 
 struct CodeGen {
   std::string assembly;   // one unit: IDENT ... END
+  loader::DigitekUnit deck;  // the same unit as the original compiler punches it
   Layout layout;          // the data area (needs the temporary count, so it is made here)
-  int temp_words = 0;
+  int temp_words = 0;     // words between the dummies' slots and the arrays
   int code_words = 0;     // header + code + constants (origin to BASE-1)
   int words = 0;          // the whole unit (origin to LAST)
   std::map<int, int> labels;  // statement number -> words from the origin (loader label map)
+  std::vector<const Symbol*> program_allocation;  // PROGRAM ALLOCATION, in the original's order
 };
 
 CodeGen generate(const Sema& sema, Diagnostics& diags);

@@ -44,18 +44,23 @@ CompileResult compile(std::string_view source, const std::string& filename) {
     CompiledUnit cu;
     cu.name = ast.name;
     Layout lay;
+    std::vector<const Symbol*> program;
     bool unit_ok = d.count() == errors_before;
     if (unit_ok) {
       CodeGen cg = generate(*sema, d);
       unit_ok = d.count() == errors_before;
       lay = cg.layout;
       cu.assembly = cg.assembly;
+      cu.deck = cg.deck;
+      cu.deck.source = filename;
       cu.temp_words = cg.temp_words;
       cu.words = cg.words;
       cu.code_words = cg.code_words;
       cu.labels = cg.labels;
+      program = cg.program_allocation;
     } else {
       lay = layout(*sema, 0);
+      program = program_allocation_order(*sema);
     }
     d.sort_from(errors_before);
     // listing: every card numbered, errors under their card, then the allocation
@@ -67,15 +72,10 @@ CompileResult compile(std::string_view source, const std::string& filename) {
         if (x.pos.line == c.line)
           r.listing += std::string(static_cast<std::size_t>(8 + std::max(0, x.pos.col - 1)), ' ') + "^ " + x.message + "\n";
     }
-    r.listing += "\n\n" + allocation_listing(*sema, lay) + "\n";
+    r.listing += "\n\n" + allocation_listing(*sema, lay, program) + "\n";
     for (const Symbol* s : sema->common_listing) cu.common.push_back({s->name, false, s->common_addr});
-    auto add = [&](const Symbol* s) {
+    for (const Symbol* s : program)
       cu.program.push_back({s->name, s->dummy, s->dummy ? 0u : static_cast<unsigned>(lay.addr.count(s) ? lay.addr.at(s) : 0)});
-    };
-    auto listed = [](const Symbol* s) { return s->kind == Symbol::Kind::Variable && !s->in_common; };
-    for (const Symbol* s : sema->order) if (listed(s) && s->array()) add(s);
-    for (const Symbol* s : sema->order) if (listed(s) && !s->array() && s->type == Type::Int) add(s);
-    for (const Symbol* s : sema->order) if (listed(s) && !s->array() && s->type == Type::Real) add(s);
     for (const Symbol* s : sema->externals) cu.subprograms.push_back(s->name);
     if (unit_ok) assembly += cu.assembly + "\n";
     r.units.push_back(std::move(cu));

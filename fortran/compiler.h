@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "fortran/diagnostics.h"
+#include "loader/digitek_deck.h"
 
 namespace sds::fortran {
 
@@ -38,7 +39,8 @@ struct CompiledUnit {
   std::vector<AllocationEntry> program;        // PROGRAM ALLOCATION, in listing order
   std::vector<std::string> subprograms;        // SUBPROGRAMS REQUIRED
   std::string assembly;                        // empty if the unit has errors
-  int temp_words = 0;
+  loader::DigitekUnit deck;                    // the object deck the original compiler punches
+  int temp_words = 0;                          // words between the dummies' slots and the arrays
   int words = 0;                               // unit size incl. the 8-word header
   int code_words = 0;                          // origin to BASE-1
   std::map<int, int> labels;                   // statement number -> words from the origin

@@ -291,13 +291,21 @@ Stmt StmtParser::parse() {
   // FORMAT is recognised first: its text may hold '=' and unbalanced parentheses.
   if (starts("FORMAT(") && s.back() == ')') {
     out.kind = K::Format;
-    // the raw text from the '(' after FORMAT to the last ')', blanks kept (§3.5)
+    // the raw text from the '(' after FORMAT to the last ')', blanks kept (§3.5); a card
+    // that is continued keeps its blanks up to column 72, as the card image has them
+    std::string text;
+    for (std::size_t c = 0; c < st_.cards.size(); ++c) {
+      std::string body = st_.cards[c].second.size() > 6 ? st_.cards[c].second.substr(6) : std::string();
+      if (c + 1 < st_.cards.size()) body.resize(66, ' ');
+      text += body;
+    }
     std::size_t letters = 0, i = 0;
-    for (; i < st_.text.size() && letters < 6; ++i)
-      if (st_.text[i] != ' ') ++letters;
-    std::size_t open = st_.text.find('(', i);
-    std::size_t close = st_.text.rfind(')');
-    out.format_text = st_.text.substr(open, close - open + 1);
+    for (; i < text.size() && letters < 6; ++i)
+      if (text[i] != ' ') ++letters;
+    std::size_t open = text.find('(', i);
+    std::size_t close = text.rfind(')');
+    out.format_text = text.substr(open, close - open + 1);
+    out.format_cards = static_cast<int>(st_.cards.size());
     if (out.label == 0) fail(out.pos, "FORMAT statement without a statement number");
     return out;
   }

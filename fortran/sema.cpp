@@ -526,17 +526,17 @@ std::unique_ptr<Sema> analyze(const UnitAst& ast, Diagnostics& diags) {
   return a.run();
 }
 
-Layout layout(const Sema& sema, int temp_words) {
+Layout layout(const Sema& sema, int scratch_words, const std::vector<const Symbol*>* scalar_order) {
   Layout l;
   l.tv = static_cast<int>(sema.externals.size());
-  l.temps = temp_words;
-  int at = l.tv + temp_words;
+  l.slots = l.tv;
+  int at = l.tv;
   for (const Symbol* d : sema.dummies) {
     l.addr[d] = at;
     at += 2;
   }
-  at += 2 * (sema.dummy_slots() - static_cast<int>(sema.dummies.size()));
-  l.slots = l.tv + temp_words;
+  l.temps = at;
+  at += scratch_words;
   auto local = [](const Symbol* s) {
     return s->kind == Symbol::Kind::Variable && !s->dummy && !s->in_common;
   };
@@ -562,12 +562,17 @@ Layout layout(const Sema& sema, int temp_words) {
   l.arrays = at;
   for (const Symbol* s : sema.order)
     if (local(s) && s->array()) place(s);
+  const std::vector<Symbol*>& first_use = sema.order;
+  std::vector<const Symbol*> order(first_use.begin(), first_use.end());
+  if (scalar_order) order = *scalar_order;
   l.ints = at;
-  for (const Symbol* s : sema.order)
+  for (const Symbol* s : order)
     if (local(s) && !s->array() && s->type == Type::Int) place(s);
   l.reals = at;
-  for (const Symbol* s : sema.order)
+  for (const Symbol* s : order)
     if (local(s) && !s->array() && s->type == Type::Real) place(s);
+  for (const Symbol* s : sema.order)  // names no code mentions
+    if (local(s) && !s->array()) place(s);
   l.size = at;
   return l;
 }
@@ -579,45 +584,50 @@ std::string oct5(std::uint32_t v) {
   return b;
 }
 std::string pad8(const std::string& s) { return s.size() >= 8 ? s : s + std::string(8 - s.size(), ' '); }
-void table(std::string& out, const std::vector<std::string>& entries) {
-  // four entries a line, two blanks apart, as the original typed them (goldens S1, S4)
-  for (std::size_t i = 0; i < entries.size(); i += 4) {
+void table(std::string& out, const std::vector<std::string>& entries, std::size_t per_line) {
+  // `per_line` entries a line, two blanks apart, as the original typed them (goldens S1, S4)
+  for (std::size_t i = 0; i < entries.size(); i += per_line) {
     std::string line;
-    for (std::size_t j = i; j < entries.size() && j < i + 4; ++j) line += "  " + entries[j];
+    for (std::size_t j = i; j < entries.size() && j < i + per_line; ++j) line += "  " + entries[j];
     out += line + "\n";
   }
 }
 }  // namespace
 
-std::string allocation_listing(const Sema& sema, const Layout& l) {
+std::vector<const Symbol*> program_allocation_order(const Sema& sema) {
+  std::vector<const Symbol*> out;
+  auto listed = [](const Symbol* s) { return s->kind == Symbol::Kind::Variable && !s->in_common; };
+  for (const Symbol* s : sema.order)
+    if (listed(s) && s->array()) out.push_back(s);
+  for (const Symbol* s : sema.order)
+    if (listed(s) && !s->array() && s->type == Type::Int) out.push_back(s);
+  for (const Symbol* s : sema.order)
+    if (listed(s) && !s->array() && s->type == Type::Real) out.push_back(s);
+  return out;
+}
+
+std::string allocation_listing(const Sema& sema, const Layout& l, const std::vector<const Symbol*>& program) {
   std::string out;
   if (!sema.common_listing.empty()) {
     std::vector<std::string> e;
     for (const Symbol* s : sema.common_listing) e.push_back(oct5(s->common_addr) + " " + pad8(s->name));
     out += "COMMON ALLOCATION\n\n";
-    table(out, e);
+    table(out, e, 4);
     out += "\n\n";
   }
   out += "PROGRAM ALLOCATION\n\n";
   std::vector<std::string> e;
-  auto entry = [&](const Symbol* s) {
+  for (const Symbol* s : program) {
     if (s->dummy) e.push_back("DUMMY " + pad8(s->name));
     else e.push_back(oct5(static_cast<std::uint32_t>(l.addr.at(s))) + " " + pad8(s->name));
-  };
-  auto listed = [](const Symbol* s) { return s->kind == Symbol::Kind::Variable && !s->in_common; };
-  for (const Symbol* s : sema.order)
-    if (listed(s) && s->array()) entry(s);
-  for (const Symbol* s : sema.order)
-    if (listed(s) && !s->array() && s->type == Type::Int) entry(s);
-  for (const Symbol* s : sema.order)
-    if (listed(s) && !s->array() && s->type == Type::Real) entry(s);
-  table(out, e);
+  }
+  table(out, e, 4);
   out += "\n";
   if (!sema.externals.empty()) {
     out += "SUBPROGRAMS REQUIRED\n\n";
     std::vector<std::string> x;
     for (const Symbol* s : sema.externals) x.push_back(pad8(s->name));
-    table(out, x);
+    table(out, x, 6);  // six names a line (golden S4, the memo's main program)
     out += "\n";
   }
   out += "THE END\n";

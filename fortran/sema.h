@@ -4,20 +4,19 @@
 //   Sema sema = analyze(ast, cards, d);
 //   sema.find("H")->common_addr == 077672      // EQUIVALENCE (H,C(26)) with COMMON C,A,B,D
 //   sema.externals == {"ACCEL", "IABS"}        // order of first reference = transfer vector
-//   Layout l = layout(sema, /*temp_words=*/6);
+//   Layout l = layout(sema, /*scratch_words=*/6);
 //   l.addr["U"] == 020 (relative to BASE)     // INTRKPMC's PROGRAM ALLOCATION
 //
 // Rules (fortran2.md §3.2, §5.1, §5.2): type by first letter (I-N integer), 8 significant
 // characters; integer 1 word, real 2 words; COMMON downward from 077777, the first name
 // highest, each block ascending; EQUIVALENCE shares storage, also into COMMON. The data
-// area after BASE: transfer vector (one word per external, first reference order),
-// temporaries, dummy-argument slots (2 words each), arrays, integer scalars, real
-// scalars — each group in order of first appearance. Dummies are listed in their type
-// group as DUMMY; the unit's own name is an ordinary variable (the FUNCTION value).
+// area after BASE: transfer vector (one word per external, first reference order), the
+// unit's dummy slots (2 words each), the code generator's scratch (codegen.h), arrays,
+// integer scalars, real scalars. Dummies are listed as DUMMY; the unit's own name is an
+// ordinary variable (the FUNCTION value).
 //
 // Known inaccuracies: EQUIVALENCE between two local variables that are both arrays is
-// allocated at the first one; statement-function dummies get slots after the unit's
-// dummies (the original's place for them was not observed).
+// allocated at the first one.
 #pragma once
 
 #include <cstdint>
@@ -88,17 +87,24 @@ struct Sema {
 // diags; the returned Sema is usable for the listing even when there are errors.
 std::unique_ptr<Sema> analyze(const UnitAst& ast, Diagnostics& diags);
 
-// The data area once the code generator knows how many temporary words it needs.
+// The data area once the code generator knows its scratch words: BASE, the transfer
+// vector, the unit's dummy slots, `scratch_words` (what the code generator reserves after
+// them: the EQUIVALENCE scratch, the statement functions' slots, the temporaries), the
+// local arrays, the integer scalars, the real scalars.
 struct Layout {
-  int tv = 0, temps = 0, slots = 0, arrays = 0, ints = 0, reals = 0, size = 0;  // BASE-relative
+  int tv = 0, slots = 0, temps = 0, arrays = 0, ints = 0, reals = 0, size = 0;  // BASE-relative
   std::map<const Symbol*, int> addr;       // BASE-relative address of local storage / slots
   int temp_base() const { return tv; }
 };
-Layout layout(const Sema& sema, int temp_words);
+// `scalar_order`: the order of the integer and real scalars (default: first use).
+Layout layout(const Sema& sema, int scratch_words, const std::vector<const Symbol*>* scalar_order = nullptr);
 
 // PROGRAM ALLOCATION, COMMON ALLOCATION and SUBPROGRAMS REQUIRED as the original typed
 // them (fortran2.md §3.1; goldens S1, S4).
-std::string allocation_listing(const Sema& sema, const Layout& l);
+std::string allocation_listing(const Sema& sema, const Layout& l, const std::vector<const Symbol*>& program);
+// The PROGRAM ALLOCATION's names when there is no code (a unit with errors): arrays,
+// integer and real scalars in first-use order. The code generator has the original's.
+std::vector<const Symbol*> program_allocation_order(const Sema& sema);
 
 Type implicit_type(const std::string& name);
 

@@ -29,3 +29,11 @@ if(TARGET sds_loader)
     SOURCES go_test.cpp
     LIBS sds_fortran sds_loader sds_emulator)
 endif()
+
+# Our compiler against the original Digitek compiler and loader on the emulated 920
+# (toolchain/compare.h): decks, tables and loaded words (skipped without ../shared).
+if(TARGET sds_toolchain)
+  sds_add_test(test_fortran_digitek_diff
+    SOURCES digitek_diff_test.cpp
+    LIBS sds_toolchain)
+endif()
