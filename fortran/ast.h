@@ -36,6 +36,7 @@ struct Expr {
   std::string text;               // constant text or name as written
   std::string name;               // Ref: name, 8 significant characters
   bool has_args = false;          // Ref: written with (...)
+  bool paren = false;             // written in parentheses
   std::vector<ExprPtr> args;      // Ref: subscripts or actual arguments
   char op = 0;                    // Bin: + - * / and '^' for **
   ExprPtr lhs, rhs;               // Bin; Neg uses lhs

@@ -14,6 +14,7 @@
 #include <optional>
 #include <set>
 
+#include "emulator/arith.h"
 #include "emulator/isa.h"
 #include "fortran/runtime_abi.h"
 #include "loader/charset.h"
@@ -32,6 +33,76 @@ bool real_words(long double value, std::uint32_t& low, std::uint32_t& high) {
   auto frac = static_cast<std::uint64_t>(std::ldexp(m, 38));
   high = static_cast<std::uint32_t>(frac >> 15) & 077777777;
   low = static_cast<std::uint32_t>(((frac & 077777) << 9) | (static_cast<std::uint32_t>(e) & 0777));
+  return true;
+}
+
+// The original compiler's decimal-to-binary conversion, as its code does it (traced on
+// the emulated 920 in the compiler deck, 03147-03303; every one of 1400 sampled constants
+// gives its bits): the digits into a 48-bit integer M (M = 16M x .625 + digit, the digits
+// that would overflow dropped), normalised with X = 47 - shifts; then per decimal place
+// below the point or of a negative exponent M = M x .8 (31463146 31463160, just above
+// 0.1 x 8), X -= 3, per place above M = M x .625 (24000000 00000010), X += 4, each
+// product the 48-bit one of its double-length multiply (three MULs, the low x low one
+// dropped) normalised again; the 39-bit REAL is the top of M with X as the exponent.
+namespace {
+constexpr std::uint64_t kMask48 = (std::uint64_t{1} << 48) - 1;
+std::uint64_t rsh48(std::uint64_t ab, int n) {
+  const bool neg = (ab >> 47) & 1;
+  ab >>= n;
+  if (neg) ab |= (kMask48 << (48 - n)) & kMask48;
+  return ab;
+}
+std::uint64_t mul48(Word nh, Word nl, std::uint64_t m) {
+  auto ab = [](const AB& r) { return (std::uint64_t{r.a} << 24) | r.b; };
+  const Word mh = static_cast<Word>(m >> 24), ml = static_cast<Word>(m & kWordMask);
+  const std::uint64_t p1 = rsh48(ab(multiply(ml >> 1, nh)), 23);
+  const std::uint64_t p2 = rsh48(ab(multiply(nl >> 1, mh)), 23);
+  return (ab(multiply(mh, nh)) + ((p1 + p2) & kMask48)) & kMask48;
+}
+std::uint64_t nod48(std::uint64_t ab, int n, int& x) {
+  for (int k = 0; k < n && !(((ab >> 47) ^ (ab >> 46)) & 1); ++k, --x) ab = (ab << 1) & kMask48;
+  return ab;
+}
+}  // namespace
+
+bool digitek_real(std::string_view text, std::uint32_t& low, std::uint32_t& high) {
+  std::uint64_t m = 0;
+  int places = 0, exponent = 0;
+  bool point = false;
+  std::size_t i = 0;
+  for (; i < text.size() && text[i] != 'E' && text[i] != 'e'; ++i) {
+    if (text[i] == '.') {
+      point = true;
+      continue;
+    }
+    if (text[i] < '0' || text[i] > '9') return false;
+    if (((m >> 24) & 076000000) != 0) continue;  // no room for another digit: dropped
+    m = mul48(024000000, 0, (m << 4) & kMask48);
+    m = (m + static_cast<std::uint64_t>(text[i] - '0')) & kMask48;
+    if (point) ++places;
+  }
+  if (i < text.size()) {
+    const std::string e(text.substr(i + 1));
+    exponent = e.empty() ? 0 : std::stoi(e);
+  }
+  if (m == 0) {
+    low = high = 0;
+    return true;
+  }
+  int x = 057;  // EAX 57
+  m = nod48(m, 060, x);
+  for (int d = exponent - places; d != 0; d += d < 0 ? 1 : -1) {
+    if (d < 0) {
+      m = nod48(mul48(031463146, 031463160, m), 057, x);
+      x -= 3;
+    } else {
+      m = nod48(mul48(024000000, 000000010, m), 057, x);
+      x += 4;
+    }
+  }
+  if (x > 255 || x < -256) return false;
+  high = static_cast<std::uint32_t>(m >> 24);
+  low = (static_cast<std::uint32_t>(m & kWordMask) & ~0777u) | (static_cast<std::uint32_t>(x) & 0777);
   return true;
 }
 
@@ -56,6 +127,7 @@ ExprPtr clone(const Expr& e) {
   c->text = e.text;
   c->name = e.name;
   c->has_args = e.has_args;
+  c->paren = e.paren;
   for (const auto& a : e.args) c->args.push_back(clone(*a));
   c->op = e.op;
   if (e.lhs) c->lhs = clone(*e.lhs);
@@ -183,19 +255,20 @@ class Gen {
     }
     return it->second;
   }
-  int real_k(long double v, SourcePos pos) {
+  int real_k(const Expr& c) {
     std::uint32_t lo = 0, hi = 0;
-    if (!real_words(v, lo, hi)) err(pos, "real constant out of range (about 4.3E-78 to 5.8E76)");
+    const std::string text = c.kind == Expr::Kind::Int ? std::to_string(c.ival) : c.text;
+    if (!digitek_real(text, lo, hi)) err(c.pos, "real constant out of range (about 4.3E-78 to 5.8E76)");
     auto [it, fresh] = real_at_.try_emplace({lo, hi}, static_cast<int>(reals_.size()));
     if (fresh) {
       reals_.push_back({lo, hi});
-      real_values_.push_back(v);
+      real_values_.push_back(c.kind == Expr::Kind::Int ? static_cast<long double>(c.ival) : c.rval);
       const_name_[{1, it->second}] = p_ + "K" + std::to_string(const_name_.size() + 1);
     }
     return it->second;
   }
   Target int_t(std::int32_t v) { return {Target::Kind::IntConst, nullptr, int_k(v), {}}; }
-  Target real_t(long double v, SourcePos pos) { return {Target::Kind::RealConst, nullptr, real_k(v, pos), {}}; }
+  Target real_t(const Expr& c) { return {Target::Kind::RealConst, nullptr, real_k(c), {}}; }
   void prepool(const Stmt& st);
 
   // ---- scalar codes (order of first appearance in the code), arrays (DIMENSION order),
@@ -222,13 +295,14 @@ class Gen {
   // statement parks (the original does not reuse them within a statement)
   int temps_now_ = 0;
   int temp_max_ = 0;
+  int temp_base_ = 0;  // cells the statement functions keep (their bodies' temporaries)
   int alloc_temp(bool keep = false) {
     (void)keep;
     temp_max_ = std::max(temp_max_, temps_now_ + 1);
     return 2 * temps_now_++;
   }
   void free_temps(int) {}
-  void reset_temps() { temps_now_ = 0; }
+  void reset_temps() { temps_now_ = temp_base_; }
   static Target temp_t(int off) { return {Target::Kind::Temp, nullptr, off, {}}; }
 
   // ---- emission
@@ -258,7 +332,7 @@ class Gen {
   // ---- operands
   bool subscript_simple(const Expr& sub) const {
     return sub.kind == Expr::Kind::Int ||
-           (sub.kind == Expr::Kind::Ref && sub.ref == RK::Scalar && sub.type == Type::Int);
+           (sub.kind == Expr::Kind::Ref && (sub.ref == RK::Scalar || sub.ref == RK::SfDummy) && sub.type == Type::Int);
   }
   int displacement(const Symbol* s) const {  // 1 + d1 + d1*d2 ...: the linear subscript of the first element
     int k = 1, mul = 1;
@@ -289,10 +363,26 @@ class Gen {
     }
   }
   void index_to_x(const Expr& e, std::vector<Line>& out, bool keep, int* kept_temp);
+  void index_into(const Expr& e, std::vector<Line>& out, int t);
   std::optional<Operand> operand(const Expr& e, Type ctx, bool allow_clobber);
   std::optional<Operand> element(const Expr& e, bool allow_clobber);
+  std::map<const Expr*, int> subscript_temp_;  // elements whose subscript a temporary holds
+  void precompute_subscripts(const std::vector<const Expr*>& roots);
   Operand first_element(const Symbol* s);
-  bool direct(const Expr& e, Type ctx) { return operand(e, ctx, false).has_value(); }
+  // Whether e is an operand from memory (no A needed) — without pooling anything: the
+  // original pools a converted constant when it emits the instruction that uses it.
+  bool direct(const Expr& e, Type) const {
+    switch (e.kind) {
+      case Expr::Kind::Int:
+      case Expr::Kind::Real: return true;
+      case Expr::Kind::Ref:
+        if (e.ref == RK::Scalar || e.ref == RK::SfDummy) return true;
+        if (e.ref == RK::Element)
+          return (e.args.size() == 1 && subscript_simple(*e.args[0])) || subscript_temp_.count(&e);
+        return false;
+      default: return false;
+    }
+  }
 
   // ---- expressions: load_value leaves the value or its negation in A (A:B) and says
   // which; load negates when needed
@@ -304,12 +394,12 @@ class Gen {
     const Expr* e;
     bool neg;
   };
-  void flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out);
-  void flatten_product(const Expr& e, std::vector<Term>& out, bool& sign);
+  void flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out, bool top = true);
+  void flatten_product(const Expr& e, std::vector<Term>& out, bool& sign, bool top = true);
   void flatten_product_factor(const Expr& e, std::vector<Term>& out, bool& sign);
   bool chain(const std::vector<Term>& terms, bool sum, Type mode);
   bool fold(const std::vector<Term>& terms, const std::vector<bool>& simple, std::size_t i, bool sum, Type mode);
-  void power(const Expr& e);
+  void power(const Expr& e, Type mode);
   struct Arg {
     Operand o;
     Type type;
@@ -413,6 +503,37 @@ void Gen::leftover_codes() {
   }
 }
 
+// The slot area after the transfer vector (observed; codegen.h). The original reads a
+// parenthesised list of names with the routine that sets up dummies, and every name it
+// takes gets a 2-word slot there: in SUBROUTINE, FUNCTION and statement-function headers
+// (their dummies), in an EQUIVALENCE statement's first group, in a CALL's arguments and
+// in IF (SENSE SWITCH n) / IF (SENSE LIGHT n) ("SENSESWITCHn" read as a name). The area
+// is as large as these have made it when the first executable statement has been read
+// (that statement's own names counted); later statements add nothing. The routine takes
+// the names of plain-name items up to the first item that is not one (a constant, an
+// operator first, or a name followed by something other than a comma, which it takes and
+// stops), each name once.
+namespace {
+const Expr* leading(const Expr& e) {
+  if (e.paren) return nullptr;
+  switch (e.kind) {
+    case Expr::Kind::Ref: return &e;
+    case Expr::Kind::Bin: return leading(*e.lhs);
+    default: return nullptr;
+  }
+}
+int listed_names(const std::vector<const Expr*>& items) {
+  std::vector<std::string> names;
+  for (const Expr* e : items) {
+    const Expr* first = leading(*e);
+    if (!first) break;
+    if (std::find(names.begin(), names.end(), first->name) == names.end()) names.push_back(first->name);
+    if (first != e || e->has_args) break;
+  }
+  return static_cast<int>(names.size());
+}
+}  // namespace
+
 void Gen::plan_slots() {
   int at = 0;
   for (const Symbol* d : s_.dummies) {
@@ -421,14 +542,9 @@ void Gen::plan_slots() {
   }
   for (const Stmt& st : s_.ast->stmts) {
     if (st.kind == K::Equivalence && !st.groups.empty()) {
-      // the original reserves 2 words per name of an EQUIVALENCE statement's first group,
-      // up to and including its first subscripted name (observed; its use is unknown)
-      int n = 0;
-      for (const auto& e : st.groups[0]) {
-        ++n;
-        if (e->has_args) break;
-      }
-      at += 2 * n;
+      std::vector<const Expr*> g;
+      for (const auto& e : st.groups[0]) g.push_back(e.get());
+      at += 2 * listed_names(g);
     }
     if (st.kind == K::StmtFunc)
       for (const StmtFunc& f : s_.stmt_funcs)
@@ -437,6 +553,14 @@ void Gen::plan_slots() {
             sf_slot_[{&f, static_cast<int>(k)}] = at;
             at += 2;
           }
+    if (!st.executable() || st.kind == K::End) continue;
+    if (st.kind == K::Call) {
+      std::vector<const Expr*> args;
+      for (const auto& a : st.args) args.push_back(a.get());
+      at += 2 * listed_names(args);
+    }
+    if (st.kind == K::IfSenseSwitch || st.kind == K::IfSenseLight) at += 2;
+    break;  // the first executable statement fixes the area
   }
   slot_words_ = at;
 }
@@ -460,7 +584,8 @@ void Gen::prepool(const Stmt& st) {
       return;
     default: walk_stmt(st, [&](const Expr& x) {
       if (x.kind == Expr::Kind::Int) int_k(x.ival);
-      else if (x.kind == Expr::Kind::Real) real_k(x.rval, x.pos);
+      else if (x.kind == Expr::Kind::Real) real_k(x);
+      else if (x.kind == Expr::Kind::Ref && x.ref == RK::WholeArray) int_k(displacement(x.sym));  // its first element
     });
   }
 }
@@ -471,6 +596,15 @@ void Gen::prepool(const Stmt& st) {
 // A at run time (even for constants, fortran2.md §5.2), then a temporary and X; a dummy
 // array's X is then moved back by the first element's subscript (EAX).
 void Gen::index_to_x(const Expr& e, std::vector<Line>& out, bool keep, int* kept_temp) {
+  const int t = alloc_temp(keep);  // the subscript's cell is taken before its expression's
+  index_into(e, out, t);
+  if (kept_temp) *kept_temp = t;
+  else out.push_back(insn("LDX", temp_t(t)));
+  if (!keep) free_temps(1);
+}
+
+// The linear subscript into temporary cell t.
+void Gen::index_into(const Expr& e, std::vector<Line>& out, int t) {
   const Symbol* s = e.sym;
   const std::size_t n = e.args.size();
   ExprPtr lin = clone(*e.args[n - 1]);
@@ -478,13 +612,9 @@ void Gen::index_to_x(const Expr& e, std::vector<Line>& out, bool keep, int* kept
   std::vector<Line> saved;
   saved.swap(code_);
   load_int(*lin);
-  int t = alloc_temp(keep);
   emit("STA", temp_t(t), false, false, "subscript");
-  if (kept_temp) *kept_temp = t;
-  else emit("LDX", temp_t(t));
   saved.swap(code_);
   for (Line& l : saved) out.push_back(std::move(l));
-  if (!keep) free_temps(1);
 }
 
 std::optional<Operand> Gen::element(const Expr& e, bool allow_clobber) {
@@ -497,11 +627,15 @@ std::optional<Operand> Gen::element(const Expr& e, bool allow_clobber) {
     const Expr& sub = *e.args[0];
     if (sub.kind == Expr::Kind::Int) {
       o.setup.push_back(insn("LDX", int_t(sub.ival)));
+    } else if (sub.ref == RK::SfDummy) {
+      o.setup.push_back(insn("LDX", {Target::Kind::Slot, nullptr, sf_slot_.at({cur_sf_, sub.sf_index}), {}}, true));
     } else {
       bool ind = false;
       Target t = scalar_t(sub.sym, ind);
       o.setup.push_back(insn("LDX", t, ind));
     }
+  } else if (auto it = subscript_temp_.find(&e); it != subscript_temp_.end()) {
+    o.setup.push_back(insn("LDX", temp_t(it->second), false, false, "the subscript"));
   } else {
     if (!allow_clobber) return std::nullopt;
     index_to_x(e, o.setup, false, nullptr);
@@ -513,6 +647,35 @@ std::optional<Operand> Gen::element(const Expr& e, bool allow_clobber) {
                            false, true, "X = subscript - first"));
   element_base(o, s);
   return o;
+}
+
+// The original computes the subscripts an expression needs A for before the expression,
+// left to right, each into a temporary of its own; the elements are then operands like
+// any other (LDX temporary; op A-k,2): X = B(1,2) + B(2,3) is both subscripts, then
+// LDX T0; LDP B-6,2; LDX T2; FLA B-6,2.
+void Gen::precompute_subscripts(const std::vector<const Expr*>& roots) {
+  // the cells first, one per element in written order; then their subscripts, whose own
+  // parked values come after all of those cells
+  std::vector<const Expr*> elements;
+  std::function<void(const Expr&)> find = [&](const Expr& e) {
+    if (e.kind == Expr::Kind::Ref && e.ref == RK::Element && !(e.args.size() == 1 && subscript_simple(*e.args[0]))) {
+      if (!subscript_temp_.count(&e) && std::find(elements.begin(), elements.end(), &e) == elements.end())
+        elements.push_back(&e);
+      return;
+    }
+    for (const auto& a : e.args) find(*a);
+    if (e.lhs) find(*e.lhs);
+    if (e.rhs) find(*e.rhs);
+  };
+  for (const Expr* r : roots) find(*r);
+  std::vector<int> cells;
+  for (std::size_t i = 0; i < elements.size(); ++i) cells.push_back(alloc_temp(true));
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    std::vector<Line> setup;
+    index_into(*elements[i], setup, cells[i]);
+    emit_lines(setup);
+    subscript_temp_[elements[i]] = cells[i];
+  }
 }
 
 // A whole array as an actual argument or list item: its first element, A(1,1,1).
@@ -534,7 +697,7 @@ std::optional<Operand> Gen::operand(const Expr& e, Type ctx, bool allow_clobber)
     case Expr::Kind::Int:
       if (ctx == Type::Real) {
         int_k(e.ival);
-        o.t = real_t(static_cast<long double>(e.ival), e.pos);
+        o.t = real_t(e);
         o.type = Type::Real;
       } else {
         o.t = int_t(e.ival);
@@ -542,7 +705,7 @@ std::optional<Operand> Gen::operand(const Expr& e, Type ctx, bool allow_clobber)
       }
       return o;
     case Expr::Kind::Real:
-      o.t = real_t(e.rval, e.pos);
+      o.t = real_t(e);
       o.type = Type::Real;
       return o;
     case Expr::Kind::Ref:
@@ -579,36 +742,55 @@ std::optional<Operand> Gen::operand(const Expr& e, Type ctx, bool allow_clobber)
 //   Q(I)=B(J)*Q(I)+3.*T-D(J)*Z(I)  D*Z to T0; 3.*T, FLS T0 to T2; B*Q, FLA T2
 // A negation is not done where it is written: the accumulator carries a sign, sums turn
 // their operations, and one FLN (CNA) is done where the value is used (`load`).
-void Gen::flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out) {
-  if (e.type == mode && e.kind == Expr::Kind::Bin && (e.op == '+' || e.op == '-')) {
-    flatten_sum(*e.lhs, neg, mode, out);
-    out.push_back({e.rhs.get(), e.op == '-' ? !neg : neg});
+// In a real expression every operation is real, an integer operand's too (the original
+// floats each integer where it is used: Y+I/J is LTF I; FTD J; FLA Y), so the chains
+// go through integer nodes; an integer expression stays integer.
+void Gen::flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out, bool top) {
+  const bool chains = mode == Type::Real || e.type == Type::Int;
+  if (!top && e.paren && e.kind == Expr::Kind::Bin) {  // (A+B) is one term, (-A) a signed A
+    out.push_back({&e, neg});
     return;
   }
-  if (e.type == mode && e.kind == Expr::Kind::Neg) {
-    flatten_sum(*e.lhs, !neg, mode, out);
+  if (chains && e.kind == Expr::Kind::Bin && (e.op == '+' || e.op == '-')) {
+    flatten_sum(*e.lhs, neg, mode, out, false);
+    // a right operand (-X) is X with the sign turned
+    bool rneg = e.op == '-' ? !neg : neg;
+    const Expr* r = e.rhs.get();
+    while (r->kind == Expr::Kind::Neg && (mode == Type::Real || r->type == Type::Int)) {
+      rneg = !rneg;
+      r = r->lhs.get();
+    }
+    out.push_back({r, rneg});
+    return;
+  }
+  if (chains && e.kind == Expr::Kind::Neg) {
+    flatten_sum(*e.lhs, !neg, mode, out, false);
     return;
   }
   out.push_back({&e, neg});
 }
 
 // Factors of a real product along its left spine; a negated factor turns `sign`.
-void Gen::flatten_product(const Expr& e, std::vector<Term>& out, bool& sign) {
-  const Expr* x = &e;
-  while (x->kind == Expr::Kind::Neg && x->type == Type::Real) {
-    sign = !sign;
-    x = x->lhs.get();
-  }
-  if (x->type == Type::Real && x->kind == Expr::Kind::Bin && x->op == '*') {
-    flatten_product(*x->lhs, out, sign);
-    flatten_product_factor(*x->rhs, out, sign);
+void Gen::flatten_product(const Expr& e, std::vector<Term>& out, bool& sign, bool top) {
+  if (!top && e.paren && e.kind == Expr::Kind::Bin) {
+    out.push_back({&e, false});
     return;
   }
-  out.push_back({x, false});
+  if (e.kind == Expr::Kind::Neg) {
+    sign = !sign;
+    flatten_product(*e.lhs, out, sign, false);
+    return;
+  }
+  if (e.kind == Expr::Kind::Bin && e.op == '*') {
+    flatten_product(*e.lhs, out, sign, false);
+    flatten_product_factor(*e.rhs, out, sign);
+    return;
+  }
+  out.push_back({&e, false});
 }
 void Gen::flatten_product_factor(const Expr& e, std::vector<Term>& out, bool& sign) {
   const Expr* x = &e;
-  while (x->kind == Expr::Kind::Neg && x->type == Type::Real) {
+  while (x->kind == Expr::Kind::Neg) {
     sign = !sign;
     x = x->lhs.get();
   }
@@ -704,8 +886,8 @@ bool Gen::load_value(const Expr& e, Type want) {
     emit_op(o->type == Type::Int ? "LTF" : "LDP", *o);
     return false;
   }
-  if (want == Type::Real && e.type == Type::Int) {
-    // an integer subexpression in a real context: compute it, then float it (§3.4)
+  if (want == Type::Real && e.type == Type::Int && e.kind == Expr::Kind::Ref) {
+    // an integer function's value in a real expression: float it (§3.4)
     load(e, Type::Int);
     int t = alloc_temp();
     emit("STA", temp_t(t), false, false, "temporary");
@@ -716,37 +898,37 @@ bool Gen::load_value(const Expr& e, Type want) {
   switch (e.kind) {
     case Expr::Kind::Neg: return !load_value(*e.lhs, want);
     case Expr::Kind::Bin: {
-      if (e.op == '^') {
-        power(e);
-        return false;
-      }
       if (e.op == '+' || e.op == '-') {
         std::vector<Term> terms;
         flatten_sum(e, false, want, terms);
         return chain(terms, true, want);
       }
-      if (want == Type::Real && e.op == '*') {
+      if (e.op == '^') {
+        power(e, want);
+        return false;
+      }
+      if (e.op == '*') {
         std::vector<Term> terms;
         bool sign = false;
         flatten_product(e, terms, sign);
         return chain(terms, false, want) != sign;
       }
-      if (want == Type::Real) {
+      {
         // x / y: a simple divisor after x; a complex one first, into a temporary
         const Expr* y = e.rhs.get();
         bool yneg = false;
-        while (y->kind == Expr::Kind::Neg && y->type == Type::Real) {
+        while (y->kind == Expr::Kind::Neg) {
           yneg = !yneg;
           y = y->lhs.get();
         }
-        if (auto o = operand(*y, Type::Real, false); o && !(y->type == Type::Int && y->kind == Expr::Kind::Bin)) {
+        if (auto o = operand(*y, want, false); o && !(want == Type::Real && y->type == Type::Int && y->kind == Expr::Kind::Bin)) {
           bool neg = load_value(*e.lhs, want);
           apply('/', *o, want);
           return neg != yneg;
         }
         yneg = yneg != load_value(*y, want);
         const int t = alloc_temp();
-        emit("STD", temp_t(t), false, false, "temporary");
+        emit(want == Type::Real ? "STD" : "STA", temp_t(t), false, false, "temporary");
         bool neg = load_value(*e.lhs, want);
         Operand to;
         to.t = temp_t(t);
@@ -754,30 +936,6 @@ bool Gen::load_value(const Expr& e, Type want) {
         apply('/', to, want);
         return neg != yneg;
       }
-      // integer * and / keep their written order: reordering would change truncation
-      bool commutative = e.op == '*';
-      auto r = operand(*e.rhs, Type::Int, false);
-      if (r) {
-        bool neg = load_value(*e.lhs, Type::Int);
-        apply(e.op, *r, Type::Int);
-        return neg;
-      }
-      auto l = operand(*e.lhs, Type::Int, false);
-      if (l && commutative) {
-        bool neg = load_value(*e.rhs, Type::Int);
-        apply(e.op, *l, Type::Int);
-        return neg;
-      }
-      load(*e.rhs, Type::Int);
-      int t = alloc_temp();
-      emit("STA", temp_t(t), false, false, "temporary");
-      bool neg = load_value(*e.lhs, Type::Int);
-      Operand to;
-      to.t = temp_t(t);
-      to.type = Type::Int;
-      apply(e.op, to, Type::Int);
-      free_temps(1);
-      return neg;
     }
     case Expr::Kind::Ref:
       if (e.ref == RK::FunctionCall || e.ref == RK::StmtFuncCall) {
@@ -793,8 +951,7 @@ bool Gen::load_value(const Expr& e, Type want) {
 
 // x**y: always 230SYS through slot 0230 (fortran2.md §3.4): FFA x; FNA y; BRM* 0230.
 // In a real expression an integer exponent (or base) is passed as a real.
-void Gen::power(const Expr& e) {
-  Type mode = e.type;
+void Gen::power(const Expr& e, Type mode) {
   // the exponent first, then the base (the original's order when both need computing)
   std::vector<Arg> args(2);
   int temps = 0;
@@ -897,7 +1054,7 @@ void Gen::loop_head(const Expr& var, const Expr& m1, const Expr& m2, const Expr*
   lp.exit = new_label();
   emit("BRU", label_target(body));
   auto lim = *operand(m2, Type::Int, false);
-  bool unit_step = !m3 || (m3->kind == Expr::Kind::Int && m3->ival == 1);
+  const bool unit_step = !m3;  // a written step, 1 too, goes through DOX (the original)
   if (unit_step) {
     define(lp.incr);
     emit("MIN", v.t, v.ind, false, var.name + " + 1");
@@ -979,6 +1136,7 @@ void Gen::stmt_func(const StmtFunc& f) {
   sys(abi::kSysArgCheck);
   load(*f.stmt->rhs, f.sym->type);
   cur_sf_ = nullptr;
+  temp_base_ = temps_now_;  // a statement function's temporaries stay its own
   emit("BRR", label_target(link), false, false, "return");
   define(over);
 }
@@ -1010,6 +1168,7 @@ void Gen::format(const Stmt& st) {
 void Gen::statement(const Stmt& st) {
   cur_ = &st;
   reset_temps();
+  subscript_temp_.clear();
   prepool(st);
   if (st.label) {
     define(st.label);
@@ -1021,17 +1180,11 @@ void Gen::statement(const Stmt& st) {
   if (st.kind == K::Do) touch(st.do_end);  // the loop's end is named before its code
   switch (st.kind) {
     case K::Assign: {
-      const Expr& t = *st.lhs;
-      int kept = -1;
-      if (t.ref == RK::Element && !direct(t, t.type)) {
-        // the subscript needs A: it is computed before the value and kept (§5.4)
-        std::vector<Line> setup;
-        index_to_x(t, setup, true, &kept);
-        emit_lines(setup);
-      }
+      // the subscripts that need A first, the target's included (§5.4)
+      precompute_subscripts({st.lhs.get(), st.rhs.get()});
       Type vt = st.rhs->type;
       load(*st.rhs, vt);
-      store(t, vt, kept);
+      store(*st.lhs, vt, -1);
       break;
     }
     case K::StmtFunc:
@@ -1049,6 +1202,7 @@ void Gen::statement(const Stmt& st) {
       break;
     }
     case K::AssignedGoto: {
+      for (int l : st.labels) touch(l);  // its list names the labels, though no code needs them
       auto o = *operand(*st.rhs, st.rhs->type, false);
       emit_op(st.rhs->type == Type::Int ? "AGX" : "AGF", o);
       break;
@@ -1060,6 +1214,7 @@ void Gen::statement(const Stmt& st) {
       break;
     }
     case K::ArithIf: {
+      precompute_subscripts({st.rhs.get()});
       load(*st.rhs, st.rhs->type);
       // the sign and zero-ness of A decide for integers and (normalised) reals alike;
       // always five words, whatever labels coincide
@@ -1114,6 +1269,11 @@ void Gen::statement(const Stmt& st) {
       sys(st.kind == K::Rewind ? abi::kSysRewind : st.kind == K::Backspace ? abi::kSysBackspace : abi::kSysEndFile);
       break;
     case K::Call: {
+      {
+        std::vector<const Expr*> roots;
+        for (const auto& a : st.args) roots.push_back(a.get());
+        precompute_subscripts(roots);
+      }
       std::vector<Arg> args;
       int temps = 0;
       call_args(st.args, args, temps);

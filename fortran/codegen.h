@@ -17,12 +17,10 @@
 // The unit is laid out as the original compiler lays it out and its loader places it
 // (fortran2.md §5.1, observed on the original's decks): the 8-word header, the code
 // (FORMAT text and statement functions in line), the constant pool (integers, then
-// reals), then at BASE the transfer vector, the dummy slots (the unit's dummies, a
-// scratch of 2 words per name of each EQUIVALENCE statement's first group up to its
-// first subscripted name, the statement functions' dummies), the temporaries (2 words
-// each, integers and reals alike), the local arrays in DIMENSION order, the integer and
-// the real scalars in the order the code first names them.
-//
+// reals), then at BASE the transfer vector, the dummy slots (fortran/COMPILER.md: the
+// names the original's name-list routine takes before the first executable statement),
+// the temporaries (2 words each, integers and reals alike), the arrays (EQUIVALENCE's
+// first, then DIMENSION order), the integer and the real scalars in code order.
 // Checked against the original compiler, running on the emulated 920: the deck's items
 // word for word for the listings, the corpus and generated programs (the differential
 // tests); what is still not the original's is listed there.
@@ -30,6 +28,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 
 #include "fortran/diagnostics.h"
 #include "fortran/sema.h"
@@ -50,8 +49,13 @@ struct CodeGen {
 
 CodeGen generate(const Sema& sema, Diagnostics& diags);
 
-// The 2-word REAL of fortran2.md §4.2 for a non-negative value, truncated like the
-// original's compile-time conversion (§3.2). Returns false when out of range.
+// The 2-word REAL of fortran2.md §4.2 for a non-negative value, truncated (§3.2).
+// Returns false when out of range.
 bool real_words(long double value, std::uint32_t& low, std::uint32_t& high);
+
+// A constant as written ("1.E-5", ".25E+2", "386.4", "12") to its 2-word REAL the way
+// the original compiler converts it: usually the truncated value, now and then one unit
+// of the 39th bit above it (codegen.cpp has the algorithm). False when out of range.
+bool digitek_real(std::string_view text, std::uint32_t& low, std::uint32_t& high);
 
 }  // namespace sds::fortran

@@ -185,6 +185,7 @@ ExprPtr StmtParser::primary() {
     take();
     ExprPtr e = expr();
     expect(Tok::RParen, "')'");
+    e->paren = true;  // the code generator keeps a parenthesised operand whole
     return e;
   }
   if (at(Tok::Plus) || at(Tok::Minus))

@@ -93,21 +93,24 @@ int Analyzer::const_offset(const Expr& e, const Symbol* s) {
     err(e.pos, e.name + " is not an array");
     return 0;
   }
-  if (e.args.size() != s->dims.size()) {
-    err(e.pos, e.name + " has " + std::to_string(s->dims.size()) + " subscripts");
+  // one subscript, the element's place in storage order, whatever the array's
+  // dimensions: the original compiler marks a second one SYNTAX
+  if (e.args.size() > 1) {
+    err(e.args[1]->pos, "SYNTAX: an EQUIVALENCE subscript is one number, the element's place in the array");
     return 0;
   }
-  int lin = 0, mul = 1;
-  for (std::size_t i = 0; i < e.args.size(); ++i) {
-    const Expr& a = *e.args[i];
-    if (a.kind != Expr::Kind::Int) {
-      err(a.pos, "EQUIVALENCE subscripts are integer constants");
-      return 0;
-    }
-    lin += (a.ival - 1) * mul;
-    mul *= s->dims[i];
+  const Expr& a = *e.args[0];
+  if (a.kind != Expr::Kind::Int || a.ival < 1) {
+    err(a.pos, "an EQUIVALENCE subscript is an integer constant of at least 1");
+    return 0;
   }
-  return lin * s->elem_words();
+  int n = 1;
+  for (int d : s->dims) n *= d;
+  if (a.ival > n) {
+    err(a.pos, e.name + " has " + std::to_string(n) + " elements");
+    return 0;
+  }
+  return (a.ival - 1) * s->elem_words();
 }
 
 void Analyzer::expr(Expr& e, bool allow_whole_array) {
@@ -560,6 +563,12 @@ Layout layout(const Sema& sema, int scratch_words, const std::vector<const Symbo
     at += hi - lo;
   };
   l.arrays = at;
+  // what EQUIVALENCE names first, in its order (their classes whole), then the arrays
+  for (const Stmt& st : sema.ast->stmts)
+    if (st.kind == Stmt::Kind::Equivalence)
+      for (const auto& g : st.groups)
+        for (const auto& e : g)
+          if (const Symbol* s = sema.find(e->name); s && local(s)) place(s);
   for (const Symbol* s : sema.order)
     if (local(s) && s->array()) place(s);
   const std::vector<Symbol*>& first_use = sema.order;

@@ -123,7 +123,7 @@ std::string Comparison::report() const {
   std::string s;
   for (const auto& u : units) {
     s += u.name + ": " + (u.same() ? "identical" : "differs") + (u.code ? "" : " [code]") +
-         (u.tables ? "" : " [tables]") + (u.listing ? "" : " [listing]") + "\n";
+         (u.tables ? "" : " [tables]") + (u.listing ? "" : " [listing]") + (u.syntax ? " [SYNTAX]" : "") + "\n";
     if (!u.same()) s += u.difference;
   }
   return s;
@@ -142,12 +142,6 @@ Comparison compare_with_digitek(const std::filesystem::path& decks, const std::s
     r.error = their_deck.errors.front();
     return r;
   }
-  for (std::size_t k = 0; k < theirs.units.size(); ++k)
-    if (theirs.units[k].syntax_error) {
-      r.error = "the Digitek compiler marks a SYNTAX error in unit " + std::to_string(k + 1) + ":\n" +
-                theirs.units[k].listing;
-      return r;
-    }
   const auto ours = fortran::compile(source, name);
   if (!ours.ok()) {
     r.error = "our compiler: " + ours.diagnostics.format();
@@ -169,8 +163,18 @@ Comparison compare_with_digitek(const std::filesystem::path& decks, const std::s
       rest.erase(0, cut);
     }
   }
-  for (std::size_t k = 0; k < ours.units.size(); ++k)
+  for (std::size_t k = 0; k < ours.units.size(); ++k) {
     r.units.push_back(compare_units(ours.units[k].deck, our_listings[k], their_deck.units[k], theirs.units[k].listing));
+    if (theirs.units[k].syntax_error) {
+      // the statement the original rejects is left out of its deck; the rest is compared
+      UnitComparison& u = r.units.back();
+      u.syntax = true;
+      std::string marks;
+      for (const std::string& l : lines_of(theirs.units[k].listing))
+        if (l.rfind("=", 0) == 0) marks = l;
+        else if (l == "SYNTAX") u.difference = "the original marks SYNTAX at\n" + marks + "\n" + u.difference;
+    }
+  }
   r.ok = true;
   return r;
 }

@@ -27,8 +27,9 @@ namespace sds::toolchain {
 struct UnitComparison {
   std::string name;
   bool code = false, tables = false, listing = false;
+  bool syntax = false;     // the original marked a card SYNTAX (and left that statement out)
   std::string difference;  // the first one found, with context; empty when the unit is the same
-  bool same() const { return code && tables && listing; }
+  bool same() const { return code && tables && listing && !syntax; }
 };
 
 struct Comparison {

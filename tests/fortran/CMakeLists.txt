@@ -36,4 +36,5 @@ if(TARGET sds_toolchain)
   sds_add_test(test_fortran_digitek_diff
     SOURCES digitek_diff_test.cpp
     LIBS sds_toolchain)
+
 endif()

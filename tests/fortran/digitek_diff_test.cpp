@@ -150,3 +150,30 @@ TEST(DigitekIdentical, TheOriginalLoaderLoadsOurDecksAsTheOriginalCompilersDecks
   for (Word w = 0; w <= a.map.back().last; ++w)
     ASSERT_EQ(a.image.words[w], b.image.words[w]) << "at " << octal(w, 5);
 }
+
+
+TEST(DigitekIdentical, EveryProgramOfTheCorpus) {
+  // tests/fortran/corpus: one feature each. FREQUENCY is the original's SYNTAX (it leaves
+  // the statement out, as ours does without a word): that program's code is compared too.
+  NEED_DECKS();
+  int programs = 0, units = 0, same = 0;
+  for (const auto& e : fs::directory_iterator(kSource / "tests/fortran/corpus")) {
+    if (e.path().extension() != ".f") continue;
+    ++programs;
+    const auto c = compare_with_digitek(decks.dir, slurp(e.path()), e.path().filename().string());
+    ASSERT_TRUE(c.ok) << e.path() << ": " << c.error;
+    for (const auto& u : c.units) {
+      ++units;
+      same += u.same();
+      if (e.path().filename() == "frequency_ignored.f") {
+        EXPECT_TRUE(u.syntax && u.code && u.tables && u.listing) << c.report();
+        continue;
+      }
+      EXPECT_TRUE(u.same()) << e.path() << ":\n" << c.report();
+    }
+  }
+  std::printf("  tests/fortran/corpus: %d programs, %d of %d units identical to the original compiler's "
+              "(frequency_ignored.f: the same code, the original marks FREQUENCY SYNTAX)\n",
+              programs, same, units);
+  EXPECT_GE(programs, 55);
+}
