@@ -16,7 +16,7 @@
 // in the 1965-66 run-time's POP vector), §3.6 and §5.5 (transfer vector 0200-0244 and
 // low-memory cells), §5.3 (argument table). Names are RT63's (XSD, FSD, ... DPM).
 //
-// Known inaccuracies: the roles of slots 0160, 0224, 0231, 0232 are unknown (§11 #9) and
+// Known inaccuracies: the roles of slots 0160 and 0224 are unknown (§11 #9) and
 // are listed without a statement; the free POP codes (0102, 0103, ...) are left out
 // because compiled code never uses them.
 #pragma once
@@ -144,8 +144,8 @@ inline constexpr std::uint32_t kSysBackspace = 0225;      // A = tape unit
 inline constexpr std::uint32_t kSysEndFile = 0226;        // A = tape unit
 inline constexpr std::uint32_t kSysSenseLight = 0227;     // A = n (0 = all off, 1..24 on)
 inline constexpr std::uint32_t kSysPower = 0230;          // x**y = EXP(y*ALOG(x)); FFA x; FNA y
-inline constexpr std::uint32_t kSys231 = 0231;            // unknown role
-inline constexpr std::uint32_t kSys232 = 0232;            // unknown role
+inline constexpr std::uint32_t kSysFixA = 0231;           // fix A:B (truncated) into A: a statement function's integer value of a real expression
+inline constexpr std::uint32_t kSysFloatA = 0232;         // float the integer in A into A:B: a real ** of an integer expression, a real statement function's integer value
 inline constexpr std::uint32_t kSysArrayItem = 0233;      // whole array in a list: FFA/XFA a; XNA =n
 inline constexpr std::uint32_t kSysLineInput = 0234;      // keyboard/tape line input (internal)
 inline constexpr std::uint32_t kSysFormatScan = 0235;     // FORMAT scanner (internal)

@@ -110,6 +110,26 @@ TEST(Runtime, KnownValues) {
   EXPECT_EQ(h.pop("FLN", Real39(0.5), std::vector<Word>{}).value, Real39(-0.5));
 }
 
+// 231SYS and 232SYS (math.s), called by BRM* 0231 / BRM* 0232 as the original compiler's
+// code calls them: fix A:B into A (truncated), float A into A:B.
+TEST(Runtime, FixAndFloatTheAccumulator) {
+  Harness h(sds::fortran::test::arithmetic_units());
+  auto call = [&](Word slot, Word a, Word b) {
+    h.cpu().memory().write(Harness::kProgram, 04300000 | kIndirectBit | slot);  // BRM* slot
+    h.cpu().memory().write(Harness::kProgram + 1, 0);                           // HLT
+    Registers& r = h.cpu().regs();
+    r.a = a, r.b = b, r.p = Harness::kProgram;
+    EXPECT_EQ(h.cpu().run(10000).reason, StopReason::Halt);
+    return r;
+  };
+  const Real39 v(-2.75);
+  EXPECT_EQ(call(abi::kSysFixA, v.hi(), v.lo()).a, from_signed(-2));
+  const Real39 w(123.9);
+  EXPECT_EQ(call(abi::kSysFixA, w.hi(), w.lo()).a, 123u);
+  const Registers r = call(abi::kSysFloatA, from_signed(-5), 0);
+  EXPECT_EQ(Real39::from_words(r.b, r.a), Real39(-5.0));
+}
+
 TEST(Runtime, OverflowIndicatorAndDivideByZero) {
   Harness h;
   const Real39 big = scale(Real39(0.75), 255);
