@@ -742,12 +742,20 @@ std::optional<Operand> Gen::operand(const Expr& e, Type ctx, bool allow_clobber)
 //   Q(I)=B(J)*Q(I)+3.*T-D(J)*Z(I)  D*Z to T0; 3.*T, FLS T0 to T2; B*Q, FLA T2
 // A negation is not done where it is written: the accumulator carries a sign, sums turn
 // their operations, and one FLN (CNA) is done where the value is used (`load`).
+// A parenthesised operation is one term; a parenthesised negated operand is the operand.
+bool grouped(const Expr& e) {
+  if (!e.paren) return false;
+  const Expr* x = &e;
+  while (x->kind == Expr::Kind::Neg) x = x->lhs.get();
+  return x->kind == Expr::Kind::Bin;
+}
+
 // In a real expression every operation is real, an integer operand's too (the original
 // floats each integer where it is used: Y+I/J is LTF I; FTD J; FLA Y), so the chains
 // go through integer nodes; an integer expression stays integer.
 void Gen::flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out, bool top) {
   const bool chains = mode == Type::Real || e.type == Type::Int;
-  if (!top && e.paren && e.kind == Expr::Kind::Bin) {  // (A+B) is one term, (-A) a signed A
+  if (!top && grouped(e)) {  // (A+B), (-A*B) are one term, (-A) a signed A
     out.push_back({&e, neg});
     return;
   }
@@ -772,7 +780,7 @@ void Gen::flatten_sum(const Expr& e, bool neg, Type mode, std::vector<Term>& out
 
 // Factors of a real product along its left spine; a negated factor turns `sign`.
 void Gen::flatten_product(const Expr& e, std::vector<Term>& out, bool& sign, bool top) {
-  if (!top && e.paren && e.kind == Expr::Kind::Bin) {
+  if (!top && grouped(e)) {
     out.push_back({&e, false});
     return;
   }
@@ -958,14 +966,23 @@ void Gen::power(const Expr& e, Type mode) {
   const Expr* xs[] = {e.lhs.get(), e.rhs.get()};
   for (int k = 1; k >= 0; --k) {
     const Expr* x = xs[k];
+    while (x->kind == Expr::Kind::Neg && x->lhs->kind == Expr::Kind::Neg) x = x->lhs->lhs.get();  // -(-y) is y
     Arg& a = args[static_cast<std::size_t>(k)];
     a.type = mode;
     std::optional<Operand> o;
-    if (x->type == mode || x->kind == Expr::Kind::Int) o = operand(*x, mode, true);
+    if ((x->type == mode || x->kind == Expr::Kind::Int) && direct(*x, mode)) o = operand(*x, mode, true);
     if (o && o->type == mode) {
       a.o = *o;
     } else {
-      load(*x, mode);
+      const Expr* bare = x;
+      while (bare->kind == Expr::Kind::Neg) bare = bare->lhs.get();
+      if (mode == Type::Real && x->type == Type::Int && !direct(*bare, mode)) {
+        // an integer expression: computed as one, floated by 232SYS (the original's)
+        load(*x, Type::Int);
+        sys(abi::kSysFloatA);
+      } else {
+        load(*x, mode);
+      }
       int t = alloc_temp();
       ++temps;
       emit(mode == Type::Real ? "STD" : "STA", temp_t(t), false, false, "temporary");
@@ -980,7 +997,9 @@ void Gen::power(const Expr& e, Type mode) {
 
 void Gen::call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out, int& temps) {
   for (const auto& ap : args) {
-    const Expr& a = *ap;
+    const Expr* x = ap.get();
+    while (x->kind == Expr::Kind::Neg && x->lhs->kind == Expr::Kind::Neg) x = x->lhs->lhs.get();  // -(-y) is y
+    const Expr& a = *x;
     Arg g;
     g.type = a.type;
     if (a.kind == Expr::Kind::Ref && a.ref == RK::WholeArray) {
@@ -1134,7 +1153,14 @@ void Gen::stmt_func(const StmtFunc& f) {
     emit(f.dummy_types[i] == Type::Real ? "FSD" : "XSD",
          {Target::Kind::Slot, nullptr, sf_slot_.at({&f, static_cast<int>(i)}), {}}, false, false, f.dummies[i]);
   sys(abi::kSysArgCheck);
-  load(*f.stmt->rhs, f.sym->type);
+  precompute_subscripts({f.stmt->rhs.get()});
+  // the body in its own mode; a value of the other type is converted by 231SYS / 232SYS
+  // (an operand alone, or negated, is loaded in the function's mode: LTF I, LTX X)
+  const Expr* bare = f.stmt->rhs.get();
+  while (bare->kind == Expr::Kind::Neg) bare = bare->lhs.get();
+  const Type body = direct(*bare, f.sym->type) ? f.sym->type : f.stmt->rhs->type;
+  load(*f.stmt->rhs, body);
+  if (body != f.sym->type) sys(f.sym->type == Type::Int ? abi::kSysFixA : abi::kSysFloatA);
   cur_sf_ = nullptr;
   temp_base_ = temps_now_;  // a statement function's temporaries stay its own
   emit("BRR", label_target(link), false, false, "return");
@@ -1143,11 +1169,12 @@ void Gen::stmt_func(const StmtFunc& f) {
 
 void Gen::format(const Stmt& st) {
   // BRU over; the text, 4 characters a word; over. The original's text area is one
-  // character longer than the text, with 8 more for every card continued (its columns
-  // 73-80), rounded down to words: blanks fill the rest.
+  // character longer than the text, and 7 more for every card continued, rounded up to
+  // words; blanks fill the rest (observed: 10 characters take 3 words, 16 take 5, 73 on
+  // two cards 21, 68 on two cards 19).
   const std::string& text = st.format_text;
-  const std::size_t length = text.size() + 8 * static_cast<std::size_t>(st.format_cards - 1);
-  const std::size_t words = length / 4 + 1;
+  const std::size_t length = text.size() + 1 + 7 * static_cast<std::size_t>(st.format_cards - 1);
+  const std::size_t words = (length + 3) / 4;
   Line l;
   l.kind = Line::Kind::Words;
   l.text = text;

@@ -318,8 +318,11 @@ void Analyzer::equivalence() {
       s_->common_low = std::min(s_->common_low, s->common_addr);
     }
   }
-  for (Symbol* s : listing_extra)
-    if (s->in_common) s_->common_listing.push_back(s);
+  // listed after COMMON's own names by the COMMON name they share storage with, in
+  // COMMON's order, then in EQUIVALENCE's (the original's: (X,C(1)),(Y,A(1)) lists Y, X)
+  for (Symbol* c : s_->common)
+    for (Symbol* s : listing_extra)
+      if (s->in_common && find(s).first == c) s_->common_listing.push_back(s);
 }
 
 std::unique_ptr<Sema> Analyzer::run() {

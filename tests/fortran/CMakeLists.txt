@@ -36,5 +36,8 @@ if(TARGET sds_toolchain)
   sds_add_test(test_fortran_digitek_diff
     SOURCES digitek_diff_test.cpp
     LIBS sds_toolchain)
-
+  # >= 200 random programs a run through both compilers (program_generator.h).
+  sds_add_test(test_fortran_digitek_generated
+    SOURCES digitek_generated_test.cpp program_generator.cpp
+    LIBS sds_toolchain)
 endif()

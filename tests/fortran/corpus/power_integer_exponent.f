@@ -1,0 +1,10 @@
+C     POWER INTEGER EXPONENT: one feature, prints  name => value
+C     AN INTEGER EXPRESSION THAT A REAL ** TAKES IS COMPUTED AS ONE AND
+C     FLOATED BY 232SYS, AS THE ORIGINAL COMPILER DOES IT
+      I = 3
+      J = 2
+      X = 2.0**(I-J) + (I+J)**2.0
+      TYPE 10, X
+   10 FORMAT($POWERINT => $F10.4)
+      STOP
+      END
