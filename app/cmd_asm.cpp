@@ -1,5 +1,6 @@
-// cmd_asm.cpp — `sds920 asm FILE.s [-o FILE.rel] [--listing FILE.lst]`: assemble one unit
-// (loader/assembler.h). Errors go to stderr as file:line:col with the line and a caret;
+// cmd_asm.cpp — `sds920 asm FILE.s [-o FILE.rel] [--listing FILE.lst] [--deck FILE.bo]`:
+// assemble one unit (loader/assembler.h); --deck also punches it in SDS standard binary
+// (loader/sds_binary.h), which the original FORTRAN loader loads like a library deck. Errors go to stderr as file:line:col with the line and a caret;
 // a unit with errors writes no object file and exits 1.
 #include <fstream>
 #include <iostream>
@@ -7,15 +8,17 @@
 
 #include "app/commands.h"
 #include "loader/assembler.h"
+#include "loader/sds_binary.h"
 
 namespace sds::app {
 
 void add_asm_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("asm", "Assemble an SDS SYMBOL-style source into a relocatable object file");
-  static std::string input, output, listing;
+  static std::string input, output, listing, deck;
   cmd->add_option("file", input, "assembly source (.s)")->required();
   cmd->add_option("-o,--output", output, "object file (default: the source name with .rel)");
   cmd->add_option("--listing", listing, "write an SDS-style listing here");
+  cmd->add_option("--deck", deck, "also punch the unit in SDS standard binary (CBN cards) here");
   cmd->callback([] {
     std::ifstream in(input, std::ios::binary);
     if (!in) {
@@ -48,6 +51,21 @@ void add_asm_command(CLI::App& app) {
     if (!o) {
       std::cerr << out << ": cannot write\n";
       exit_status() = 1;
+    }
+    if (!deck.empty()) {
+      const auto b = loader::write_standard_binary(*r.unit);
+      for (const std::string& e : b.errors) std::cerr << input << ": " << e << "\n";
+      if (!b.ok()) {
+        std::cerr << "no standard binary deck written\n";
+        exit_status() = 1;
+        return;
+      }
+      std::ofstream d(deck, std::ios::binary);
+      d.write(reinterpret_cast<const char*>(b.bytes.data()), static_cast<std::streamsize>(b.bytes.size()));
+      if (!d) {
+        std::cerr << deck << ": cannot write\n";
+        exit_status() = 1;
+      }
     }
   });
 }

@@ -1537,7 +1537,7 @@ CodeGen Gen::run() {
     u.push_back({std::move(label), std::move(op), std::move(operand), std::move(comment), words});
   };
   std::string title = main_ ? std::string(abi::kMainName) : ast.name;
-  add("", "IDENT", main_ ? "MAIN" : ast.name, main_ ? "the main program, $$$$$$$$" : "", 0);
+  add("", "IDENT", title, main_ ? "the main program (the original names it so)" : "", 0);
   std::set<std::string> pops;
   for (const Line& x : code_)
     if (x.kind == Line::Kind::Insn && abi::find_pop(x.op)) pops.insert(x.op);

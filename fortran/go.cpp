@@ -58,6 +58,7 @@ loader::LinkResult build_program(const std::vector<fs::path>& sources, const fs:
   for (const std::string& f : decks) library.push_back(assemble_file(slurp(runtime_dir / f), (runtime_dir / f).string()));
   loader::LinkOptions opt;
   opt.memory_words = memory_words;
+  opt.original_loader = true;  // the 1966 FORTRAN loader's map (issue 13): main at 03206
   auto l = loader::link(units, library, opt);
   if (!l.ok()) {
     std::string e;

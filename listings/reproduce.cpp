@@ -198,7 +198,7 @@ Sections profile_regions(Profiler& p, const loader::LinkResult& l) {
     } else if (u.from_library || fs::path(u.source).filename().string().rfind("math", 0) == 0) {
       s.functions.push_back(p.add_region(n, u.origin, last, Profiler::kFunction));
       s.entries.emplace_back(n, u.origin);
-    } else if (n == "MAIN") {
+    } else if (n == fortran::abi::kMainName) {  // the compiled main program
       // memo Appendix B's order: read-in (100-128), compression stroke (129-172), IDP
       // (173-184), power stroke (185-225), ODP (229-250), subsections (301-).
       const std::pair<const char*, const char*> cuts[] = {

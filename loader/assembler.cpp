@@ -900,8 +900,11 @@ class Assembler {
       }
       unit_.defs.push_back({n, static_cast<Word>(v.v) & kAddrMask, v.kind == Kind::Rel});
     }
-    if (auto it = symbols_.find("BASE"); it != symbols_.end() && it->second.defined && it->second.val.kind == Kind::Rel)
-      unit_.base = static_cast<Word>(it->second.val.v);
+    // BASE, else ZZBASE (the compiler's name for it: ZZ names are the compiler's own)
+    for (const char* b : {"BASE", "ZZBASE"})
+      if (auto it = symbols_.find(b); !unit_.base && it != symbols_.end() && it->second.defined &&
+                                      it->second.val.kind == Kind::Rel)
+        unit_.base = static_cast<Word>(it->second.val.v);
     for (const auto& [name, sym] : symbols_)
       if (sym.defined && !sym.is_ref && sym.val.kind == Kind::Rel)
         unit_.labels.push_back({name, static_cast<Word>(sym.val.v) & kAddrMask, true});

@@ -26,6 +26,7 @@ Word common_need(const ObjectUnit& u, std::size_t mem) {
   const Word mask = static_cast<Word>(mem - 1);
   Word need = u.common;
   for (const CommonName& c : u.common_names) need = std::max<Word>(need, static_cast<Word>(mem) - (c.address & mask));
+  if (!u.common_names.empty()) return need;  // a compiled unit: its COMMON is what it names
   for (const ObjectWord& w : u.words)
     if (w.reloc == Reloc::Common) need = std::max<Word>(need, static_cast<Word>(mem) - (w.value & mask));
   return need;
@@ -95,28 +96,43 @@ LinkResult link(const std::vector<ObjectUnit>& units, const std::vector<ObjectUn
   r.common_base = static_cast<Word>(mem) - common;
 
   // ---- origin and placement.
-  Word origin = 02730;
-  if (opt.origin) {
-    origin = *opt.origin;
-  } else {
-    std::optional<Word> top;
-    for (const ObjectUnit* u : sel)
-      for (const ObjectWord& w : u->words)
-        if (w.section == Section::Absolute && w.location < r.common_base) top = std::max(top.value_or(0), w.location);
-    if (top) origin = *top + 1;
-  }
+  std::optional<Word> top;  // the highest absolute word below COMMON
+  for (const ObjectUnit* u : sel)
+    for (const ObjectWord& w : u->words)
+      if (w.section == Section::Absolute && w.location < r.common_base) top = std::max(top.value_or(0), w.location);
+  Word origin = opt.original_loader ? kOriginalLoaderOrigin : 02730;
+  if (opt.origin) origin = *opt.origin;
+  else if (top && !opt.original_loader) origin = *top + 1;
+  auto has_absolute = [](const ObjectUnit& u) {
+    return std::any_of(u.words.begin(), u.words.end(), [](const ObjectWord& w) { return w.section == Section::Absolute; });
+  };
+  // original_loader: the resident units first-fit into [after the absolute words, origin)
+  Word low = top ? *top + 1 : 0;
+  std::vector<std::optional<Word>> low_origin(sel.size());
+  if (opt.original_loader)
+    for (std::size_t i = 0; i < sel.size(); ++i)
+      if (has_absolute(*sel[i]) && sel[i]->size && low + sel[i]->size <= origin) {
+        low_origin[i] = low;
+        low += sel[i]->size;
+      }
   Word next = origin;
+  r.units.resize(sel.size());
   for (std::size_t i = 0; i < sel.size(); ++i) {
     const ObjectUnit& u = *sel[i];
-    PlacedUnit p;
+    PlacedUnit& p = r.units[i];
     p.name = u.name;
     p.source = u.source;
     p.from_library = lib_flag[i];
-    p.origin = next;
+    p.link_word = opt.original_loader && !u.base && u.size && !low_origin[i];
+    if (p.link_word) ++next;
+    p.origin = low_origin[i] ? *low_origin[i] : next;
     p.size = u.size;
     for (const ObjectWord& w : u.words) p.absolute_words += w.section == Section::Absolute;
-    if (u.base) p.base = next + *u.base;
-    for (const Definition& d : u.labels) p.labels[d.name] = (next + d.value) & kAddrMask;
+    if (u.base) p.base = p.origin + *u.base;
+    for (const Definition& d : u.labels) p.labels[d.name] = (p.origin + d.value) & kAddrMask;
+    const Word mask = static_cast<Word>(mem - 1);
+    for (const CommonName& c : u.common_names) p.common = std::min(p.common.value_or(c.address & mask), c.address & mask);
+    if (low_origin[i]) continue;
     if (next + u.size > r.common_base) {
       r.errors.push_back("memory overflow: " + unit_label(u) + " needs " + octal(next, 5) + "-" +
                          octal(next + u.size - 1, 5) + " but " +
@@ -125,15 +141,32 @@ LinkResult link(const std::vector<ObjectUnit>& units, const std::vector<ObjectUn
                          " (" + std::to_string(next + u.size - r.common_base) + " words too many)");
     }
     next += u.size;
-    r.units.push_back(p);
   }
+  // the link words: 010000000 + the origin of what follows (the original library's)
+  for (std::size_t i = 0; i < sel.size(); ++i)
+    if (r.units[i].link_word) {
+      Word after = next;
+      for (std::size_t k = i + 1; k < sel.size(); ++k)
+        if (!low_origin[k]) {
+          after = r.units[k].origin - (r.units[k].link_word ? 1 : 0);
+          break;
+        }
+      r.image.set(r.units[i].origin - 1, 010000000 | (after & kAddrMask));
+    }
   r.first_free = next;
   if (!r.errors.empty()) return r;
 
   // ---- entry points.
-  for (std::size_t i = 0; i < sel.size(); ++i)
-    for (const Definition& d : sel[i]->defs)
-      r.entries[d.name] = d.relocatable ? (r.units[i].origin + d.value) & kAddrMask : d.value;
+  for (std::size_t i = 0; i < sel.size(); ++i) {
+    PlacedUnit& p = r.units[i];
+    p.entry = p.origin;
+    bool found = false;
+    for (const Definition& d : sel[i]->defs) {
+      r.entries[d.name] = d.relocatable ? (p.origin + d.value) & kAddrMask : d.value;
+      if (!found && d.relocatable) p.entry = r.entries[d.name], found = true;
+    }
+    if (const auto& s = sel[i]->start; s && s->reloc == Reloc::Relative) p.entry = (p.origin + s->value) & kAddrMask;
+  }
 
   // ---- words.
   std::vector<int> owner(CoreMemory::kMaxWords, -1);
@@ -186,8 +219,8 @@ LinkResult link(const std::vector<ObjectUnit>& units, const std::vector<ObjectUn
   for (const PlacedUnit& p : r.units) {
     m << p.name << "\t";
     if (p.size) {
-      m << octal(p.origin, 5) << "\t" << (p.base ? octal(*p.base, 5) : "") << "\t" << dec(p.size) << "\t";
-      if (p.base) m << dec(*p.base - p.origin);
+      m << octal(p.entry, 5) << "\t" << (p.base ? octal(*p.base, 5) : "") << "\t" << dec(p.size + p.link_word) << "\t";
+      if (p.base) m << dec(*p.base - p.entry);
     } else {
       m << "\t\t" << dec(p.absolute_words) << "\t";  // an absolute unit: its word count
     }

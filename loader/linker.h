@@ -15,10 +15,18 @@
 // a library unit defines. Default origin: just after the highest absolute word of the
 // loaded units (the resident run-time), or 02730 (the memo's main program) when none.
 //
+// The map's ENTRY is the unit's entry point (a compiled unit's is origin + 010, behind
+// its link word and header; with original_loader a SYMBOL deck's is origin + 1, behind
+// the loader's link word, which DEC SIZE counts, as the original loader's map does).
+// A unit's COMMON need is what its COMMON names (or COMMON n) say; only a unit without
+// names (assembly) is measured by its words, since compiled code addresses an array's
+// element 0 (D-2 for D at 077560) below its COMMON.
+//
 // Known inaccuracies: the memo's loader printed no names for SYMBOL and library decks
 // and put their entry (origin + 1) in the BASE column; this map names every unit and
-// prints its origin as ENTRY and, for units that define a relocatable BASE, that
-// address as BASE (blank otherwise). The memo's own numbers are not all consistent:
+// prints, for units that define a relocatable BASE, that address as BASE (blank
+// otherwise). The original loader's per-unit COMMON column is PlacedUnit::common, not
+// printed in the memo's layout. The memo's own numbers are not all consistent:
 // its SYMBOL/library lines print origin - 7 where the chain of sizes puts them (DMATH1
 // 10354 for 10363), and its ERASABLE 14414 is 8 words below the sum of the printed sizes
 // (tests/loader rebuild the compiled units' lines exactly). Relocated words do not get the 1966 loader's bit-0
@@ -39,7 +47,14 @@ struct LinkOptions {
   std::size_t memory_words = 8192;  // 4096, 8192, 12288, 16384
   std::optional<Word> origin;       // first relocatable word; default see above
   std::optional<Word> start;        // overrides the units' END addresses
+  // The original 1966 FORTRAN loader's layout (golden S3/S4, toolchain/digitek.h): the
+  // first unit at 03206 (default origin), every unit without a BASE (SYMBOL and library
+  // decks) behind a link word 010000000 + the next unit's origin, and the units with
+  // absolute words (the resident run-time: POP and transfer vectors) first-fit below the
+  // origin, where the original's run-time is, or after the rest when they do not fit.
+  bool original_loader = false;
 };
+inline constexpr Word kOriginalLoaderOrigin = 03206;
 
 struct PlacedUnit {
   std::string name;
@@ -47,6 +62,9 @@ struct PlacedUnit {
   bool from_library = false;
   Word origin = 0;   // relocatable section
   Word size = 0;     // words in the relocatable section
+  Word entry = 0;    // the END address, else the first relocatable DEF, else the origin
+  bool link_word = false;    // original_loader: a link word at origin - 1 (counted in the map's size)
+  std::optional<Word> common;  // the lowest COMMON address the unit names (masked), for the map
   Word absolute_words = 0;
   std::optional<Word> base;
   std::map<std::string, Word> labels;  // the unit's relocatable labels, absolute (in memory only)

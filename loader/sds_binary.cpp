@@ -220,4 +220,88 @@ DeckReadResult read_standard_binary(const std::vector<std::uint8_t>& bytes, cons
   return r;
 }
 
+namespace {
+
+// One record on one card: control word (type, count, 5, checksum), then `body`.
+std::vector<std::uint8_t> record_card(int type, const std::vector<Word>& body) {
+  CardWords w{};
+  const int count = static_cast<int>(body.size()) + 1;
+  for (std::size_t k = 0; k < body.size(); ++k) w[k + 1] = body[k] & kWordMask;
+  w[0] = (static_cast<Word>(type) << 21) | (static_cast<Word>(count) << 15) | 050000;
+  w[0] |= record_checksum(w, count);
+  return card_bytes(w);
+}
+
+}  // namespace
+
+StandardBinaryWrite write_standard_binary(const ObjectUnit& u) {
+  StandardBinaryWrite r;
+  auto fail = [&](const std::string& m) { r.errors.push_back((u.name.empty() ? u.source : u.name) + ": " + m); };
+  auto put = [&](const std::vector<std::uint8_t>& card) { r.bytes.insert(r.bytes.end(), card.begin(), card.end()); };
+  if (u.common) fail("COMMON " + std::to_string(u.common) + ": SDS standard binary has no COMMON block");
+  // Entries of a DEF/REF record: name (2 words), value (2 DEF / 1 REF in bits 0-1).
+  auto entries = [&](const std::vector<std::array<Word, 3>>& list) {
+    for (std::size_t i = 0; i < list.size(); i += 13) {
+      std::vector<Word> body;
+      for (std::size_t k = i; k < list.size() && k < i + 13; ++k) body.insert(body.end(), list[k].begin(), list[k].end());
+      put(record_card(1, body));
+    }
+  };
+  std::vector<std::array<Word, 3>> defs;
+  for (const Definition& d : u.defs) {
+    const auto n = pack_name(d.name);
+    defs.push_back({n[0], n[1], 040000000 | (d.relocatable ? 00100000 : 0) | (d.value & kAddrMask)});
+  }
+  entries(defs);
+  // The words in address order, each external's address field the previous use of its name.
+  std::vector<ObjectWord> words = u.words;
+  std::stable_sort(words.begin(), words.end(), [](const ObjectWord& a, const ObjectWord& b) {
+    return a.section != b.section ? a.section == Section::Absolute : a.location < b.location;
+  });
+  std::map<std::string, Word> last_use;
+  std::vector<std::string> ref_order;
+  for (ObjectWord& w : words) {
+    const std::string where = (w.section == Section::Relocatable ? "relative " : "absolute ") + octal(w.location, 5);
+    if (w.reloc == Reloc::Common) fail("the word at " + where + " refers to COMMON, which standard binary cannot relocate");
+    if (w.reloc != Reloc::External) continue;
+    if (w.section != Section::Relocatable || w.location == 0)
+      fail("the use of " + w.external + " at " + where + " cannot be chained (a chain ends at relative 0)");
+    if (w.value & kAddrMask) fail("the use of " + w.external + " at " + where + " has an offset, which a chain cannot keep");
+    auto it = last_use.find(w.external);
+    if (it == last_use.end()) ref_order.push_back(w.external);
+    w.value = (w.value & ~kAddrMask) | (it == last_use.end() ? 0 : it->second);
+    last_use[w.external] = w.location;
+  }
+  // Data records: runs of consecutive words of one section, 24 at most.
+  for (std::size_t i = 0; i < words.size();) {
+    const bool rel = words[i].section == Section::Relocatable;
+    std::size_t j = i + 1;
+    while (j < words.size() && j - i < 24 && words[j].section == words[i].section &&
+           words[j].location == words[j - 1].location + 1)
+      ++j;
+    Word bits = 0;
+    for (std::size_t k = i; k < j; ++k)
+      if (words[k].reloc == Reloc::Relative) bits |= Word{1} << (23 - (k - i));
+    std::vector<Word> body{(words[i].location & kAddrMask) | (rel ? 00100000 : 0) | (bits ? 02000000 : 0)};
+    for (std::size_t k = i; k < j; ++k) body.push_back(words[k].value);
+    if (bits) body.push_back(bits);
+    put(record_card(0, body));
+    i = j;
+  }
+  std::vector<std::array<Word, 3>> refs;
+  for (const std::string& n : ref_order) {
+    const auto p = pack_name(n);
+    refs.push_back({p[0], p[1], 020000000 | 00100000 | last_use[n]});
+  }
+  entries(refs);
+  std::vector<Word> end{00100000 | (u.size & kAddrMask)};
+  if (u.start) {
+    if (u.start->reloc == Reloc::External) fail("a start address in another unit (" + u.start->external + ")");
+    end.push_back(00100000 | (u.start->value & kAddrMask));
+  }
+  put(record_card(3, end));
+  if (!r.ok()) r.bytes.clear();
+  return r;
+}
+
 }  // namespace sds::loader

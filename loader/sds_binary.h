@@ -15,6 +15,9 @@
 // use of a chain through the address fields, ended by 0). Type 3: end, size word and
 // optional transfer word `BRU start`.
 //
+// write_standard_binary punches an ObjectUnit (sds920 asm --deck) so that the original
+// FORTRAN loader loads it like a library deck.
+//
 // Known inaccuracies: special relocation (020000000 / 010000000 flags) and POP records
 // (type 2) are reported, not applied (none occur in these decks); a REF chain word keeps
 // no offset of its own.
@@ -60,5 +63,17 @@ struct DeckReadResult {
   std::vector<std::string> errors;    // "file: card N: message"
 };
 DeckReadResult read_standard_binary(const std::vector<std::uint8_t>& bytes, const std::string& filename);
+
+// One unit punched as the SDS assemblers punch a relocatable deck (the library's layout):
+// a DEF record, data records of up to 24 words with their relocation bits, a REF record
+// whose entries head chains through the uses' address fields, the end record (size,
+// BRU start). What the format cannot carry is an error, naming the word: a COMMON
+// reference or COMMON block, an external with an offset or at relative location 0.
+struct StandardBinaryWrite {
+  std::vector<std::uint8_t> bytes;  // CBN cards
+  std::vector<std::string> errors;
+  bool ok() const { return errors.empty(); }
+};
+StandardBinaryWrite write_standard_binary(const ObjectUnit& u);
 
 }  // namespace sds::loader

@@ -41,7 +41,7 @@ TEST(Go, CompilesLinksAndRunsWithPauseTypeAndPrint) {
   std::stringstream printed;
   printed << pf.rdbuf();
   EXPECT_NE(printed.str().find("X =     7.5000"), std::string::npos) << printed.str();
-  EXPECT_NE(r.map.find("MAIN\t"), std::string::npos) << r.map;
+  EXPECT_NE(r.map.find("$$$$$$$$\t03216\t"), std::string::npos) << r.map;  // named and placed as the original loader does
   EXPECT_GT(r.emulated_s, 0.0);
 }
 

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "emulator/disasm.h"
+#include "loader/assembler.h"
 #include "loader/linker.h"
 #include "loader/sds_binary.h"
 #include "test_util.h"
@@ -159,6 +160,52 @@ TEST_F(Decks, LinkingPullsLibraryDecksAndResolvesTheirRefChains) {
   EXPECT_GE(uses, 2);
   EXPECT_EQ(r.units[2].origin, pp.origin + pow->size);
   EXPECT_NE(r.map.find("230SYS\t03210\t\t00106\t"), std::string::npos) << r.map;
+}
+
+// write_standard_binary (sds920 asm --deck): every library deck punched again reads back
+// as the same unit (words, relocation, REF chains, DEFs, size), and so does an assembled one.
+TEST_F(Decks, PunchedAgainEveryLibraryDeckReadsBackTheSame) {
+  auto d = read_standard_binary(read_file(shared("sds-software/decks/fortran/flib_corrected")), "flib");
+  ASSERT_TRUE(d.errors.empty());
+  auto a = assemble(" IDENT DEMO\n DEF DEMO,E2\n REF SQRT,EXP\nDEMO DATA 0\n BRM SQRT\n BRM EXP\n BRM SQRT\n"
+                    "E2 LDA =5\n BSS 30\n STA *-1\n BRR DEMO\n AORG 0231\n BRU E2\n END\n", "demo.s");
+  ASSERT_TRUE(a.ok()) << a.errors();
+  d.units.push_back(*a.unit);
+  for (const ObjectUnit& u : d.units) {
+    const auto b = write_standard_binary(u);
+    ASSERT_TRUE(b.ok()) << b.errors[0];
+    const auto back = read_standard_binary(b.bytes, u.name);
+    ASSERT_TRUE(back.errors.empty()) << back.errors[0];
+    ASSERT_EQ(back.units.size(), 1u);
+    const ObjectUnit& v = back.units[0];
+    EXPECT_EQ(v.name, u.name);
+    EXPECT_EQ(v.size, u.size) << u.name;
+    ASSERT_EQ(v.defs.size(), u.defs.size()) << u.name;
+    for (std::size_t k = 0; k < u.defs.size(); ++k)
+      EXPECT_TRUE(v.defs[k].name == u.defs[k].name && v.defs[k].value == u.defs[k].value) << u.name;
+    std::map<std::pair<int, Word>, const ObjectWord*> want;
+    for (const ObjectWord& w : u.words) want[{static_cast<int>(w.section), w.location}] = &w;
+    ASSERT_EQ(v.words.size(), u.words.size()) << u.name;
+    for (const ObjectWord& w : v.words) {
+      const ObjectWord& x = *want.at({static_cast<int>(w.section), w.location});
+      EXPECT_TRUE(w.value == x.value && w.reloc == x.reloc && w.external == x.external)
+          << u.name << " at " << octal(w.location, 5) << ": " << octal(w.value, 8) << " vs " << octal(x.value, 8);
+    }
+  }
+}
+
+TEST(StandardBinary, WhatTheFormatCannotCarryIsAnError) {
+  auto common = assemble(" IDENT C\nX CEQU 077600\n LDA X\n END\n", "c.s");
+  ASSERT_TRUE(common.ok());
+  auto r = write_standard_binary(*common.unit);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.errors[0].find("refers to COMMON"), std::string::npos) << r.errors[0];
+  EXPECT_TRUE(r.bytes.empty());
+  auto offset = assemble(" IDENT O\n REF F\n NOP\n BRM F+2\n END\n", "o.s");
+  ASSERT_TRUE(offset.ok());
+  r = write_standard_binary(*offset.unit);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.errors[0].find("has an offset"), std::string::npos) << r.errors[0];
 }
 
 }  // namespace
