@@ -399,13 +399,31 @@ class Assembler {
     else rel_loc_ += n, rel_max_ = std::max(rel_max_, rel_loc_);
   }
 
-  bool is_directive(const std::string& op) const {
-    static const char* kDirectives[] = {"IDENT", "AORG", "ORG", "EQU", "CEQU", "COMMON", "BSS",
-                                        "DATA", "BCD", "POPD", "DEF", "REF", "END"};
-    for (const char* d : kDirectives)
-      if (op == d) return true;
-    return false;
+  // ---------------------------------------------------------------- directives
+  // One entry per directive: what pass 1 does (symbols, sizes), what pass 2 does (words;
+  // none for the ones that only define), and whether the listing prints the location.
+  struct Directive {
+    const char* name;
+    void (Assembler::*pass1)(Line&);
+    void (Assembler::*pass2)(Line&);
+    bool listed_location;
+  };
+  static const Directive* find_directive(const std::string& op) {
+    using A = Assembler;
+    static const Directive kDirectives[] = {
+        {"IDENT", &A::ident1, nullptr, false},  {"AORG", &A::aorg1, &A::origin2, true},
+        {"ORG", &A::org1, &A::origin2, true},     {"EQU", &A::equ1, nullptr, false},
+        {"CEQU", &A::cequ1, nullptr, false},     {"COMMON", &A::common1, nullptr, false},
+        {"BSS", &A::bss1, &A::bss2, true},        {"DATA", &A::data1, &A::data2, true},
+        {"BCD", &A::bcd1, &A::bcd, true},         {"POPD", &A::popd1, nullptr, false},
+        {"DEF", &A::ref_def1, nullptr, false},   // DEF is checked in finish_unit()
+        {"REF", &A::ref_def1, nullptr, false},    {"END", &A::end1, &A::end2, true},
+    };
+    for (const Directive& d : kDirectives)
+      if (op == d.name) return &d;
+    return nullptr;
   }
+  bool is_directive(const std::string& op) const { return find_directive(op) != nullptr; }
 
   // A known absolute value in pass 1 (origins, BSS, POPD, COMMON counts).
   bool pass1_abs(Line& l, std::int64_t& out, std::int64_t lo, std::int64_t hi, const char* what) {
@@ -444,6 +462,8 @@ class Assembler {
   }
 
   // ---------------------------------------------------------------- pass 1
+  // Locations and symbols: each line's directive (directive table) or one instruction
+  // word; then the literal pool's place.
   void pass1() {
     for (Line& l : lines_) {
       if (l.blank) continue;
@@ -453,141 +473,165 @@ class Assembler {
       }
       l.abs = abs_;
       l.loc = here();
-      const std::string& op = l.op;
-      if (op.empty()) {
+      if (l.op.empty()) {
         error(l, static_cast<int>(l.label.size()) + 1, "missing opcode after label " + l.label);
         continue;
       }
-      if (op == "EQU") {
-        Value v = soft_expr(l, l.operand, l.operand_col, here(), abs_);
-        if (l.label.empty()) error(l, l.op_col, "EQU needs a label");
-        else if (v.known) define(l, l.label, 1, v);
-        else pending_.push_back(&l);
-        continue;
-      }
-      if (op == "CEQU") {
-        std::int64_t v = 0;
-        if (l.label.empty()) error(l, l.op_col, "CEQU needs a label");
-        else if (pass1_abs(l, v, 0, 077777, "COMMON address")) {
-          Value val;
-          val.v = v;
-          val.kind = Kind::Common;
-          define(l, l.label, 1, val);
-          unit_.common_names.push_back({symbol_name(l.label), static_cast<Word>(v)});
-        }
-        continue;
-      }
-      if (op == "POPD") {
-        std::int64_t v = 0;
-        if (l.label.empty()) error(l, l.op_col, "POPD needs a label (the new mnemonic)");
-        else if (pass1_abs(l, v, 0100, 0177, "programmed operator")) {
-          const std::string name = upper(l.label);
-          if (pops_.count(name)) error(l, 1, "programmed operator " + name + " defined twice");
-          else if (isa::find(name) || is_directive(name))
-            error(l, 1, name + " is already a mnemonic or directive");
-          else pops_[name] = static_cast<Word>(v);
-        }
-        continue;
-      }
-      if (op == "REF" || op == "DEF") {
-        if (!l.label.empty()) error(l, 1, op + " takes no label");
-        for (auto [name, col] : commas(l.operand, l.operand_col)) {
-          if (name.empty() || !is_alpha(name[0]) || !std::all_of(name.begin(), name.end(), is_alnum)) {
-            error(l, col, "bad name '" + std::string(name) + "' in " + op);
-            continue;
-          }
-          const std::string n = symbol_name(name);
-          if (op == "DEF") {
-            if (std::find(defs_.begin(), defs_.end(), n) == defs_.end()) defs_.push_back(n);
-            def_where_[n] = {&l, col};
-            continue;
-          }
-          Symbol& s = symbols_[n];
-          if (s.defined) error(l, col, "REF " + n + " is defined in this unit (line " + std::to_string(s.line) + ")");
-          else if (!s.is_ref) s.is_ref = true, unit_.refs.push_back(n);
-        }
-        continue;
-      }
-      if (op == "IDENT") {
-        if (!l.label.empty()) error(l, 1, "IDENT takes no label");
-        if (ident_seen_) error(l, l.op_col, "second IDENT in one unit");
-        else if (l.operand.empty()) error(l, l.op_col, "IDENT needs a name");
-        else unit_.name = upper(l.operand.substr(0, 8));
-        ident_seen_ = true;
-        continue;
-      }
-      if (op == "END") {
-        if (!l.label.empty()) define(l, l.label, 1, here_value());
-        ended_ = true;
-        pool_abs_ = abs_;
-        pool_start_ = here();
-        continue;
-      }
-      if (op == "AORG") {
-        std::int64_t v = 0;
-        if (pass1_abs(l, v, 0, 037777, "origin")) {
-          abs_ = true;
-          abs_loc_ = static_cast<Word>(v);
-        }
-        l.abs = abs_, l.loc = here();
-        define(l, l.label, 1, here_value());
-        continue;
-      }
-      if (op == "ORG") {
-        Value v = soft_expr(l, l.operand, l.operand_col, here(), abs_);
-        if (!v.known) {
-          Value e = expr(l, l.operand, l.operand_col, here(), abs_);
-          if (e.known) error(l, l.operand_col, "origin must be known when it is first read");
-        } else if (v.kind == Kind::Rel) {
-          abs_ = false;  // back to the relocatable section (an extension, docs/ASSEMBLY.md)
-          rel_loc_ = static_cast<Word>(v.v);
-        } else if (v.kind != Kind::Abs) {
-          error(l, l.operand_col, std::string("origin cannot be ") + kind_name(v.kind));
-        } else if (v.v < 0 || v.v > 037777) {
-          error(l, l.operand_col, "origin out of range 0-037777");
-        } else if (abs_) {
-          abs_loc_ = static_cast<Word>(v.v);
-        } else {
-          rel_loc_ = static_cast<Word>(v.v);
-        }
-        rel_max_ = std::max(rel_max_, rel_loc_);
-        l.abs = abs_, l.loc = here();
-        define(l, l.label, 1, here_value());
-        continue;
-      }
-      if (op == "COMMON") {
-        std::int64_t v = 0;
-        if (!l.label.empty()) error(l, 1, "COMMON takes no label");
-        if (pass1_abs(l, v, 0, 037777, "COMMON size")) unit_.common = std::max<Word>(unit_.common, static_cast<Word>(v));
-        continue;
-      }
-      define(l, l.label, 1, here_value());
-      if (op == "BSS") {
-        std::int64_t v = 0;
-        if (pass1_abs(l, v, 0, 037777, "BSS count")) advance(static_cast<Word>(v));
-        continue;
-      }
-      if (op == "DATA") {
-        advance(static_cast<Word>(commas(l.operand, l.operand_col).size()));
-        continue;
-      }
-      if (op == "BCD") {
-        int n = bcd_count(l, false);
-        advance(static_cast<Word>((std::max(n, 0) + 3) / 4));
-        continue;
-      }
-      // An instruction: one word. A literal operand gets its pool slot now.
-      std::string_view operand = l.operand;
-      if (!operand.empty() && operand[0] == '=') {
-        auto parts = commas(operand, l.operand_col);
-        std::string_view lit = parts[0].first.substr(1);
-        std::string key = literal_key(l, lit, parts[0].second + 1);
-        auto [it, fresh] = literal_index_.try_emplace(key, static_cast<int>(literals_.size()));
-        if (fresh) literals_.push_back({});
-        l.literal = it->second;
-      }
-      advance(1);
+      if (const Directive* d = find_directive(l.op)) (this->*d->pass1)(l);
+      else instruction1(l);
     }
+    pass1_end();
+  }
+
+  // label EQU e
+  void equ1(Line& l) {
+    Value v = soft_expr(l, l.operand, l.operand_col, here(), abs_);
+    if (l.label.empty()) error(l, l.op_col, "EQU needs a label");
+    else if (v.known) define(l, l.label, 1, v);
+    else pending_.push_back(&l);
+  }
+
+  // label CEQU a   (a COMMON address, 0-077777)
+  void cequ1(Line& l) {
+    std::int64_t v = 0;
+    if (l.label.empty()) error(l, l.op_col, "CEQU needs a label");
+    else if (pass1_abs(l, v, 0, 077777, "COMMON address")) {
+      Value val;
+      val.v = v;
+      val.kind = Kind::Common;
+      define(l, l.label, 1, val);
+      unit_.common_names.push_back({symbol_name(l.label), static_cast<Word>(v)});
+    }
+  }
+
+  // mnemonic POPD code   (a programmed operator, 0100-0177)
+  void popd1(Line& l) {
+    std::int64_t v = 0;
+    if (l.label.empty()) error(l, l.op_col, "POPD needs a label (the new mnemonic)");
+    else if (pass1_abs(l, v, 0100, 0177, "programmed operator")) {
+      const std::string name = upper(l.label);
+      if (pops_.count(name)) error(l, 1, "programmed operator " + name + " defined twice");
+      else if (isa::find(name) || is_directive(name)) error(l, 1, name + " is already a mnemonic or directive");
+      else pops_[name] = static_cast<Word>(v);
+    }
+  }
+
+  // REF a,b,...      DEF a,b,...
+  void ref_def1(Line& l) {
+    const std::string& op = l.op;
+    if (!l.label.empty()) error(l, 1, op + " takes no label");
+    for (auto [name, col] : commas(l.operand, l.operand_col)) {
+      if (name.empty() || !is_alpha(name[0]) || !std::all_of(name.begin(), name.end(), is_alnum)) {
+        error(l, col, "bad name '" + std::string(name) + "' in " + op);
+        continue;
+      }
+      const std::string n = symbol_name(name);
+      if (op == "DEF") {
+        if (std::find(defs_.begin(), defs_.end(), n) == defs_.end()) defs_.push_back(n);
+        def_where_[n] = {&l, col};
+        continue;
+      }
+      Symbol& s = symbols_[n];
+      if (s.defined) error(l, col, "REF " + n + " is defined in this unit (line " + std::to_string(s.line) + ")");
+      else if (!s.is_ref) s.is_ref = true, unit_.refs.push_back(n);
+    }
+  }
+
+  // IDENT name
+  void ident1(Line& l) {
+    if (!l.label.empty()) error(l, 1, "IDENT takes no label");
+    if (ident_seen_) error(l, l.op_col, "second IDENT in one unit");
+    else if (l.operand.empty()) error(l, l.op_col, "IDENT needs a name");
+    else unit_.name = upper(l.operand.substr(0, 8));
+    ident_seen_ = true;
+  }
+
+  // [label] END [start]
+  void end1(Line& l) {
+    if (!l.label.empty()) define(l, l.label, 1, here_value());
+    ended_ = true;
+    pool_abs_ = abs_;
+    pool_start_ = here();
+  }
+
+  // [label] AORG a   (the absolute section from a)
+  void aorg1(Line& l) {
+    std::int64_t v = 0;
+    if (pass1_abs(l, v, 0, 037777, "origin")) {
+      abs_ = true;
+      abs_loc_ = static_cast<Word>(v);
+    }
+    l.abs = abs_, l.loc = here();
+    define(l, l.label, 1, here_value());
+  }
+
+  // [label] ORG a   (in the current section; a relocatable a returns to that section)
+  void org1(Line& l) {
+    Value v = soft_expr(l, l.operand, l.operand_col, here(), abs_);
+    if (!v.known) {
+      Value e = expr(l, l.operand, l.operand_col, here(), abs_);
+      if (e.known) error(l, l.operand_col, "origin must be known when it is first read");
+    } else if (v.kind == Kind::Rel) {
+      abs_ = false;  // back to the relocatable section (an extension, docs/ASSEMBLY.md)
+      rel_loc_ = static_cast<Word>(v.v);
+    } else if (v.kind != Kind::Abs) {
+      error(l, l.operand_col, std::string("origin cannot be ") + kind_name(v.kind));
+    } else if (v.v < 0 || v.v > 037777) {
+      error(l, l.operand_col, "origin out of range 0-037777");
+    } else if (abs_) {
+      abs_loc_ = static_cast<Word>(v.v);
+    } else {
+      rel_loc_ = static_cast<Word>(v.v);
+    }
+    rel_max_ = std::max(rel_max_, rel_loc_);
+    l.abs = abs_, l.loc = here();
+    define(l, l.label, 1, here_value());
+  }
+
+  // COMMON n   (words of COMMON this unit uses)
+  void common1(Line& l) {
+    std::int64_t v = 0;
+    if (!l.label.empty()) error(l, 1, "COMMON takes no label");
+    if (pass1_abs(l, v, 0, 037777, "COMMON size")) unit_.common = std::max<Word>(unit_.common, static_cast<Word>(v));
+  }
+
+  // [label] BSS n
+  void bss1(Line& l) {
+    define(l, l.label, 1, here_value());
+    std::int64_t v = 0;
+    if (pass1_abs(l, v, 0, 037777, "BSS count")) advance(static_cast<Word>(v));
+  }
+
+  // [label] DATA e1,e2,...
+  void data1(Line& l) {
+    define(l, l.label, 1, here_value());
+    advance(static_cast<Word>(commas(l.operand, l.operand_col).size()));
+  }
+
+  // [label] BCD n,text
+  void bcd1(Line& l) {
+    define(l, l.label, 1, here_value());
+    int n = bcd_count(l, false);
+    advance(static_cast<Word>((std::max(n, 0) + 3) / 4));
+  }
+
+  // [label] instruction: one word. A literal operand gets its pool slot now.
+  void instruction1(Line& l) {
+    define(l, l.label, 1, here_value());
+    std::string_view operand = l.operand;
+    if (!operand.empty() && operand[0] == '=') {
+      auto parts = commas(operand, l.operand_col);
+      std::string_view lit = parts[0].first.substr(1);
+      std::string key = literal_key(l, lit, parts[0].second + 1);
+      auto [it, fresh] = literal_index_.try_emplace(key, static_cast<int>(literals_.size()));
+      if (fresh) literals_.push_back({});
+      l.literal = it->second;
+    }
+    advance(1);
+  }
+
+  // A missing END; the literal pool follows the last word, in the section current at END.
+  void pass1_end() {
     if (!ended_) {
       Line end;
       end.no = static_cast<int>(lines_.size());
@@ -597,7 +641,6 @@ class Assembler {
       pool_abs_ = abs_;
       pool_start_ = here();
     }
-    // The literal pool follows the last word, in the section current at END.
     abs_ = pool_abs_;
     if (abs_) abs_loc_ = pool_start_;
     else rel_loc_ = pool_start_;
@@ -699,50 +742,9 @@ class Assembler {
     ended_ = false;
     for (auto& lit : literals_) lit = Value{};
     for (Line& l : lines_) {
-      if (l.blank || ended_) continue;
-      const std::string& op = l.op;
-      if (op.empty()) continue;
-      if (op == "EQU" || op == "CEQU" || op == "POPD" || op == "REF" || op == "COMMON") continue;
-      if (op == "IDENT") continue;
-      if (op == "DEF") continue;  // checked in finish_unit()
-      if (op == "AORG" || op == "ORG") {
-        abs_ = l.abs;
-        if (abs_) abs_loc_ = l.loc;
-        else rel_loc_ = l.loc;
-        continue;
-      }
-      if (op == "END") {
-        ended_ = true;
-        if (!l.operand.empty()) {
-          Value v = expr(l, l.operand, l.operand_col, here(), abs_);
-          if (v.known) {
-            if (v.kind == Kind::Common) error(l, l.operand_col, "a start address cannot be COMMON");
-            else if (v.v < -040000 || v.v > 037777) error(l, l.operand_col, "start address out of range");
-            else
-              unit_.start = StartAddress{v.kind == Kind::Abs ? Reloc::None : v.kind == Kind::Rel ? Reloc::Relative : Reloc::External,
-                                         static_cast<Word>(v.v) & kAddrMask, v.ext};
-          }
-        }
-        continue;
-      }
-      if (op == "BSS") {
-        for (Word n = 0, c = static_cast<Word>(std::max<std::int64_t>(0, bss_count(l))); n < c; ++n)
-          emit(l, 0, Reloc::None);
-        continue;
-      }
-      if (op == "DATA") {
-        for (auto [item, col] : commas(l.operand, l.operand_col)) {
-          if (item.empty()) {
-            error(l, col, "empty DATA item");
-            emit(l, 0, Reloc::None);
-            continue;
-          }
-          data_word(l, col, expr(l, item, col, here(), abs_));
-        }
-        continue;
-      }
-      if (op == "BCD") {
-        bcd(l);
+      if (l.blank || ended_ || l.op.empty()) continue;
+      if (const Directive* d = find_directive(l.op)) {
+        if (d->pass2) (this->*d->pass2)(l);
         continue;
       }
       instruction(l);
@@ -766,6 +768,43 @@ class Assembler {
     }
     pool_lines_ = pool.out;
     finish_unit();
+  }
+
+  // AORG, ORG: the section and location pass 1 found
+  void origin2(Line& l) {
+    abs_ = l.abs;
+    if (abs_) abs_loc_ = l.loc;
+    else rel_loc_ = l.loc;
+  }
+
+  // END [start]
+  void end2(Line& l) {
+    ended_ = true;
+    if (l.operand.empty()) return;
+    Value v = expr(l, l.operand, l.operand_col, here(), abs_);
+    if (!v.known) return;
+    if (v.kind == Kind::Common) error(l, l.operand_col, "a start address cannot be COMMON");
+    else if (v.v < -040000 || v.v > 037777) error(l, l.operand_col, "start address out of range");
+    else
+      unit_.start = StartAddress{v.kind == Kind::Abs ? Reloc::None : v.kind == Kind::Rel ? Reloc::Relative : Reloc::External,
+                                 static_cast<Word>(v.v) & kAddrMask, v.ext};
+  }
+
+  // BSS n: n zero words
+  void bss2(Line& l) {
+    for (Word n = 0, c = static_cast<Word>(std::max<std::int64_t>(0, bss_count(l))); n < c; ++n) emit(l, 0, Reloc::None);
+  }
+
+  // DATA e1,e2,...
+  void data2(Line& l) {
+    for (auto [item, col] : commas(l.operand, l.operand_col)) {
+      if (item.empty()) {
+        error(l, col, "empty DATA item");
+        emit(l, 0, Reloc::None);
+        continue;
+      }
+      data_word(l, col, expr(l, item, col, here(), abs_));
+    }
   }
 
   std::int64_t bss_count(Line& l) {
@@ -924,8 +963,8 @@ class Assembler {
       std::snprintf(buf, sizeof buf, "%5d  ", l.no);
       o << buf;
       if (l.out.empty()) {
-        const bool show_loc = !l.blank && !l.op.empty() && l.op != "EQU" && l.op != "CEQU" && l.op != "POPD" &&
-                              l.op != "REF" && l.op != "DEF" && l.op != "IDENT" && l.op != "COMMON";
+        const Directive* d = find_directive(l.op);
+        const bool show_loc = !l.blank && !l.op.empty() && (!d || d->listed_location);
         o << (show_loc ? octal(l.loc, 5) + (l.abs ? "A" : " ") + "           " : std::string(17, ' '));
       } else {
         o << word_text(l.out[0]);
