@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "loader/digitek_deck.h"
+#include "emulator/text.h"
 #include "loader/object.h"
 #include "loader/sds_binary.h"
 
@@ -103,14 +104,9 @@ inline std::optional<std::size_t> parse_memory(std::string s) {
 }
 
 inline std::optional<Word> parse_octal(const std::string& s) {
-  if (s.empty()) return std::nullopt;
-  Word v = 0;
-  for (char c : s) {
-    if (c < '0' || c > '7') return std::nullopt;
-    v = v * 8 + static_cast<Word>(c - '0');
-    if (v > kAddrMask) return std::nullopt;
-  }
-  return v;
+  const auto v = text::parse_octal(s);
+  if (!v || *v > kAddrMask) return std::nullopt;
+  return static_cast<Word>(*v);
 }
 
 }  // namespace sds::app

@@ -10,14 +10,12 @@
 #include <sstream>
 
 #include "emulator/disasm.h"
+#include "emulator/text.h"
 
 namespace sds {
 namespace {
 
-std::string upper(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return s;
-}
+using text::upper;
 
 std::vector<std::string> split_words(const std::string& line) {
   std::vector<std::string> w;
@@ -27,15 +25,13 @@ std::vector<std::string> split_words(const std::string& line) {
 }
 
 bool parse_octal(const std::string& s, std::uint64_t& v) {
-  if (s.empty()) return false;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v, 8);
-  return ec == std::errc() && p == s.data() + s.size();
+  const auto r = text::parse_octal(s);
+  return r ? (v = *r, true) : false;
 }
 
 bool parse_decimal(const std::string& s, std::uint64_t& v) {
-  if (s.empty()) return false;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v, 10);
-  return ec == std::errc() && p == s.data() + s.size();
+  const auto r = text::parse_decimal(s);
+  return r ? (v = *r, true) : false;
 }
 
 std::string join(const std::vector<std::string>& w, std::size_t from) {

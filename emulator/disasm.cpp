@@ -1,35 +1,23 @@
 // disasm.cpp — see disasm.h.
 #include "emulator/disasm.h"
 
+#include "emulator/text.h"
+
 #include <cctype>
 #include <charconv>
 
 namespace sds {
 namespace {
 
-std::string oct(Word v) {
-  char buf[12];
-  int i = 12;
-  do buf[--i] = char('0' + (v & 7)), v >>= 3; while (v);
-  return std::string(buf + i, buf + 12);
-}
-
-std::string upper(std::string_view s) {
-  std::string r(s);
-  for (char& c : r) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return r;
-}
+std::string oct(Word v) { return text::octal_digits(v); }
+using text::trim;
+using text::upper;
 
 bool parse_octal(std::string_view s, Word& v) {
-  if (s.empty()) return false;
-  auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v, 8);
-  return ec == std::errc() && p == s.data() + s.size();
-}
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
+  const auto r = text::parse_octal(s);
+  if (!r || *r > 0xFFFFFFFFu) return false;
+  v = static_cast<Word>(*r);
+  return true;
 }
 
 }  // namespace

@@ -6,13 +6,12 @@
 #include <csignal>
 #include <ostream>
 
+#include "emulator/text.h"
+
 namespace sds {
 namespace {
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using text::lower;
 
 std::vector<std::string> split_commas(const std::string& s) {
   std::vector<std::string> out;

@@ -12,15 +12,12 @@
 #include <sstream>
 #include <thread>
 
+#include "emulator/text.h"
+
 namespace sds {
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return {};
-  const auto b = s.find_last_not_of(" \t\r");
-  return s.substr(a, b - a + 1);
-}
+std::string trim(const std::string& s) { return std::string(text::trim(s)); }
 
 // Text after the keyword: "..." (quotes removed, \r \n \" \\ escapes) or the bare rest.
 bool quoted(const std::string& rest, std::string& out) {

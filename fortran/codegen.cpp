@@ -16,6 +16,7 @@
 
 #include "emulator/arith.h"
 #include "emulator/isa.h"
+#include "emulator/text.h"
 #include "fortran/runtime_abi.h"
 #include "loader/charset.h"
 
@@ -112,11 +113,7 @@ using K = Stmt::Kind;
 using RK = Expr::RefKind;
 using loader::DigitekArea;
 
-std::string oct(std::uint32_t v) {
-  char b[16];
-  std::snprintf(b, sizeof b, "0%o", v);
-  return b;
-}
+std::string oct(std::uint32_t v) { return "0" + text::octal_digits(v); }  // as C's "0%o": 0 is 00
 
 ExprPtr clone(const Expr& e) {
   auto c = std::make_unique<Expr>();

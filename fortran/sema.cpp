@@ -9,6 +9,7 @@
 #include <functional>
 #include <set>
 
+#include "emulator/word.h"
 #include "fortran/runtime_abi.h"
 
 namespace sds::fortran {
@@ -590,11 +591,7 @@ Layout layout(const Sema& sema, int scratch_words, const std::vector<const Symbo
 }
 
 namespace {
-std::string oct5(std::uint32_t v) {
-  char b[16];
-  std::snprintf(b, sizeof b, "%05o", v & 077777);
-  return b;
-}
+std::string oct5(std::uint32_t v) { return octal(v & 077777, 5); }
 std::string pad8(const std::string& s) { return s.size() >= 8 ? s : s + std::string(8 - s.size(), ' '); }
 void table(std::string& out, const std::vector<std::string>& entries, std::size_t per_line) {
   // `per_line` entries a line, two blanks apart, as the original typed them (goldens S1, S4)

@@ -19,6 +19,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "emulator/text.h"
 #include "fortran/go.h"
 #include "model/plots.h"
 #include "listings/session.h"
@@ -350,8 +351,7 @@ FiguresResult make_figures(const FiguresOptions& o) {
     std::set<std::string> wanted;
     const std::vector<std::string> all = figure_numbers();
     for (const std::string& n : o.only) {
-      std::string u = n;
-      for (char& c : u) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      const std::string u = text::upper(n);
       if (std::find(all.begin(), all.end(), u) == all.end())
         throw std::invalid_argument("unknown figure " + n + " (the memo has E1 to E12)");
       wanted.insert(u);

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "emulator/isa.h"
+#include "emulator/text.h"
 #include "loader/charset.h"
 
 namespace sds::loader {
@@ -71,11 +72,7 @@ struct Line {
   std::vector<Emitted> out;
 };
 
-std::string upper(std::string_view s) {
-  std::string r(s);
-  for (char& c : r) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return r;
-}
+using text::upper;
 
 bool is_blank(char c) { return c == ' ' || c == '\t'; }
 bool is_alpha(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0; }
@@ -447,12 +444,7 @@ class Assembler {
     return true;
   }
 
-  static std::string octal_text(std::int64_t v) {
-    if (v < 0) return "-" + octal_text(-v);
-    std::string s = v ? "" : "0";
-    for (; v; v >>= 3) s.insert(s.begin(), char('0' + (v & 7)));
-    return s.size() > 1 || s != "0" ? "0" + s : s;
-  }
+  static std::string octal_text(std::int64_t v) { return text::octal_number(v); }
 
   // Literal key: the value if it is known in pass 1, else the text.
   std::string literal_key(const Line& l, std::string_view text, int col) {

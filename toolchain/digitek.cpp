@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "emulator/machine.h"
+#include "emulator/text.h"
 
 namespace fs = std::filesystem;
 
@@ -175,9 +176,7 @@ std::vector<DigitekMapLine> parse_digitek_map(const std::string& typed) {
   bool in_map = false;
   auto field = [](const std::string& l, std::size_t end, std::size_t width) {
     if (l.size() < end - width) return std::string();
-    std::string f = l.substr(end - width, width);
-    const auto a = f.find_first_not_of(' '), b = f.find_last_not_of(' ');
-    return a == std::string::npos ? std::string() : f.substr(a, b - a + 1);
+    return std::string(text::trim(l.substr(end - width, width)));
   };
   auto oct = [](const std::string& s) { return static_cast<Word>(std::stoul(s, nullptr, 8)); };
   while (std::getline(in, line)) {
