@@ -29,3 +29,10 @@ if(TARGET sds_loader)
     SOURCES go_test.cpp
     LIBS sds_fortran sds_loader sds_emulator)
 endif()
+
+# Our run-time beside the 1965 system of ../shared/sds-software (frun.bo, flib_corrected).
+if(TARGET sds_loader)
+  sds_add_test(test_original
+    SOURCES original_test.cpp
+    LIBS sds_fortran sds_loader sds_emulator)
+endif()

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "emulator/cpu.h"
+#include "emulator/machine.h"
 #include "fortran/float39.h"
 #include "fortran/runtime_abi.h"
 #include "loader/assembler.h"
@@ -36,8 +37,10 @@ struct PopResult {
   Word a = 0, b = 0, x = 0;
   Real39 value;       // A:B as a REAL
   bool indicator = false;
+  bool ov = false;    // the overflow flip-flop after the return
   Cycle cycles = 0;   // from the POP word to its return, HLT excluded
   StopReason stop = StopReason::None;
+  Word halt_at = 0;   // P after the HLT that ended the run
 };
 
 // The arithmetic half of the run-time: the POPs, the library functions (one deck each,
@@ -48,34 +51,26 @@ inline std::vector<std::string> arithmetic_units() {
           "mathmod.s",  "mathsign.s", "mathisgn.s", "mathpow.s"};
 }
 
-class Harness {
+// Runs POPs and library calls on a loaded 920: the operand cells, the POP word or the
+// calling sequence and a HLT are written at `program`/`operand`, A, B, X set, and the
+// CPU run to the HLT. Shared by Harness (our run-time) and OriginalSystem (the 1965 one,
+// tests/fortran/original_harness.h), so both are driven and timed alike.
+class PopDriver {
  public:
   static constexpr Word kProgram = 016000;  // POP word, then HLT
   static constexpr Word kOperand = 016100;  // operand cells
 
-  explicit Harness(std::vector<std::string> units = {"fp.s"}, CpuConfig cfg = CpuConfig::sds920()) : cpu_(cfg) {
-    std::vector<loader::ObjectUnit> objs;
-    for (const std::string& u : units) {
-      const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + u;
-      auto r = loader::assemble(read_source(path), path);
-      if (!r.ok()) throw std::runtime_error(r.errors());
-      objs.push_back(*r.unit);
-    }
-    loader::LinkResult l = loader::link(objs, {});
-    for (const std::string& e : l.errors) throw std::runtime_error("link: " + e);
-    loader::load_image(l.image, cpu_);
-    entries_ = l.entries;
-    first_free_ = l.first_free;
-    if (first_free_ > kProgram) throw std::runtime_error("run-time overlaps the test program area");
-  }
+  PopDriver(Cpu& cpu, std::map<std::string, Word> entries) : cpu_(cpu), entries_(std::move(entries)) {}
+  virtual ~PopDriver() = default;
+  PopDriver(const PopDriver&) = delete;
+  PopDriver& operator=(const PopDriver&) = delete;
 
   Word entry(const std::string& name) const {
     auto it = entries_.find(name);
     if (it == entries_.end()) throw std::runtime_error(name + ": not defined by the run-time");
     return it->second;
   }
-  Word first_free() const { return first_free_; }
-
+  bool has(const std::string& name) const { return entries_.count(name) != 0; }
   Cpu& cpu() { return cpu_; }
 
   // Runs POP `name` (fortran/runtime_abi.h) with A:B = `acc`, X = `x`, the operand cells
@@ -92,16 +87,7 @@ class Harness {
     r.a = a_override != ~Word{0} ? a_override : acc.hi();
     r.b = acc.lo();
     r.x = x;
-    r.p = kProgram;
-    r.ov = false;
-    const Cycle c0 = cpu_.cycles();
-    PopResult out;
-    out.stop = cpu_.run(100000).reason;
-    out.cycles = cpu_.cycles() - c0 - 1;  // the HLT's own cycle
-    out.a = r.a, out.b = r.b, out.x = r.x;
-    out.value = Real39::from_words(r.b, r.a);
-    out.indicator = cpu_.memory().read(abi::kOverflowFlag) != 0;
-    return out;
+    return finish(100000, false);
   }
   PopResult pop(std::string_view name, Real39 acc, Real39 y, Word x = 0) {
     return pop(name, acc, std::vector<Word>{y.lo(), y.hi()}, x);
@@ -110,12 +96,16 @@ class Harness {
 
   // Calls library routine `entry` (BRM entry) as compiled code does: FFA/XFA for the
   // first actual, FNA/XNA for the rest (kOperand + 2i), then the value in A (A:B).
+  // `x` is X at the call (the caller's index register, which the routine must keep).
   struct Arg {
     bool real;
     Real39 r;
     std::int32_t i;
   };
-  PopResult call(const std::string& name, const std::vector<Arg>& args) {
+  PopResult call(const std::string& name, const std::vector<Arg>& args, Word x = 0) {
+    return call_at(entry(name), args, x);
+  }
+  PopResult call_at(Word entry_address, const std::vector<Arg>& args, Word x = 0) {
     Word at = kProgram;
     for (std::size_t k = 0; k < args.size(); ++k) {
       const Word cell = kOperand + 2 * static_cast<Word>(k);
@@ -129,28 +119,84 @@ class Harness {
       const char* pop = k == 0 ? (a.real ? "FFA" : "XFA") : (a.real ? "FNA" : "XNA");
       cpu_.memory().write(at++, (abi::find_pop(pop)->code << 15) | cell);
     }
-    cpu_.memory().write(at++, 04300000 | entry(name));  // BRM entry
-    cpu_.memory().write(at, 0);                          // HLT
+    cpu_.memory().write(at++, 04300000 | entry_address);  // BRM entry
+    cpu_.memory().write(at, 0);                            // HLT
     cpu_.memory().write(abi::kOverflowFlag, 0);
     Registers& r = cpu_.regs();
-    r.a = r.b = r.x = 0;
-    r.p = kProgram;
-    r.ov = false;
-    const Cycle c0 = cpu_.cycles();
-    PopResult out;
-    out.stop = cpu_.run(1000000).reason;
-    out.cycles = cpu_.cycles() - c0 - 1;
-    out.a = r.a, out.b = r.b, out.x = r.x;
-    out.value = Real39::from_words(r.b, r.a);
-    out.indicator = cpu_.memory().read(abi::kOverflowFlag) != 0;
-    return out;
+    r.a = r.b = 0;
+    r.x = x;
+    return finish(1000000, true);
   }
   static Arg real(Real39 v) { return {true, v, 0}; }
   static Arg integer(std::int32_t v) { return {false, Real39(), v}; }
 
+ protected:
+  std::map<std::string, Word>& entries() { return entries_; }
+  // Runs the CPU from P for at most `budget` instructions (a machine with devices
+  // overrides it, to serve them).
+  virtual Stop run_cpu(std::uint64_t budget) { return cpu_.run(budget); }
+
  private:
-  Cpu cpu_;
+  // POPs do no I/O: the bare CPU runs them; library calls may type (run_cpu).
+  PopResult finish(std::uint64_t budget, bool may_type) {
+    Registers& r = cpu_.regs();
+    r.p = kProgram;
+    r.ov = false;
+    const Cycle c0 = cpu_.cycles();
+    PopResult out;
+    out.stop = (may_type ? run_cpu(budget) : cpu_.run(budget)).reason;
+    out.cycles = cpu_.cycles() - c0 - 1;  // the HLT's own cycle
+    out.a = r.a, out.b = r.b, out.x = r.x;
+    out.value = Real39::from_words(r.b, r.a);
+    out.indicator = cpu_.memory().read(abi::kOverflowFlag) != 0;
+    out.ov = r.ov;
+    out.halt_at = r.p;
+    return out;
+  }
+
+  Cpu& cpu_;
   std::map<std::string, Word> entries_;
+};
+
+// Our run-time's units (fortran/runtime/*.s), assembled, linked on their own (with any
+// `extra` units, e.g. decks of the 1965 library) and loaded into a bare Cpu, or, with
+// `devices`, into a Machine whose typewriter types the run-time's messages (`paper()`).
+inline loader::ObjectUnit assemble_unit(const std::string& file) {
+  const std::string path = std::string(SDS_SOURCE_DIR) + "/fortran/runtime/" + file;
+  auto r = loader::assemble(read_source(path), path);
+  if (!r.ok()) throw std::runtime_error(r.errors());
+  return *r.unit;
+}
+
+struct OwnMachine {
+  OwnMachine(CpuConfig cfg, bool devices) : m(paper_, err_, cfg), devices(devices) {}
+  std::ostringstream paper_, err_;
+  Machine m;
+  bool devices;
+};
+class Harness : private OwnMachine, public PopDriver {
+ public:
+  explicit Harness(std::vector<std::string> units = {"fp.s"}, CpuConfig cfg = CpuConfig::sds920(),
+                   bool devices = false, const std::vector<loader::ObjectUnit>& extra = {})
+      : OwnMachine(cfg, devices), PopDriver(m.cpu(), {}) {
+    std::vector<loader::ObjectUnit> objs;
+    for (const std::string& u : units) objs.push_back(assemble_unit(u));
+    for (const loader::ObjectUnit& u : extra) objs.push_back(u);
+    loader::LinkResult l = loader::link(objs, {});
+    for (const std::string& e : l.errors) throw std::runtime_error("link: " + e);
+    loader::load_image(l.image, m.cpu());
+    entries() = l.entries;
+    first_free_ = l.first_free;
+    if (first_free_ > kProgram) throw std::runtime_error("run-time overlaps the test program area");
+  }
+  Word first_free() const { return first_free_; }
+  std::string paper() const { return paper_.str(); }
+  Machine& machine() { return m; }
+
+ protected:
+  Stop run_cpu(std::uint64_t budget) override { return devices ? m.run(0, budget) : m.cpu().run(budget); }
+
+ private:
   Word first_free_ = 0;
 };
 
