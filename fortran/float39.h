@@ -1,91 +1,85 @@
-// float39.h — the SDS 920 FORTRAN II REAL, bit-exact twin of the run-time's POPs.
+// float39.h — the SDS 920 FORTRAN II REAL, bit-exact twin of the run-time's POPs and
+// library functions, which are those of the surviving 1965 system: the 1963 run-time's
+// POPs (frun.bo, "RT63", repaired as ../shared/reference/rt63-arithmetic.md says) and the
+// 1965-66 library's functions (flib_corrected).
 //
 //   Real39 x = 1.5;                       // words {01, 030000000}: low (exponent) first
 //   Real39 y = Real39::from_words(02, 024000000);         // 2.5
 //   (x * y).words()  == {00000002, 036000000}            // 3.75 (exact, so no bits lost)
+//   (Real39(1.0) - Real39(3.0)).words() == {01, 040000000}  // -2.0 as -1.0 * 2^1 (NOD)
 //   parse_real("1.0E-5")->hi() == 024761326              // fortran2.md §4.2, truncated
 //   (Real39(1.0) / Real39(3.0)).words() == {025252777, 025252525}  // truncated 1/3
 //   format_f(Real39(60.0), 12, 6)  == "   60.000000"     // the memo's typeouts (App. E)
-//   format_f(Real39(0.3), 10, 4)   == "    0.3000"
+//   sqrt(Real39(2.0)).words() == {046376001, 026501171}  // the 1965 library's SQRT
 //
 // Format (fortran2.md §4.2): a 39-bit two's-complement fraction F (binary point after the
 // sign) and a 9-bit two's-complement exponent E, value F * 2^E. The HIGH word (sign + 23
 // fraction bits) is register A and memory word n+1; the LOW word (fraction bits 24-38 in
 // its bits 0-14, E in bits 15-23) is register B and memory word n. Zero is all bits 0.
-// Every non-zero result is normalised: 0.5 <= |F| < 1, so a negative F lies in (-1, -0.5]
-// (a fraction of -1.0 is turned into -0.5 * 2^(E+1), as RT63's multiply does).
+// Results are normalised as the 920's NOD leaves them: 0.5 <= F < 1, or -1 <= F < -0.5,
+// so a negative power of two comes out as a fraction of -1.0 (-0.5 is -1.0 * 2^-1) where
+// the compiler writes -0.5 * 2^e (Real39(double)); both forms are the same value.
 //
-// THE ALGORITHMS (designed once, implemented here and in fortran/runtime/fp.s; each
-// step is what one or two 920 instructions compute, so both give identical bits):
-//   f  = 39-bit fraction as an integer (units 2^-38), e = exponent; "48-bit form" of f
-//   is f * 2^9, the A:B register image with the exponent field cleared.
-//   NORMALISE(P, e): P a 48-bit signed value. P == 0 -> zero. Otherwise shift P left
-//     while bits 0 and 1 agree (NOD), e -= shifts; f = P >> 9 (the exponent field is
-//     cleared, i.e. truncation towards -inf); f == -1.0 -> -0.5, e += 1; e > 255 ->
-//     OVERFLOW (indicator 017 set, result = largest magnitude with the sign of f:
-//     F = +-(1 - 2^-38), E = 255); e < -256 -> 0 (underflow, silent).
-//   FLA  x + y: a zero operand returns the other. Let ex >= ey (swap), d = min(ex-ey,
-//     48). Both 48-bit forms are halved (RSH 1, exact: 9 spare bits), y's is shifted
-//     right d more (RSH: what leaves bit 47 is lost, a negative y leaves ones), the two
-//     are added double-length (the low words' carry by ADD into X bit 0, then ADC, as
-//     the 1963 run-time does), NORMALISE(sum, ex + 1). Net effect: the sum to 2^-47 of
-//     x's scale, then truncated once, so cancellation (m - 1.0) is exact.
-//   FLS  x - y = x + FLN(y).
-//   FLN  -x: exact (39-bit two's complement); a normalised value stays normalised.
-//   FLM  x * y: on magnitudes, sign applied at the end (truncation towards zero).
-//     xh, yh = high words; xl, yl = low fraction bits as positive words (bits 1-15).
-//     P = MUL(xh,yh) + 2*(A(MUL(xh,yl)) + A(MUL(xl,yh)))   (A() = the high word of the
-//     920's product; the AL*ML product is dropped), NORMALISE(P, ex + ey), negate.
-//     (fp.s forms the halved P = xh*yh + A(..) + A(..) with NORMALISE(., ex + ey + 1):
-//     the same bits, as P is even.)
-//   FLD  x / y: y == 0 -> OVERFLOW (the memo divides by a zero PERIOD and goes on);
-//     x == 0 -> 0. On magnitudes: N = 48-bit form of x halved; q,r = DIV(N, yh);
-//     t = r - A(MUL(q, yl)), in (-2^23, 2^23); q2 = DIV((t:0)/2, yh) (halved so that DIV
-//     cannot overflow); P = q*2^24 + 4*q2 (double-length, borrow/carry into q),
-//     NORMALISE(P, ex - ey + 1), negate. This is RT63's Q + (R - Q*ML)/MH.
-//   FLOAT i: NORMALISE(i * 2^24, 23) — exact.  FIX x: truncation towards zero; |x| < 1
-//     -> 0; E > 23 -> OVERFLOW, result 037777777 or 040000000.
-//   Decimal input (parse_real, the run-time's 236SYS): digits accumulate as v = v*10 +
-//     FLOAT(digit) (exact up to 11 significant digits; later digits only move the
-//     decimal exponent); then v * 10^p or v / 10^-p, 10^n being the FLM product of the
-//     table 10^1, 10^2, 10^4, ..., 10^64 (truncated words, exact up to 10^16) over the
-//     bits of n, in increasing order.
+// THE POPS (tests/fortran/original_test.cpp holds fortran/runtime/fp.s to RT63's on
+// 100,000 operand pairs each; runtime_test.cpp holds this twin to fp.s). P = a 48-bit A:B
+// image (the fraction * 2^9, exponent field clear), e the exponent:
+//   FLA/FLS  a zero operand is one whose high word is 0. The image of the operand with the
+//     smaller exponent is shifted right by the difference (39 places for 64 or more), its
+//     bits below 2^-38 cleared (towards minus infinity); the sum or difference with the
+//     other image is exact. If it overflowed 48 bits it is halved with its true sign and
+//     e + 1; otherwise NOD (up to 38 places; zero gets exponent 0). FLS subtracts after
+//     the alignment, so x - y is not x + (-y).
+//   FLM  P = MUL(XH, YH) + 4 * (A(MUL(XL', YH)) + A(MUL(YL', XH))): XL', YL' the low
+//     fraction words shifted right 2 logically ("FORCE +"), A() the high word of the 920's
+//     product; XL*YL dropped. e = ex + ey, NOD up to 4 places. A product high word of 0 or
+//     -1.0 with no low fraction bits is not normalised: 0 as it is, -1.0 rotated right 1.
+//   FLD  Q, R = DIV((X's image)/4, YH) (a DIV overflow, y = 0 among them: OVERFLOW with
+//     the quotient's sign); q2 = DIV(R/2 - Q*YL' double length, YH); P = Q*2^24 + 4*q2,
+//     e = ex - ey + 2, NOD 4.
+//   FLN  exact; -(-1.0 * 2^e) = 0.5 * 2^(e+1). FLOAT: NOD up to 23 from exponent 23 (-2^k
+//     gives a fraction of -1.0). FIX: the magnitude (by FLN) shifted right 23 - e, the
+//     sign put back; e < 0 or e > 23 gives 0, no indicator.
+//   RANGE after NOD (FLM, FLD, FLN: e > 255 or e < -256; FLA/FLS: e < -256, or e + 1 > 255
+//     for a halved sum): the exponent's low 9 bits are what decides: a field of -256..-2
+//     is OVERFLOW (indicator 017 = 040000000; the largest magnitude of the sign: F = 1 -
+//     2^-38, or F = -1.0, E = 255), any other 0 (so a quotient exponent of 511 or more
+//     comes out 0).
+//   DPM  A:B times a memory pair as 48-bit fractions, the high 48 bits (as FLM's formula,
+//     without the exponents); XMP the low 24 bits of the product; XDV the 920's DIV of A
+//     (by zero: its overflow result, OV on).
+//
+// THE LIBRARY (fortran/runtime/math*.s; each function's comment in float39.cpp): SQRT,
+// EXP, ALOG, SIN, COS, ATAN and ** (230SYS) in fixed point on MUL, DIV and DPM, step for
+// step the 1965-66 decks (a register model, Regs in float39.cpp, executes each step as
+// the 920 does). Errors type a message (library_errors()) and go on: SQRT of a negative
+// gives SQRT(-x); ALOG of x <= 0 gives 0; EXP beyond 2^255 the largest value; 0**0 1.0;
+// a negative base with a non-integral exponent (-x)**y. None sets the indicator.
+//
+// DECIMAL CONVERSION (parse_real, format_f, format_e: the run-time's 236SYS and the F, E
+// output of conv.s) is this project's own, built on the POPs above: the 1965-66 run-time's
+// conversions are lost (its deck is truncated; RT63's I/O does not fit the 1965 library).
+//   Decimal input: digits accumulate as v = v*10 + FLOAT(digit) (exact up to 11
+//     significant digits; later digits only move the decimal exponent); then v * 10^p or
+//     v / 10^-p by FLM/FLD, 10^n being the FLM product of the table 10^1, 10^2, 10^4, ...,
+//     10^64 (truncated words, exact up to 10^16) over the bits of n, in increasing order.
+//     So a keyed 725.1699 is FLD(7251699.0, 10^4), truncated: 0.97 units of bit 39 below
+//     725.1699 (words 064417012 026522557), where a conversion to nearest gives one unit
+//     more (0.03 above: 064420012 026522557).
 //   F output: t = |x| * 10^d + 0.5; hi = FIX(t / 10^6); lo = FIX(t - FLOAT(hi)*10^6)
 //     (lo >= 10^6 -> lo -= 10^6, hi += 1); the digits of hi and lo (6 digits), the point
 //     inserted d digits from the right, at least one digit before it, '-' if x < 0,
 //     right-justified in w. E output: |x| = m * 10^p, 0.1 <= m < 1 (p estimated from the
 //     binary exponent, then corrected by one FLM/FLD by 10), t = m * 10^d + 0.5 (10^d
 //     -> p += 1), then `0.` d digits, `E`, blank or `-`, two digits.
-//   SQRT, SIN, COS, ATAN: sequences of the operations above with the constants in
-//     float39.cpp (kConst...), see each function's comment there.
-//   EXP, ALOG: fixed point on the 920's MUL/DIV, as 1965 libraries were written (FLM and
-//     FLA cost ~1.4 and ~1 ms, MUL 32 us). Values are 48-bit A:B fractions or word pairs
-//     H*2^-23 + L*2^-44 (L a signed word: pairs add word by word, no carries; LDA L; CLB;
-//     RSH 21; ADD H joins one). A pair times a pair is MUL(H,H) exactly plus the high
-//     words of the two cross MULs; L of MUL(H,H) is its B shifted right 3 (RCY 3 with B
-//     clear: a logical shift). EXP: n = nearest(x log2 e) from x's high word (to 1E-4);
-//     r*2^47 = x*2^47 - n*ln2*2^47 modulo 2^48 (exact: the high bits cancel); exp(r)/2
-//     by an economized degree-8 polynomial, rounded, * 2^(n+1). ALOG: y = m-1 or 2m-1,
-//     normalised, z = y/(2+y) by two DIVs, ln m = 2z(1 + T(z^2)) (T degree 5), + e*ln2 at
-//     e's scale, NORMALISE. Step for step in float39.cpp exp()/log(); 230SYS's ** is
-//     EXP(y * ALOG(x)) with one FLM.
 //
-// Known inaccuracies (choices where the 1965 run-time is not known, fortran2.md §11):
-//  - the exact instruction sequences of RT63 were not available; these algorithms follow
-//    its description (truncation, no AL*ML term, Q + (R-Q*ML)/MH) but may differ in the
-//    last bit from the 1965 code; add truncates towards -inf, mul/div towards zero;
-//  - FLA of x and a tiny negative y (exponents 39..511 apart) gives x less one unit
-//    (the truncated sum), not x;
-//  - the function algorithms (Newton SQRT, Cody-Waite reduction + Taylor polynomials,
-//    EXP and ALOG in fixed point) are ours, not Digitek's; accuracy: see the table in
-//    README.md and fortran/runtime/README.md;
-//  - SQRT of a negative, ALOG of x <= 0 set the overflow indicator (SQRT uses |x|,
-//    ALOG returns the most negative value); SIN/COS lose accuracy for |x| > 51000;
-//  - operands are assumed normalised (every POP leaves them so; a word pair from an
-//    EQUIVALENCEd integer is not): an unnormalised divisor makes the 920's DIV overflow
-//    in fp.s, which the twin does not model;
+// Known inaccuracies:
+//  - the operands are assumed normalised (every POP and function leaves them so; a word
+//    pair from an EQUIVALENCEd integer is not): the 1965 routines index their tables by
+//    fraction bits, and with an unnormalised argument ALOG's would run off its table (the
+//    twin gives up after 64 steps where the 920 would go on with whatever it finds);
+//  - FIX of |x| >= 2^23 is 0, as in RT63 (no overflow indicator);
 //  - F output of a value whose scaled form |x|*10^d exceeds 8.8E12 prints asterisks;
-//  - a field too narrow for a number keeps its leftmost w characters (§11 #1);
+//  - a field too narrow for a number keeps its leftmost w characters (fortran2.md §11 #1);
 //    an E exponent beyond 99 reports OEXP and prints its last two digits.
 #pragma once
 
@@ -146,8 +140,12 @@ Real39 fld(Real39 x, Real39 y);   // FLD
 Real39 fln(Real39 x);             // FLN
 Real39 float_int(std::int32_t i); // FLOAT / LTF / the FTx forms
 std::int32_t fix(Real39 x);       // IFIX / XST / LTX (truncation towards zero)
-// x * 2^n by exponent arithmetic (exact; overflow/underflow as NORMALISE).
+// x * 2^n by exponent arithmetic (exact; out of range: the largest value with the
+// indicator set, or 0).
 Real39 scale(Real39 x, int n);
+// DPM: A:B times the memory pair (low word mlo, high mhi) as 48-bit fractions, the high 48
+// bits as {A, B} (the 1965 library's EXP, ALOG, SIN, COS and ATAN work with it).
+std::array<Word39, 2> dpm(Word39 a, Word39 b, Word39 mlo, Word39 mhi);
 
 // The overflow indicator (location 017 of the run-time), per thread.
 bool overflow_indicator();
@@ -171,12 +169,17 @@ Real39 log(Real39 x);   // ALOG
 Real39 sin(Real39 x);
 Real39 cos(Real39 x);
 Real39 atan(Real39 x);
-Real39 pow(Real39 x, Real39 y);  // ** = EXP(y * ALOG(x)), as 230SYS; an integral y: powi
-Real39 powi(Real39 x, std::int32_t n);  // ** with an INTEGER exponent: repeated squaring (FLM)
+Real39 pow(Real39 x, Real39 y);  // ** (230SYS): EXP(y * ALOG(x)); y = 2.0: x*x; x < 0, x = 0: see .cpp
+Real39 atan_yx(Real39 y, Real39 x);  // ATQA, the two-argument ATAN of the 1965 deck
 Real39 abs(Real39 x);
 Real39 sign(Real39 a, Real39 b);  // SIGN: |a| with the sign of b
-std::int32_t ipow(std::int32_t i, std::int32_t j);  // I**J through 230SYS, rounded
+std::int32_t ipow(std::int32_t i, std::int32_t j);  // I**J (230SYS): repeated XMP
 inline Real39 fabs(Real39 x) { return abs(x); }
+
+// The library functions' error messages since the last clear, as the run-time types them
+// (ERR code, then the function goes on): "SQRT", "LOG", "EXP", "0**N", "N**F", blank-separated.
+const std::string& library_errors();
+void clear_library_errors();
 
 // 10^n (0 <= n <= 127) as the conversions form it; nullopt beyond.
 std::optional<Real39> power_of_ten(int n);

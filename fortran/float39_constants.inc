@@ -1,5 +1,6 @@
-// float39_constants.inc — the run-time's REAL constants (low word, high word), generated
-// exactly (truncated towards zero) from 80-digit values; fortran/runtime/*.s holds the same words.
+// float39_constants.inc — the decimal conversions' REAL constants (low word, high word),
+// exact (truncated towards zero) from 80-digit values; fortran/runtime/conv.s holds the
+// same words.
 // Included inside an anonymous namespace of float39.cpp only.
 constexpr Real39 kTen1 = Real39::from_words(000000004, 024000000);  // 10^1
 constexpr Real39 kTen2 = Real39::from_words(000000007, 031000000);  // 10^2
@@ -8,79 +9,6 @@ constexpr Real39 kTen8 = Real39::from_words(000000033, 027657020);  // 10^8
 constexpr Real39 kTen16 = Real39::from_words(067701066, 021606744);  // 10^16
 constexpr Real39 kTen32 = Real39::from_words(065012153, 023561326);  // 10^32
 constexpr Real39 kTen64 = Real39::from_words(051177325, 030236017);  // 10^64
-constexpr Real39 kSqrtA = Real39::from_words(052525777, 026525252);  // SQRT first guess a + b*m on [0.25,1)
-constexpr Real39 kSqrtB = Real39::from_words(025252000, 025252525);
-constexpr Real39 kTwoOverPi = Real39::from_words(055623000, 024276301);
-constexpr Real39 kHalfPi1 = Real39::from_words(000000001, 031103755);  // pi/2 in three parts (Cody-Waite)
-constexpr Real39 kHalfPi2 = Real39::from_words(000000751, 024210264);
-constexpr Real39 kHalfPi3 = Real39::from_words(030630721, 030215142);
-constexpr Real39 kSinC0 = Real39::from_words(000000001, 020000000);  // (-1)^k/1!
-constexpr Real39 kSinC1 = Real39::from_words(052526776, 052525252);  // (-1)^k/3!
-constexpr Real39 kSinC2 = Real39::from_words(021042772, 021042104);  // (-1)^k/5!
-constexpr Real39 kSinC3 = Real39::from_words(045775764, 045774577);  // (-1)^k/7!
-constexpr Real39 kSinC4 = Real39::from_words(045255756, 027073616);  // (-1)^k/9!
-constexpr Real39 kSinC5 = Real39::from_words(030026747, 045063352);  // (-1)^k/11!
-constexpr Real39 kSinC6 = Real39::from_words(023520740, 026044430);  // (-1)^k/13!
-constexpr Real39 kSinC7 = Real39::from_words(030631730, 045060060);  // (-1)^k/15!
-constexpr Real39 kCosC0 = Real39::from_words(000000001, 020000000);  // (-1)^k/0!
-constexpr Real39 kCosC1 = Real39::from_words(000000000, 060000000);  // (-1)^k/2!
-constexpr Real39 kCosC2 = Real39::from_words(025252774, 025252525);  // (-1)^k/4!
-constexpr Real39 kCosC3 = Real39::from_words(051176767, 051175117);  // (-1)^k/6!
-constexpr Real39 kCosC4 = Real39::from_words(032003761, 032003200);  // (-1)^k/8!
-constexpr Real39 kCosC5 = Real39::from_words(010417753, 055403301);  // (-1)^k/10!
-constexpr Real39 kCosC6 = Real39::from_words(057761744, 021735543);  // (-1)^k/12!
-constexpr Real39 kCosC7 = Real39::from_words(027200734, 046615055);  // (-1)^k/14!
-constexpr Real39 kCosC8 = Real39::from_words(047147724, 032717717);  // (-1)^k/16!
-constexpr Real39 kTan15 = Real39::from_words(036475777, 021114121);  // tan(pi/12)
-constexpr Real39 kSqrt3 = Real39::from_words(050260001, 033554753);
-constexpr Real39 kPiOver6 = Real39::from_words(070132000, 020602510);
-constexpr Real39 kPiOver2 = Real39::from_words(024210001, 031103755);
-constexpr Real39 kAtanC0 = Real39::from_words(000000001, 020000000);  // (-1)^k/1
-constexpr Real39 kAtanC1 = Real39::from_words(052526777, 052525252);  // (-1)^k/3
-constexpr Real39 kAtanC2 = Real39::from_words(031463776, 031463146);  // (-1)^k/5
-constexpr Real39 kAtanC3 = Real39::from_words(055556776, 055555555);  // (-1)^k/7
-constexpr Real39 kAtanC4 = Real39::from_words(034343775, 034343434);  // (-1)^k/9
-constexpr Real39 kAtanC5 = Real39::from_words(013506775, 050564272);  // (-1)^k/11
-constexpr Real39 kAtanC6 = Real39::from_words(023542775, 023542354);  // (-1)^k/13
-constexpr Real39 kAtanC7 = Real39::from_words(056736775, 056735673);  // (-1)^k/15
-constexpr Real39 kAtanC8 = Real39::from_words(036074774, 036074170);  // (-1)^k/17
-constexpr Real39 kAtanC9 = Real39::from_words(003275774, 045032745);  // (-1)^k/19
-constexpr Real39 kAtanC10 = Real39::from_words(030303774, 030303030);  // (-1)^k/21
 constexpr Real39 kHalf = Real39::from_words(000000000, 020000000);
 constexpr Real39 kOne = Real39::from_words(000000001, 020000000);
 constexpr Real39 kTen = Real39::from_words(000000004, 024000000);
-// The fixed-point cores' words (tools/real39_coefficients.py; plain integers, the same
-// DATA words in fortran/runtime/mathexp.s): log2(e)/2, ln2*2^47 in three parts, then
-// exp(r)/2's economized degree-8 coefficients (Q8, Q7 scaled by 2^16, 2^13; pairs H, L);
-// for ALOG (mathlog.s) sqrt(1/2)'s high word, ln2 as a pair, T's coefficients in W = 32w.
-constexpr std::int64_t kExpL2e = 6051102;  // 27052436
-constexpr std::int64_t kExpG2 = 5814540;  // 26134414
-constexpr std::int64_t kExpGW = -134028;  // 77372164
-constexpr std::int64_t kExpG0 = -2200846;  // 67465362
-constexpr std::int64_t kExpQ8 = 6840219;  // 32057633
-constexpr std::int64_t kExpQ7 = 6843074;  // 32065302
-constexpr std::int64_t kExpQ6H = 5826;  // 00013302
-constexpr std::int64_t kExpQ6L = -1288541;  // 73053243
-constexpr std::int64_t kExpQ5H = 34953;  // 00104211
-constexpr std::int64_t kExpQ5L = -1571670;  // 72002252
-constexpr std::int64_t kExpQ4H = 174763;  // 00525253
-constexpr std::int64_t kExpQ4L = -695749;  // 75261073
-constexpr std::int64_t kExpQ3H = 699051;  // 02525253
-constexpr std::int64_t kExpQ3L = -679234;  // 75321276
-constexpr std::int64_t kExpQ2H = 2097152;  // 10000000
-constexpr std::int64_t kExpQ2L = -50;  // 77777716
-constexpr std::int64_t kExpQ1H = 4194304;  // 20000000
-constexpr std::int64_t kExpQ1L = -179;  // 77777515
-constexpr std::int64_t kExpQ0H = 4194305;  // 20000001
-constexpr std::int64_t kExpQ0L = -2097136;  // 70000020
-constexpr std::int64_t kLogSqh = 5931641;  // 26501171
-constexpr std::int64_t kLogLn2H = 5814540;  // 26134414
-constexpr std::int64_t kLogLn2L = -33507;  // 77676435
-constexpr std::int64_t kLogV5 = 6579655;  // 31062707
-constexpr std::int64_t kLogV4 = 7440424;  // 34304050
-constexpr std::int64_t kLogV3H = 37;  // 00000045
-constexpr std::int64_t kLogV3L = -896795;  // 74450345
-constexpr std::int64_t kLogV2H = 1639;  // 00003147
-constexpr std::int64_t kLogV2L = -1258731;  // 73145425
-constexpr std::int64_t kLogV1H = 87382;  // 00252526
-constexpr std::int64_t kLogV1L = -1398066;  // 72525316

@@ -4,8 +4,8 @@
 //   ProbeOptions o;  o.root = ".";  o.shared = "../shared";
 //   ProbeResult r = run_timing_probe(o);        // `sds920 timing-probe`
 //   r.rows[2].statement == "Z=X+Y";
-//   r.rows[2].ours_us   ~ 1460                  // our fp.s, 920 timing (8 µs cycle)
-//   r.rows[2].digitek_us ~ 930                  // the 1965 run-time's FLA on the same CPU
+//   r.rows[2].ours_us   ~ 928                   // our fp.s, 920 timing (8 µs cycle)
+//   r.rows[2].digitek_us ~ 936                  // the 1963 run-time's FLA on the same CPU
 //
 // Why: the memo says "about 2.5 minutes" of 920 time per engine cycle; our reproduction
 // took 6.3. The issue asks to find out why before tuning. Both systems run here on the

@@ -272,7 +272,7 @@ EO12     BRM   POUT
          LDA   EP
          SKG   =99
          BRU   EO13
-         BRM   0401
+         BRM*  0265
          DATA  'OEXP'
 EO14     LDA   EP
          SKG   =99
@@ -603,11 +603,11 @@ II4Z     LDA   FZ
 II4S     LDA   FZ
          STA   IV
          BRU   II2
-IOVF     BRM   0401
+IOVF     BRM*  0265
          DATA  'INOV'
          CLA
          BRR   IIN
-IBAD     BRM   0401
+IBAD     BRM*  0265
          DATA  'ICHR'
          CLA
          BRR   IIN
@@ -831,7 +831,7 @@ RSDONE   LDA   FNEG
          STD   FX
 RSRET    LDP   FX
          BRR   RIN
-RBAD     BRM   0401
+RBAD     BRM*  0265
          DATA  'ICHR'
          CLA
          CLB

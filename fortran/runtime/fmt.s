@@ -43,7 +43,7 @@ FMTRES   DATA  0
          LDA   FANY
          SKE   =0
          BRU   FR1
-         BRM   0401
+         BRM*  0265
          DATA  'EIOL'
          HLT
 FR1      LDA   RSPOS
@@ -275,7 +275,7 @@ DEFN     DATA  0
          STA   NUM
          BRR   DEFN
 *
-FBAD     BRM   0401
+FBAD     BRM*  0265
          DATA  'FCHR'
          HLT
          BRU   FBAD

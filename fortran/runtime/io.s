@@ -142,7 +142,7 @@ ITEM     DATA  0
          BRM   FMTNXT
          SKE   =0
          BRU   IT1
-         BRM   0401
+         BRM*  0265
          DATA  'EIOL'
          HLT
          BRR   ITEM
@@ -415,10 +415,10 @@ RO3E     TOPW
 RODONE   CLA
          STA   BUFN
          BRR   RECOUT
-RO2N     BRM   0401
+RO2N     BRM*  0265
          DATA  'CARD'
          BRU   RO2P
-RO3N     BRM   0401
+RO3N     BRM*  0265
          DATA  'PRNT'
          BRU   RO3
 ROROW    DATA  0
@@ -492,7 +492,7 @@ RI0A     WIM   RIW
 RI0B     WIM   RIW
          BRM   WAITW
          BRR   RECIN
-RINOC    BRM   0401
+RINOC    BRM*  0265
          DATA  'LCRD'
          BRU   RI0
 RI1      SKE   =1

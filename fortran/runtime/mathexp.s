@@ -1,208 +1,153 @@
-* MATHEXP.S -- EXP, EXPF; EXPCORE (A:B IN, A:B OUT) FOR 230SYS. FIXED POINT WITH MUL
-* (FORTRAN/FLOAT39.H): N = NEAREST(X*LOG2 E) FROM X'S HIGH WORD; R*2**47 = X*2**47 -
-* N*LN2*2**47 MODULO 2**48 (EXACT ENOUGH: THE HIGH BITS CANCEL, SO NO CARRIES), AS A PAIR
-* RH + RL*2**-21; EXP(R)/2 BY AN ECONOMIZED DEGREE-8 POLYNOMIAL (HORNER, LEVELS 8 AND 7
-* SCALED SINGLE WORDS, 6..0 PAIRS: THREE MULS A LEVEL); ROUNDED, TIMES 2**(N+1).
-* EXAMPLE: EXP(0.0) = 1.0; EXP(1.0) = 2.71828182846 (20000000 52013261), 0.3 UNITS OF BIT
-* 39 LOW; ABOUT 4 MS A CALL.
+* MATHEXP.S -- EXP, EXPF: EXP(X) = 2**(X LOG2 E) IN FIXED POINT, AS THE 1965-66 LIBRARY'S
+* EXP DECK COMPUTES IT: SAME BITS, SAME REGISTERS (X KEPT: 230SYS COUNTS IN X AROUND ITS
+* CALL), SAME 920 TIME (TESTS/FORTRAN/ORIGINAL_TEST.CPP); TWIN: FORTRAN/FLOAT39.CPP EXP().
 *
-* KNOWN INACCURACIES: THE ALGORITHM IS OURS, NOT DIGITEK'S (THE 1965 DECK WAS NOT
-* DISASSEMBLED), SO ITS SIZE AND TIME DIFFER FROM THE MEMO'S MAP; IT IS STEP FOR STEP ITS
-* TWIN IN FORTRAN/FLOAT39.CPP (SAME WORDS, SAME MULS AND SHIFTS), WHICH
-* TESTS/FORTRAN/RUNTIME_TEST.CPP CHECKS BIT FOR BIT. ACCURACY: README.MD.
+* EXAMPLE: EXP(1.0) = 2.71828182846 (A=25576052 B=13043002).
+*
+* CALLED AS FFA X; BRM EXP (EAX* 074 IS THE ARGUMENT'S ADDRESS). X = F * 2**E:
+*  Y = F * (LOG2 E)/2 BY DPM; WITH S = E + 2 (AT MOST 16), Y * 2**S SPLITS INTO THE
+*  INTEGER PART N AND THE FRACTION G IN [0,1) (FOR E < -2: G = Y SHIFTED RIGHT -S PLACES,
+*  AT MOST 47, N = 0 OR -1);
+*  2**G BY MULTIPLICATIVE NORMALISATION: P = 1/2; FOR K = 1..17, WHEN G > LOG2(1 + 2**-K)
+*  (HIGH WORDS COMPARED) G -= IT (DOUBLE LENGTH) AND P += P * 2**-K;
+*  THE REST: P * (1/2 + G LN2/2) (DPM TWICE) IS 2**G / 4; EXPONENT N + 2, NOD 2.
+* OUT OF RANGE: OVERFLOW TYPES ERR EXP (BRM 0401, WHICH GOES ON) AND GIVES THE LARGEST
+* VALUE, WITHOUT THE INDICATOR; UNDERFLOW GIVES 0.
+*
+* KNOWN INACCURACIES: NONE AGAINST THE 1965-66 DECK. ACCURACY: -13.6 TO +0.1 UNITS OF
+* BIT 39 FOR |X| < 128 (RT63-ARITHMETIC.MD).
          IDENT  EXP
-         DEF    EXP,EXPF,EXPCORE
-XSD      POPD   0100
-FSD      POPD   0101
-LDP      POPD   0125
+         DEF    EXP,EXPF
+DPM      POPD   0155
 EXP      DATA   0
-         BRM    ARG1
-         BRM    EXPCORE
-         BRR    EXP
-EXPF     EQU    EXP
-* ARG1: ONE REAL ARGUMENT INTO A:B (201SYS, FSD, 202SYS, LDP*); ARGH = ITS HIGH WORD.
-ARG1     DATA   0
-         BRM*   0201
-         FSD    ARG
-         BRM*   0202
-         LDP*   ARG
-         STA    ARGH
-         BRR    ARG1
-* ------------------------------------------------------------ EXP
-EXPCORE  DATA   0
-         SKE    K0
-         BRU    EX1
-         LDP    ONE
-         BRR    EXPCORE
-EX1      STA    EXH
+         STX    EXSX
+         EAX*   074
+         LDA    1,2
+         LDB    0,2
          STE
-         CXA
-         SKG    K10
-         BRU    EX3
-         LDA    EXH
-         SKA    K4000000
-         BRU    EXZ
-EXOV     LDA    K1
-         STA    017
-         LDA    K3777777
-         LDB    K7777737
-         BRR    EXPCORE
-EXZ      CLA
-         CLB
-         BRR    EXPCORE
-* X = E, A:B = P (EXPONENT FIELD CLEARED). |X| < 1/4: N = 0, R = P*2**E.
-EX3      STX    EXE
-         STB    EXL
-         SKG    KM2
-         BRU    EXS
-* N FROM X*2**15 (P SHIFTED RIGHT 8-E) TIMES LOG2(E)/2: A:B = X*LOG2(E)*2**38
-         LDA    K8
-         SUB    EXE
-         CAX
-         LDA    EXH
-         RSH    0,2
-         MUL    KL2E
-         ADD    K20000
-         RSH    14
-         STA    EXN
-* R = P*2**E MODULO 2**48 (P'S LOW BIT IS 0, SO RSH 1 THEN LSH E+1)
+         STX    EXE
+         DPM    EXL2E
+* A = E + 2 = S, X = Y'S HIGH WORD
+         XMA    EXE
+         ADD    K2
          LDX    EXE
-         LDA    EXH
-         LDB    EXL
-         RSH    1
-         LSH    1,2
-         BRM    SPLIT
-* MINUS N*LN2*2**47 = N*G2*2**24 + 2N*GW + N*G0 (MODULO 2**48)
-         LDA    EXN
-         MUL    KG2
-         RSH    1
-         STB    T1
-         LDA    EXN
-         MUL    KGW
-         STA    T2
-         CBA
-         CLB
-         RCY    3
-         STA    T3
-         LDA    EXN
-         MUL    KG0
-         RSH    3
-         ADD    T3
-         STA    T3
-         LDA    RL
-         SUB    T3
-         STA    RL
-         LDA    RH
-         SUB    T1
-         SUB    T2
-         STA    RH
-         BRU    EXP8
-EXS      CLA
+         SKG    KONES
+         BRU    EXSMAL
+         SKG    K16
+         BRU    EX1
+         LDA    K16
+EX1      XXA
+         STA    EXFH
+         STB    EXFL
+* N = THE BITS OF Y SHIFTED OUT (MUL BY 1 MAKES A:B THE SIGN WORD AND Y), THEN G
+         MUL    K1
+         LSH    0,2
          STA    EXN
-         CLA
-         SUB    EXE
-         CAX
-         LDA    EXH
-         RSH    0,2
-         BRM    SPLIT
-* LEVEL 8, 7: SINGLE WORDS (Q8*2**16, Q7*2**13); LEVEL 6 A PAIR
-EXP8     LDA    RH
-         MUL    KQ8
-         RSH    3
-         ADD    KQ7
-         MUL    RH
-         RSH    13
-         ADD    KQ6H
-         STA    QH
-         CBA
-         CLB
-         RCY    3
-         ADD    KQ6L
-         STA    QL
-* LEVELS 5..0: Q = C + R*Q ON PAIRS, QH*RH EXACT, THE CROSS PRODUCTS' HIGH WORDS
-         LDX    KM6
-EXLP     LDA    QH
-         MUL    RL
-         STA    T1
-         LDA    QL
-         MUL    RH
-         ADD    T1
-         ADD    QLT+6,2
-         STA    T1
-         LDA    QH
-         MUL    RH
-         ADD    QHT+6,2
-         STA    QH
-         CBA
-         CLB
-         RCY    3
-         ADD    T1
-         STA    QL
-         BRX    EXLP
-* A:B = EXP(R)/2 * 2**47 IN [0.35, 0.71); X = N+1, ONE NOD AT MOST
-         CLB
-         RSH    21
-         ADD    QH
-         LDX    EXN
-         BRX    *+1
-         NOD    1
-         STA    T1
-         CXA
-         SKG    K377
-         BRU    EXR1
-         BRU    EXOV
-EXR1     SKG    KM401
-         BRU    EXZ
-         LDA    T1
-         LDE
+         LDA    EXFH
+         LDB    EXFL
+         LSH    0,2
          ROV
-         BRR    EXPCORE
-* SPLIT: A:B = R*2**47 INTO RH = A, RL = B/8 (LOGICAL SHIFT: RCY WITH B CLEAR)
-SPLIT    DATA   0
-         STA    RH
-         CBA
+         ETR    KMAG
+         STB    EXFL
+EXG      STA    EXFH
+         LDA    KHALF
          CLB
-         RCY    3
-         STA    RL
-         BRR    SPLIT
-* ------------------------------------------------------------ CONSTANTS AND CELLS
-* FORTRAN/FLOAT39_CONSTANTS.INC KEXP* (TOOLS/REAL39_COEFFICIENTS.PY)
-ONE      DATA   01,020000000
-KL2E     DATA   027052436
-KG2      DATA   026134414
-KGW      DATA   077372164
-KG0      DATA   067465362
-KQ8      DATA   032057633
-KQ7      DATA   032065302
-KQ6H     DATA   013302
-KQ6L     DATA   073053243
-QHT      DATA   0104211,0525253,02525253
-         DATA   010000000,020000000,020000001
-QLT      DATA   072002252,075261073,075321276
-         DATA   077777716,077777515,070000020
-ARG      BSS    2
-ARGH     DATA   0
-EXH      DATA   0
-EXL      DATA   0
+         STA    EXPH
+         STB    EXPL
+         LDA    K16
+         STA    EXK
+         LDX    KLOOP
+         LDA    EXFH
+         LDB    EXFL
+* THE 17 STEPS: X = 040000 + K (BIT 9 KEEPS BRX BRANCHING; THE TABLES ARE INDEXED BY K)
+EXSTEP   SKG    EXTH,2
+         BRU    EXNEXT
+         XAB
+         SUB    EXTL,2
+         XAB
+         SUC    EXTH,2
+         STA    EXFH
+         STB    EXFL
+         LDA    EXPH
+         LDB    EXPL
+         RSH    0,2
+         XAB
+         ADD    EXPL
+         XAB
+         ADC    EXPH
+         STA    EXPH
+         STB    EXPL
+         LDA    EXFH
+         LDB    EXFL
+EXNEXT   SKR    EXK
+         BRX    EXSTEP
+         DPM    EXLN2
+         ADD    KHALF
+         DPM    EXPL
+         XMA    EXN
+         ADD    K2
+         CAX
+         LDA    EXN
+         NOD    2
+         XXA
+         SKG    K377
+         SKG    KM401
+         BRU    EXRANG
+         XXA
+         LDE
+EXOUT    LDX    EXSX
+         BRR    EXP
+EXRANG   SKA    KSIGN
+         BRU    EXZERO
+         LDA    KMAG
+         LDB    KM401
+         BRM    0401
+         DATA   'EXP '
+         BRU    EXOUT
+EXZERO   CLR
+         BRU    EXOUT
+* E < -2: G = Y >> -S (AT MOST 47), N = 0, OR -1 FOR A NEGATIVE Y
+EXSMAL   SKG    KM47
+         LDA    KM47
+         CNA
+         XXA
+         RSH    0,2
+         STB    EXFL
+         CLB
+         SKA    KSIGN
+         LDB    KONES
+         STB    EXN
+         ETR    KMAG
+         BRU    EXG
+EXPF     EQU    EXP
+KHALF    DATA   020000000
+KLOOP    DATA   040001
+KM47     DATA   -39
+K2       DATA   2
+K16      DATA   16
+KMAG     DATA   037777777
+EXLN2    DATA   077374550,013056205
+K377     DATA   255
+KM401    DATA   -257
+* (LOG2 E)/2 FOR DPM (LOW, HIGH); ITS HIGH WORD IS ALSO EXTH+0. THEN LOG2(1 + 2**-K),
+* K = 1..17: HIGH WORDS AT EXTH+K, LOW WORDS AT EXTL+K
+EXL2E    DATA   062453407
+EXTH     DATA   013425216
+         DATA   022560015,012232360,05340032,02630773,01327264,0556362,0267745
+         DATA   0134116,056076,027044,013423,05612,02705,01342,0561,0270
+EXTL     DATA   0134
+         DATA   07176750,045715062,016375721,037262205,067261667,064134120
+         DATA   02667347,010666317,03776033,062467170,065427550,021660521
+         DATA   016542177,050623543,024602400,052357324,025203177
 EXE      DATA   0
 EXN      DATA   0
-RH       DATA   0
-RL       DATA   0
-QH       DATA   0
-QL       DATA   0
-T1       DATA   0
-T2       DATA   0
-T3       DATA   0
-K0       DATA   0
+EXK      DATA   0
+EXSX     DATA   0
+EXFL     DATA   0
+EXFH     DATA   0
+EXPL     DATA   0
+EXPH     DATA   0
 K1       DATA   1
-K8       DATA   8
-K10      DATA   8
-K20000   DATA   020000
-K377     DATA   255
-K3777777 DATA   037777777
-K4000000 DATA   040000000
-K7777737 DATA   077777377
-KM2      DATA   -2
-KM6      DATA   -6
-KM401    DATA   -257
+KONES    DATA   077777777
+KSIGN    DATA   040000000
          END

@@ -1,187 +1,153 @@
-* MATHPOW.S -- ** (230SYS): FFA/XFA X; FNA/XNA Y; BRM* 0230. A REAL Y: EXP(Y*ALOG(X)) AS THE
-* ORIGINAL DOES; AN INTEGER Y, OR A REAL ONE OF INTEGRAL VALUE: MULTIPLICATION (THE 1965 LIBRARY'S X**2 TAKES 1.9 MS, TWO
-* FLMS' WORTH: TIMING-PROBE), SO A NEGATIVE X IS FINE; BOTH INTEGER: THE NEAREST INTEGER
-* OF THAT (2**3 = 8, (-2)**3 = -8).
+* MATHPOW.S -- ** (230SYS): FFA X; FNA Y; BRM* 0230 (BOTH REAL), OR XFA I; XNA J; BRM* 0230
+* (BOTH INTEGER), AS THE 1965-66 LIBRARY'S 230SYS DECK DOES IT: SAME BITS, SAME REGISTERS,
+* SAME 920 TIME (TESTS/FORTRAN/ORIGINAL_TEST.CPP); TWIN: FORTRAN/FLOAT39.CPP POW(), IPOW().
+* THE COMPILER FLOATS AN INTEGER EXPONENT OF A REAL BASE (X**I, X**2: Y REAL).
 *
-* KNOWN INACCURACIES: THE ALGORITHM IS OURS, NOT DIGITEK'S (THE 1965 DECK WAS NOT
-* DISASSEMBLED), SO ITS SIZE AND TIME DIFFER FROM THE MEMO'S MAP; IT IS THE SEQUENCE OF
-* POPS OF ITS TWIN IN FORTRAN/FLOAT39.CPP (SAME CONSTANT WORDS, SAME ORDER), WHICH
-* TESTS/FORTRAN/RUNTIME_TEST.CPP CHECKS BIT FOR BIT. ACCURACY: README.MD.
+* EXAMPLE: 2.0**0.5 = 1.41421356237; 3**4 = 81; (-2.0)**3.0 = -8.0.
+*
+* REAL:   Y = 2.0 EXACTLY: X*X (FLM).
+*         X > 0: EXP(Y * ALOG(X)) (FFA AND BRM, AS COMPILED CODE CALLS THEM).
+*         X < 0: Y INTEGRAL (FLOAT(FIX(Y)) = Y): (-X)**Y, NEGATED WHEN FIX(Y) IS ODD --
+*           THE SIGN IS CARRIED IN X ACROSS THE CALLS (X = 040000, OR THE TABLE WORD OF X
+*           WHOSE BIT 9 IS 0: BRX AFTER EXP BRANCHES TO THE FLN ONLY FOR THE FIRST), SO
+*           ALOG AND EXP MUST KEEP X; ANOTHER Y: ERR N**F AND (-X)**Y.
+*         X = 0: 0 WHEN Y'S HIGH WORD HAS BIT 1 (Y > 0, OR A FRACTION OF -0.5); Y = 0
+*           (-0. TOO): ERR 0**N AND 1.0; ANOTHER NEGATIVE Y: ERR 0**N AND THE LARGEST
+*           VALUE (+ 1.0).
+* INTEGER: J > 0: I MULTIPLIED IN J-1 TIMES BY XMP (LOW 24 BITS); J = 0: 1 (0**0: ERR
+*         0**N); J < 0: (-1)**J FOR I = -1, 1 FOR I = 1, ERR 0**N AND 8388607 FOR I = 0,
+*         OTHERWISE 0.
+* THE ERRORS TYPE THROUGH BRM 0401, WHICH GOES ON. X IS KEPT.
+*
+* KNOWN INACCURACIES: NONE AGAINST THE 1965-66 DECK. ACCURACY: -97 TO +61 UNITS OF BIT
+* 39 FOR X IN 0.06..1024, Y IN -4..4 (RT63-ARITHMETIC.MD): ALOG'S LAST BITS, TIMES Y LN X.
          IDENT  POWER
          DEF    POWER
-         REF    MNEAR,EXPCORE,LOGCORE
-XSD      POPD   0100
-FSD      POPD   0101
-XST      POPD   0104
+         REF    ALOG,EXP
 STD      POPD   0107
-LTF      POPD   0122
-LTX      POPD   0123
+FFA      POPD   0115
 LDP      POPD   0125
 FLA      POPD   0131
 FLS      POPD   0135
-FLM      POPD   0141
-FLD      POPD   0145
-FLN      POPD   0147
 XMP      POPD   0140
-XDV      POPD   0144
-* ------------------------------------------------------------ ** (230SYS)
-* FFA/XFA X; FNA/XNA Y; BRM* 0230. BOTH INTEGER: A = NEAREST INTEGER OF THE REAL RESULT.
+FLM      POPD   0141
+FLN      POPD   0147
 POWER    DATA   0
-         BRM*   0201
-         LDA    071
-         STA    PWP
-         LDA*   PWP
-         STA    PW0
-         MIN    PWP
-         LDA*   PWP
-         STA    PW1
-         LDA    015
-         STA    016
-         BRM*   0202
-         LDA    PW0
-         ETR    K37777
-         STA    PWA
-         LDA    PW0
-         SKA    K1000000
-         BRU    PW2
-         LTF*   PWA
-         BRU    PW3
-PW2      LDP*   PWA
-PW3      STD    PWX
-         LDA    PW1
-         ETR    K37777
-         STA    PWA
-         LDA    PW1
-         SKA    K1000000
-         BRU    PW4
-         LDA*   PWA
-         BRU    PWINT
-PW4      LDP*   PWA
-         STD    PWY
-* A REAL Y OF INTEGRAL VALUE, |Y| < 2**23, IS AN INTEGER EXPONENT, AS IN THE 1965 LIBRARY
-* (ITS X**2.0 TAKES TWO FLMS' TIME, TIMING-PROBE); Y = 0 IS N = 0
-         SKE    K0
-         BRU    PWR1
-         BRU    PWINT
-PWR1     STE
-         CXA
+         STX    PWSX
+         LDX    071
+         LDA*   1,2
+         LDB*   071
+         SKB    0254
+         BRU    PWREAL
+* ------------------------------------------------------------ INTEGER ** INTEGER
+         LDB*   074
          SKG    K0
-         BRU    PW7A
-         SKG    K23
-         BRU    PWR2
-         BRU    PW7A
-* INTEGRAL WHEN THE FRACTION BITS BELOW THE INTEGER PART ARE 0: A:B (STE CLEARED THE
-* EXPONENT FIELD) SHIFTED LEFT E+1 IS THEN 0 (OV FROM THE SHIFT IS RESET)
-PWR2     LDA    PWY+1
-         LSH    1,2
-         ROV
-         SKE    K0
-         BRU    PW7A
-         CBA
-         SKE    K0
-         BRU    PW7A
-         LDP    PWY
-         XST    PWN
-         LDA    PWN
-         BRU    PWINT
-PW7A     LDA    PWX+1
-         SKE    K0
-         BRU    PW7
-         LDA    PWY+1
-         SKE    K0
-         BRU    PW6
-         BRU    PWOV
-PW6      SKA    K4000000
-         BRU    PWOV
-         CLA
-         CLB
-         BRU    PW8
-PWOV     LDA    K1
-         STA    017
-         LDA    K3777777
-         LDB    K7777737
-         BRU    PW8
-PW7      LDP    PWX
-         BRM    LOGCORE
-         FLM    PWY
-         BRM    EXPCORE
-         BRU    PW8
-* ------------------------------------------------------------ AN INTEGER EXPONENT N
-* BY REPEATED SQUARING: R = 1.0; WHILE M = |N| > 0: IF M ODD, R = R*X; M = M/2 (AS
-* UNSIGNED); X = X*X IF M > 0. N < 0: 1.0/R. SO (-2.0)**3 = -8.0, AS FORTRAN II MEANS IT.
-PWINT    STA    PWN
-         LDA    PWX+1
-         SKE    K0
-         BRU    PWI0
-* X = 0: 0**N = 0 FOR N > 0, ELSE THE OVERFLOW RESULT (AS FOR 0.0**Y)
-         LDA    PWN
-         SKG    K0
-         BRU    PWOV
-         CLA
-         CLB
-         BRU    PW8
-PWI0     LDA    PWN
-         SKA    K4000000
+         BRU    PWINEG
          CNA
-         STA    PWM
-         LDP    ONE
-         STD    PWR
-PWI1     LDA    PWM
-         SKA    K1
-         BRU    PWI2
-         BRU    PWI3
-PWI2     LDP    PWR
-         FLM    PWX
-         STD    PWR
-PWI3     LDA    PWM
-         RSH    1
-         ETR    K3777777
-         STA    PWM
-         SKE    K0
-         BRU    PWI4
-         BRU    PWI5
-PWI4     LDP    PWX
-         FLM    PWX
-         STD    PWX
-         BRU    PWI1
-PWI5     LDA    PWN
-         SKA    K4000000
-         BRU    PWI6
-         LDP    PWR
-         BRU    PW8
-PWI6     LDP    ONE
-         FLD    PWR
-PW8      STD    T2
-         LDA    PW0
-         MRG    PW1
-         SKA    K1000000
-         BRU    PW9
-         LDP    T2
-         BRM    MNEAR
+* X = -J, A = I: BRX COUNTS UP, XMP BY I WHILE BIT 9 OF X IS SET
+         RCH    0410
+         BRU    PWICNT
+PWIMUL   XMP*   074
+PWICNT   BRX    PWIMUL
+PWOUT    LDX    PWSX
          BRR    POWER
-PW9      LDP    T2
-         BRR    POWER
-* ------------------------------------------------------------ CONSTANTS AND CELLS
-T2       BSS    2
-PWP      DATA   0
-PW0      DATA   0
-PW1      DATA   0
-PWA      DATA   0
-PWX      BSS    2
-PWY      BSS    2
+PWINEG   SKA    KONES
+         BRU    PWIJN
+         LDA    K1
+         SKB    KONES
+         BRU    PWOUT
+         BRU    PWERR0
+* J < 0: A = I, X = J, B = 0
+PWIJN    RCH    0412
+         SKE    KONES
+         BRU    PWIJ1
+         BRU    PWICNT
+PWIJ1    SKE    K1
+         BRU    PWIJ2
+         BRU    PWOUT
+PWIJ2    XAB
+         SKB    KONES
+         BRU    PWOUT
+         LDA    KMAXI
+         BRU    PWERR0
+* ------------------------------------------------------------ REAL ** REAL
+* B = Y'S HIGH WORD, A = ITS LOW WORD; X = THE TABLE WORD OF X (ITS ADDRESS)
+PWREAL   LDX    1,2
+         LDB    1,2
+         LDX*   071
+         SKB    KNOT2
+         BRU    PWGEN
+         SKE    K2
+         BRU    PWGEN
+* Y = 2.0
+         LDA    1,2
+         LDB    0,2
+         FLM*   074
+         BRU    PWOUT
+PWGEN    STB    PWY+1
+         STA    PWY
+         LDA    1,2
+         SKG    K0
+         BRU    PWXLE0
+         LDB    0,2
+PWLOG    STD    PWT
+         FFA    PWT
+         BRM    ALOG
+         FLM    PWY
+         STD    PWT
+         FFA    PWT
+         BRM    EXP
+         BRX    PWNEG
+         BRU    PWOUT
+PWNEG    FLN    0
+         BRU    PWOUT
+* X = 0 (A = 0, B = Y'S HIGH WORD)
+PWXLE0   SKE    K0
+         BRU    PWXNEG
+         SKB    KHALF
+         BRU    PWZERO
+         SKB    KONES
+         LDP    PWMAX
+         FLA    PWONE
+PWERR0   BRM    0401
+         DATA   '0**N'
+         BRU    PWOUT
+PWZERO   CAB
+         BRU    PWOUT
+* X < 0: Y INTEGRAL?
+PWXNEG   LDP    PWY
+         BRM*   0266
+         STA    PWN
+         BRM*   0267
+         FLS    PWY
+         SKA    KONES
+         BRU    PWNOTI
+         LDA    1,2
+         LDB    PWN
+         SKB    K1
+         LDX    KODD
+         LDB*   074
+PWABS    FLN    0
+         BRU    PWLOG
+PWNOTI   LDP*   074
+         BRM    0401
+         DATA   'N**F'
+         BRU    PWABS
+KODD     DATA   040000
+K2       DATA   2
+KNOT2    DATA   057777777
+PWONE    DATA   1,020000000
+PWMAX    DATA   077777377
+KMAXI    DATA   037777777
+PWSX     DATA   0
 PWN      DATA   0
-PWM      DATA   0
-PWR      BSS    2
-ONE      DATA   01,020000000
+PWT      DATA   0,0
+PWY      DATA   0,0
 K0       DATA   0
 K1       DATA   1
-K23      DATA   23
-K1000000 DATA   01000000
-K37777   DATA   037777
-K3777777 DATA   037777777
-K4000000 DATA   040000000
-K7777737 DATA   077777377
-* ------------------------------------------------------------ 230SYS SLOT
+KHALF    DATA   020000000
+KONES    DATA   077777777
+* ------------------------------------------------------------ THE 230SYS SLOT
          AORG   0230
          BRU    POWER
          END

@@ -1,121 +1,90 @@
-* MATHSQRT.S -- SQRT, SQRTF: SQUARE ROOT. X = M*2**2K, M IN [.25,1); Y = 17/48 + 2/3*M, THREE NEWTON
-* STEPS Y = (Y + M/Y)/2, THEN Y + ONE UNIT OF BIT 39 IF ITS SQUARE IS STILL <= M.
-* EXAMPLE: SQRT(4.0) = 2.0 EXACTLY (A=20000000 B=00000002).
+* MATHSQRT.S -- SQRT, SQRTF: THE SQUARE ROOT IN FIXED POINT, AS THE 1965-66 LIBRARY'S
+* SQRT DECK COMPUTES IT: SAME BITS, SAME REGISTERS, SAME 920 TIME
+* (TESTS/FORTRAN/ORIGINAL_TEST.CPP); TWIN: FORTRAN/FLOAT39.CPP SQRT().
 *
-* KNOWN INACCURACIES: THE ALGORITHM IS OURS, NOT DIGITEK'S (THE 1965 DECK WAS NOT
-* DISASSEMBLED), SO ITS SIZE AND TIME DIFFER FROM THE MEMO'S MAP; IT IS THE SEQUENCE OF
-* POPS OF ITS TWIN IN FORTRAN/FLOAT39.CPP (SAME CONSTANT WORDS, SAME ORDER), WHICH
-* TESTS/FORTRAN/RUNTIME_TEST.CPP CHECKS BIT FOR BIT. ACCURACY: README.MD.
+* EXAMPLE: SQRT(2.0) = 1.41421356237 (A=26501171 B=46376001).
+*
+* CALLED AS COMPILED CODE CALLS IT: FFA X; BRM SQRT. EAX* 074 IS THE ARGUMENT'S ADDRESS.
+* X = F * 2**E, 0.5 <= F < 1. A FIRST APPROXIMATION Y0 OF SQRT(F)/2 (SQRT(F/2)/2 FOR AN
+* ODD E) IS A CUBIC IN THE HIGH WORD XH BY HORNER ON MUL, ONE OF EIGHT: E EVEN OR ODD,
+* AND THE QUARTER OF [0.5, 1) THAT FRACTION BITS 2 AND 3 SELECT. THE INDEX IS (E AND 1)
+* * 16 + THOSE TWO BITS, SO THE FOUR COEFFICIENT TABLES OF 20 WORDS INTERLEAVE (C0 AT
+* SQC, C1 AT SQC+4, C2 AT SQC+8, C3 AT SQC+12). THEN ONE NEWTON STEP: Y0 + (X/4)/Y0
+* (X/8 FOR AN ODD E) WITH A TWO-WORD QUOTIENT (TWO DIVS; THE DIVIDEND KEEPS X'S EXPONENT
+* BITS AT ITS FOOT); THE EXPONENT (E+1)/2, FLOORED.
+* SQRT(0) GIVES X BACK; A NEGATIVE X TYPES ERR SQRT (BRM 0401, WHICH GOES ON) AND GIVES
+* SQRT(-X). X IS KEPT.
+*
+* KNOWN INACCURACIES: NONE AGAINST THE 1965-66 DECK. ACCURACY: -1.0 TO +0.8 UNITS OF BIT
+* 39 (RT63-ARITHMETIC.MD).
          IDENT  SQRT
          DEF    SQRT,SQRTF
-         REF    MSCALE,MSCN
-XSD      POPD   0100
-FSD      POPD   0101
-XST      POPD   0104
-STD      POPD   0107
-LTF      POPD   0122
-LTX      POPD   0123
-LDP      POPD   0125
-FLA      POPD   0131
-FLS      POPD   0135
-FLM      POPD   0141
-FLD      POPD   0145
 FLN      POPD   0147
-XMP      POPD   0140
-XDV      POPD   0144
 SQRT     DATA   0
-         BRM    ARG1
-         BRM    SQRT0
-         BRR    SQRT
-SQRTF    EQU    SQRT
-* ARG1: ONE REAL ARGUMENT INTO A:B (201SYS, FSD, 202SYS, LDP*); ARGH = ITS HIGH WORD.
-ARG1     DATA   0
-         BRM*   0201
-         FSD    ARG
-         BRM*   0202
-         LDP*   ARG
-         STA    ARGH
-         BRR    ARG1
-* ------------------------------------------------------------ SQRT
-SQRT0    DATA   0
+         STX    SQX
+         EAX*   074
+         LDA    1,2
+         LDB    0,2
          SKE    K0
          BRU    SQ1
-         BRR    SQRT0
-SQ1      SKA    K4000000
-         BRU    SQ2
-         BRU    SQ3
-SQ2      STA    T1
-         LDA    K1
-         STA    017
-         LDA    T1
-         FLN    0
-SQ3      STE
-         STX    SQE
-         STD    SQM
-         LDA    SQE
-         SKA    K1
-         BRU    SQODD
-         BRU    SQ4
-SQODD    ADD    K1
-         STA    SQE
-         LDA    KM1
-         STA    MSCN
-         LDP    SQM
-         BRM    MSCALE
-         STD    SQM
-SQ4      LDP    SQB
-         FLM    SQM
-         FLA    SQA
-         STD    SQY
-         LDA    KM1
-         STA    MSCN
-         LDX    KM3
-SQL      LDP    SQM
-         FLD    SQY
-         FLA    SQY
-         BRM    MSCALE
-         STD    SQY
-         BRX    SQL
-* THE LAST BIT: UP = Y + 2**(EY-38); Y = UP UNLESS M < UP*UP
-         LDB    SQY
-         STE
-         CXA
-         SUB    K45
-         STA    MSCN
-         LDP    HALF
-         BRM    MSCALE
-         FLA    SQY
-         STD    SQU
-         FLM    SQU
-         STD    T2
-         LDP    SQM
-         FLS    T2
-         SKA    K4000000
-         BRU    SQ5
-         LDP    SQU
-         STD    SQY
-SQ5      LDA    SQE
+         BRU    SQOUT
+SQ1      SKA    KSIGN
+         BRU    SQNEG
+SQPOS    STA    SQXH
+         STB    SQXL
+* THE INDEX: A:B = XL:XH ROTATED 4 BRINGS E'S LAST BIT AND FRACTION BITS 2, 3 TOGETHER
+         RCH    0414
+         LCY    4
+         ETR    K23
+         XXA
+         MUL    SQC+12,2
+         ADD    SQC+8,2
+         MUL    SQXH
+         ADD    SQC+4,2
+         MUL    SQXH
+         ADD    SQC,2
+* Y0 INTO SQXL, XL BACK IN A; X = E + 1 HALVED, A:B = XH:XL (RCH 0450)
+         XMA    SQXL
+         RCH    0500
+         BRX    *+1
+         XXA
          RSH    1
-         STA    MSCN
-         LDP    SQY
-         BRM    MSCALE
-         BRR    SQRT0
-* ------------------------------------------------------------ CONSTANTS AND CELLS
-HALF     DATA   00,020000000
-SQA      DATA   052525777,026525252
-SQB      DATA   025252000,025252525
-ARG      BSS    2
-ARGH     DATA   0
-T1       DATA   0
-T2       BSS    2
-SQE      DATA   0
-SQM      BSS    2
-SQY      BSS    2
-SQU      BSS    2
+         LDB    SQXH
+         RCH    0450
+         SKB    K1
+         RSH    1
+         RSH    2
+         DIV    SQXL
+         STA    SQQ
+         BAC
+         DIV    SQXL
+         MUL    K1
+         ADD    SQQ
+         ADD    SQXL
+         LDE
+SQOUT    LDX    SQX
+         BRR    SQRT
+SQNEG    BRM    0401
+         DATA   'SQRT'
+         FLN    0
+         BRU    SQPOS
+SQRTF    EQU    SQRT
+K23      DATA   023
+* THE CUBICS' COEFFICIENTS (FRACTIONS): C0..C3 FOR E EVEN, QUARTERS 0-3 AT +0..+3, AND
+* FOR E ODD AT +16..+19
+SQC      DATA   03571347,04105632,04377337,04653532
+         DATA   024035556,022100301,020524702,017404074
+         DATA   064040313,067137522,071114033,072364432
+         DATA   04201570,02442454,01540204,01133522
+         DATA   02511007,02731406,03134614,03326443
+         DATA   016135622,014642160,013621520,012756406
+         DATA   067436343,071611227,073117403,074060542
+         DATA   03003710,01641433,01143077,0652664
+SQXL     DATA   0
+SQXH     DATA   0
+SQQ      DATA   0
+SQX      DATA   0
 K0       DATA   0
 K1       DATA   1
-K4000000 DATA   040000000
-K45      DATA   37
-KM1      DATA   -1
-KM3      DATA   -3
+KSIGN    DATA   040000000
          END

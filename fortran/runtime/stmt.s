@@ -10,7 +10,7 @@
 * slots 0201-0206, 0227 and the POP vector words of XSD FSD DOX DOF AGX AGF XFA FFA XNA
 * FNA ALX ALF; SYSINI, STOP (203SYS), IF SENSE SWITCH (204SYS), IF SENSE LIGHT (205SYS),
 * SENSE LIGHT (227SYS), computed GO TO (206SYS), prologue 201SYS and argument check
-* 202SYS, and the message typer at 0401 (BRM 0401 + a 4-character word: ERR xxxx).
+* 202SYS, and the message typer at 0401 (BRM 0401 or BRM* 0265 + a 4-character word).
 *
 * Magnetic tape (REWIND 0215, READ TAPE 0217, READ INPUT TAPE 0220, WRITE TAPE 0221,
 * WRITE OUTPUT TAPE 0222, BACKSPACE 0225, END FILE 0226) types ERR MTAP and stops: the
@@ -114,35 +114,47 @@ TBW      DATA  0
 MSGN     DATA  0
 MSGBUF   BSS   20
 *
-* ---- 0401: ERR xxxx, naming the statement's routine, then a halt ---------------------------
-* Called as BRM 0401 / DATA 'CODE'. Types CR ERR CODE nnnSYS CR (nnn = ERRSLT, the slot
-* of the statement routine running, 0 = none) and halts; RUN continues after the code
-* word. fortran2.md 3.7: run-time errors type ERR and a 4-letter code.
-ERRTYP   LDA   0401
+* ---- 0401: the message typer, BRM 0401 / DATA 'CODE' or BRM* 0265 / DATA 'CODE' ------------
+* As in the 1963 run-time (fortran2.md 3.7: "type ERR and a 4-letter code, then continue
+* (some halt)"), the form of the call decides:
+*  BRM 0401 (the library functions' errors: SQRT, LOG, EXP, 0**N, N**F) types
+*    ERR CODE and three blanks, CR, and returns past the code word with A, B and X kept;
+*  BRM* 0265 (0265 holds 0401; the run-time's own errors) types CR ERR CODE nnnSYS CR
+*    (nnn = ERRSLT, the slot of the statement routine running, 0 = none) and halts; RUN
+*    continues after the code word.
+ERRTYP   STA   ERSA
+         STB   ERSB
+         STX   ERSX
+         LDA   0401
          ETR   =037777
-         ADD   =1
          STA   ERRA
          LDA*  ERRA
+         STA   ERRI
+         MIN   ERRA
+         LDA*  ERRA
          STA   ERRW
-         CLA
+         LDA   ERRI
+         SKA   =040000
+         BRU   ERRH
+         LDA   =11
+         STA   MSGN
+         LDA   =060
+         STA   MSGBUF+8
+         STA   MSGBUF+9
+         STA   MSGBUF+10
+         BRM   ERRTXT
+         BRM   TYPMSG
+         LDA   ERSA
+         LDB   ERSB
+         LDX   ERSX
+         MIN   0401
+         BRR   0401
+ERRH     CLA
          STA   MSGN
          BRM   TYPMSG
-         LDA   =025
-         STA   MSGBUF
-         LDA   =051
-         STA   MSGBUF+1
-         STA   MSGBUF+2
-         LDA   =060
-         STA   MSGBUF+3
-         LDX   =-4
-ERRT1    CLA
-         LDB   ERRW
-         LSH   6
-         STB   ERRW
-         STA   MSGBUF+8,2
-         BRX   ERRT1
          LDA   =8
          STA   MSGN
+         BRM   ERRTXT
          LDA   ERRSLT
          SKE   =0
          BRU   ERRT2
@@ -166,8 +178,32 @@ ERRT4    CLA
          STA   MSGN
 ERRT3    BRM   TYPMSG
          HLT
+         LDA   ERSA
+         LDB   ERSB
+         LDX   ERSX
          MIN   0401
          BRR   0401
+* ERRTXT: MSGBUF(0..7) = E R R blank and the four characters of ERRW
+ERRTXT   DATA  0
+         LDA   =025
+         STA   MSGBUF
+         LDA   =051
+         STA   MSGBUF+1
+         STA   MSGBUF+2
+         LDA   =060
+         STA   MSGBUF+3
+         LDX   =-4
+ERRT1    CLA
+         LDB   ERRW
+         LSH   6
+         STB   ERRW
+         STA   MSGBUF+8,2
+         BRX   ERRT1
+         BRR   ERRTXT
+ERSA     DATA  0
+ERSB     DATA  0
+ERSX     DATA  0
+ERRI     DATA  0
 ERRA     DATA  0
 ERRW     DATA  0
 ERRSLT   DATA  0
@@ -202,7 +238,7 @@ LBBAD    LDA   LBIT
          STA   LBA
          LDA*  LBA
          STA   LBCODE
-         BRM   0401
+         BRM*  0265
 LBCODE   DATA  0
          CLA
          BRU   LBRET
@@ -233,7 +269,7 @@ LBV      DATA  0
 IFSLT    DATA  0
          SKE   =0
          BRU   ISL0
-         BRM   0401
+         BRM*  0265
          DATA  'IFSL'
          BRU   ISLOFF
 ISL0     BRM   LBIT
@@ -273,7 +309,7 @@ ISS4     SKE   =4
          BPT4
          BRU   ISSON
          BRU   ISSOFF
-ISSBAD   BRM   0401
+ISSBAD   BRM*  0265
          DATA  'IFSS'
 ISSOFF   MIN   IFSSW
 ISSON    BRR   IFSSW
@@ -292,7 +328,7 @@ CGOTO    DATA  0
          BRU   CGBAD
          SKG   CGK
          BRU   CGOK
-CGBAD    BRM   0401
+CGBAD    BRM*  0265
          DATA  'CGTO'
          LDA   CGK
 CGOK     ADD   CGA
@@ -327,51 +363,60 @@ MT226    DATA  0
          LDA   =0226
          BRU   NOMT
 NOMT     STA   ERRSLT
-         BRM   0401
+         BRM*  0265
          DATA  'MTAP'
 NOMT1    HLT
          BRU   NOMT1
 *
 * ---- argument passing (5.3): XFA/FFA first actual, XNA/FNA next; the callee's 201SYS,
-* XSD/FSD dummies and 202SYS. A table word = address (+ 01000000 when REAL).
-* The table-size check comes first (so an argument beyond it is dropped with ERR SIZE),
-* then the address: a REAL's index is doubled (2-word elements) before EAX*; X is kept.
-XFAP     LDA   071
-         STA   015
-XNAP     BRM   APROOM
+* XSD/FSD dummies and 202SYS. A table word = address (+ 01000000, the word at 0254, when
+* REAL). The caller's POPs as the 1963 run-time's (same words, same 920 time): XFA/FFA
+* start the table at 071 and a count of its size (072) less one in APCNT; every actual
+* counts one more, and once the count goes below 0 the actual is stored all the same and
+* ERR SIZE typed (halting form). A REAL's index is doubled (2-word elements) before EAX*.
+XFAP     CLA
          STX   APX
-         EAX*  0
-         CXA
-         ETR   =037777
+XFA1     LDB   071
+         STB   015
+         LDB   072
+         STB   APCNT
+         SKR   APCNT
          BRU   APPUT
-FFAP     LDA   071
-         STA   015
-FNAP     BRM   APROOM
+         BRM*  0265
+         DATA  'SIZE'
+         BRU   APPUT
+FFAP     BRM   APDBL
+         LDA   0254
+         BRU   XFA1
+FNAP     BRM   APDBL
+         LDA   0254
+         BRU   APPUT
+XNAP     CLA
          STX   APX
-         CXA
-         ADD   APX
-         CAX
+APPUT    STA*  015
          EAX*  0
          CXA
          ETR   =037777
-         MRG   =01000000
-APPUT    LDX   APX
-         STA*  015
+         ADM*  015
          MIN   015
+         LDX   APX
+         SKR   APCNT
          BRR   0
-* APROOM: returns if the table (072 words at 071) has room for one more; else ERR SIZE
-* and back to the POP's caller
-APROOM   DATA  0
-         LDA   015
-         SUB   071
-         ADD   =1
-         SKG   APMAX
-         BRR   APROOM
-         BRM   0401
+         BRM*  0265
          DATA  'SIZE'
          BRR   0
-APMAX    EQU   072
+* APDBL: X doubled (the caller's kept in APX), A and B kept
+APDBL    DATA  0
+         STX   APX
+         STA   APA
+         RCH   061
+         LCY   1
+         XXB
+         LDA   APA
+         BRR   APDBL
 APX      DATA  0
+APA      DATA  0
+APCNT    DATA  0
 *
 PROLOG   DATA  0
          LDA   071
@@ -402,12 +447,12 @@ SDGET    STA   SDFLAG
 * the error paths keep the mark in SDMARK across the message typer
 SDNONE   LDA   0
          STA   SDMARK
-         BRM   0401
+         BRM*  0265
          DATA  'ARGN'
          BRR   SDMARK
 SDBAD    LDA   0
          STA   SDMARK
-         BRM   0401
+         BRM*  0265
          DATA  'ARGM'
          LDA   SDMARK
          STA   0
@@ -431,7 +476,7 @@ ARGCHK   DATA  0
          SKE   015
          BRU   ACBAD
          BRU   ACDONE
-ACBAD    BRM   0401
+ACBAD    BRM*  0265
          DATA  'ARGN'
 ACDONE   LDA   071
          STA   015
@@ -575,13 +620,11 @@ AGFP     STX   ALX2
 AGGO     ETR   =037777
          SKE   =0
          BRU   AGOK
-         BRM   0401
+         BRM*  0265
          DATA  'LABL'
          HLT
 AGOK     STA   ALA
          BRU*  ALA
-*
-ARGTAB   BSS   20
 *
 RELEND   EQU   *
 * ---- low memory ------------------------------------------------------------------------
@@ -593,7 +636,10 @@ RELEND   EQU   *
          AORG  023
          DATA  0,1,040000000,077777777,037777
          AORG  071
-         DATA  ARGTAB,20    argument table base and size (5.3)
+         DATA  ARGTAB,21    argument table base and size (5.3): 20 actuals, the 21st ERR SIZE
+* 073, 074: the table base with the index tag, and as an indirect address (EAX* 074 is the
+* first actual's address): the 1965 library reaches its arguments so (fortran2.md 5.3)
+         DATA  020000000+ARGTAB,040000+ARGTAB
          AORG  075
          DATA  0            sense lights, light n = bit 2**(n-1)
          DATA  1,020000000
@@ -634,6 +680,15 @@ RELEND   EQU   *
          BRU   ALXP
          BRU   ALFP
 *
+* 0254: the REAL flag of an argument table word, as the library tests it (SKA 0254);
+* 0265: the message typer's address, for the halting form BRM* 0265
+         AORG  0254
+         DATA  01000000
+         AORG  0265
+         DATA  0401
+* the argument table: absolute, so that 073/074 can hold it with their flags
+         AORG  0300
+ARGTAB   BSS   22
 * the message typer: BRM 0401 stores the link at 0401 and runs 0402
          AORG  0401
          DATA  0

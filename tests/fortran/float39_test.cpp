@@ -40,15 +40,23 @@ TEST(Float39, ObservedConstants) {
   EXPECT_EQ(*parse_real(".5E+2"), Real39(50.0));
 }
 
+// The compiler stores -0.5 * 2^e as the fraction 1.1000... (Real39(double)); the 1963
+// POPs normalise with NOD, which leaves a negative power of two as a fraction of -1.0,
+// one exponent lower: the same value, other words (they compare equal with <=>).
 TEST(Float39, NormalisedNegativesAndZero) {
   EXPECT_EQ(Real39(0.0), W(0, 0));
-  EXPECT_EQ(Real39(-0.5), W(0, 060000000));      // -0.5: fraction 1.1000..., not -1.0 * 2^-1
+  EXPECT_EQ(Real39(-0.5), W(0, 060000000));      // the compiler's form
   EXPECT_EQ(Real39(-1.0), W(1, 060000000));      // -1.0 = -0.5 * 2^1
-  EXPECT_EQ(fln(Real39(1.0)), Real39(-1.0));
+  EXPECT_EQ(fln(Real39(1.0)), W(0, 040000000));  // -1.0 * 2^0: NOD's form
+  EXPECT_TRUE(fln(Real39(1.0)) <= Real39(-1.0) && fln(Real39(1.0)) >= Real39(-1.0));
   EXPECT_EQ(fln(Real39(-0.75)), Real39(0.75));
-  EXPECT_EQ(float_int(-8388608), W(030, 060000000));
+  EXPECT_EQ(fln(W(0, 040000000)), Real39(1.0));  // -(-1.0) = 0.5 * 2^1
+  EXPECT_EQ(float_int(-8388608), W(027, 040000000));
+  EXPECT_EQ(float_int(-1), W(0, 040000000));
   EXPECT_EQ(flm(Real39(-1.0), Real39(-1.0)), Real39(1.0));
-  EXPECT_EQ(fla(Real39(-0.25), Real39(-0.25)), Real39(-0.5));
+  EXPECT_EQ(flm(W(0, 040000000), W(0, 040000000)), Real39(1.0));  // (-1) * (-1): rotated
+  EXPECT_EQ(fla(Real39(-0.25), Real39(-0.25)), W(0777, 040000000));
+  EXPECT_EQ(static_cast<double>(fla(Real39(-0.25), Real39(-0.25))), -0.5);
   EXPECT_EQ(fla(Real39(1.0), Real39(-1.0)), Real39(0.0));
 }
 
@@ -73,11 +81,14 @@ TEST(Float39, TruncationNotRounding) {
   EXPECT_EQ(fld(Real39(1.0), Real39(3.0)), W(lo | 0777, hi));
   EXPECT_EQ(fld(Real39(2.0), Real39(3.0)), W(lo, hi));
   EXPECT_LE(fld(Real39(1.0), Real39(3.0)).to_long_double(), 1.0L / 3.0L);
-  // Alignment drops the bits below the 39th; the sum is the truncated one.
+  // Alignment drops the bits of the smaller operand below the 39th (towards minus
+  // infinity), before the add or subtract: x + tiny is x, x - tiny is x too (the 1963 FLS
+  // errs upwards there), x + (-tiny) is x less one unit of x (2^-37).
   const Real39 tiny = scale(Real39(1.0), -40);
   EXPECT_EQ(fla(Real39(1.0), tiny), Real39(1.0));
-  EXPECT_EQ(fls(Real39(1.0), tiny), W(077777000, 037777777));  // 1 - 2^-39 floored
-  EXPECT_LT(fls(Real39(1.0), tiny).to_long_double(), 1.0L);  // floor of 1 - 2^-40
+  EXPECT_EQ(fls(Real39(1.0), tiny), Real39(1.0));
+  EXPECT_EQ(fla(Real39(1.0), fln(tiny)), W(077776000, 037777777));  // 1 - 2^-37
+  EXPECT_LT(fla(Real39(1.0), fln(tiny)).to_long_double(), 1.0L);
 }
 
 TEST(Float39, OverflowUnderflowDivideByZero) {
@@ -91,7 +102,12 @@ TEST(Float39, OverflowUnderflowDivideByZero) {
   EXPECT_EQ(fld(Real39(5.0), Real39(0.0)).hi(), 037777777u);
   EXPECT_TRUE(overflow_indicator());
   clear_overflow_indicator();
-  EXPECT_EQ(fld(Real39(-5.0), Real39(0.0)), fln(W(077777377, 037777777)));
+  EXPECT_EQ(fld(Real39(-5.0), Real39(0.0)), W(0377, 040000000));  // -1.0 * 2^255
+  EXPECT_TRUE(overflow_indicator());
+  clear_overflow_indicator();
+  // A quotient's exponent of 511 or more wraps the 9-bit field past -1: 0, no indicator.
+  EXPECT_EQ(fld(scale(Real39(0.75), 255), scale(Real39(0.5), -256)), Real39(0.0));
+  EXPECT_FALSE(overflow_indicator());
   clear_overflow_indicator();
   const Real39 small = scale(Real39(0.5), -256);
   EXPECT_EQ(flm(small, small), Real39(0.0));
@@ -113,9 +129,13 @@ Real39 random_real(std::mt19937_64& g, int emin, int emax) {
   return (g() & 1) ? fln(r) : r;
 }
 
+// The 1963 POPs' errors (rt63-arithmetic.md): add and subtract exact but for the aligned
+// operand's truncation, one unit of the larger operand, which cancellation magnifies in
+// units of the result (up to 64 here); multiply and divide within about one unit.
 TEST(Float39, ArithmeticAgainstLongDouble) {
   std::mt19937_64 g(920);
   double worst[4] = {0, 0, 0, 0};
+  const double bound[4] = {64.0, 1.1, 1.1, 64.0};
   for (int i = 0; i < 200000; ++i) {
     const Real39 x = random_real(g, -20, 20), y = random_real(g, -20, 20);
     const long double lx = x.to_long_double(), ly = y.to_long_double();
@@ -128,10 +148,10 @@ TEST(Float39, ArithmeticAgainstLongDouble) {
       }
       const double err = static_cast<double>((got[k].to_long_double() - exact[k]) / ulp_of(exact[k]));
       worst[k] = std::max(worst[k], std::fabs(err));
-      ASSERT_LE(std::fabs(err), 3.0) << k << " " << octal_words(x) << " " << octal_words(y);
-      // Every result is normalised.
+      ASSERT_LE(std::fabs(err), bound[k]) << k << " " << octal_words(x) << " " << octal_words(y);
+      // Every result is normalised (a negative power of two as a fraction of -1.0).
       const std::int64_t f = got[k].fraction();
-      ASSERT_TRUE(f >= (std::int64_t{1} << 37) || (f <= -(std::int64_t{1} << 37) && f > -(std::int64_t{1} << 38)))
+      ASSERT_TRUE(f >= (std::int64_t{1} << 37) || (f <= -(std::int64_t{1} << 37) && f >= -(std::int64_t{1} << 38)))
           << octal_words(got[k]);
     }
   }
@@ -263,23 +283,27 @@ TEST(Float39, Functions) {
   EXPECT_EQ(sqrt(Real39(4.0)), Real39(2.0));
   EXPECT_EQ(sqrt(Real39(0.0)), Real39(0.0));
   EXPECT_EQ(exp(Real39(0.0)), Real39(1.0));
-  EXPECT_EQ(log(Real39(1.0)), Real39(0.0));
+  EXPECT_NEAR(static_cast<double>(log(Real39(1.0))), 0.0, 4e-12);  // the 1965 ALOG(1.0) = 3.2E-12
   EXPECT_EQ(abs(Real39(-3.0)), Real39(3.0));
   EXPECT_EQ(sign(Real39(3.0), Real39(-1.0)), Real39(-3.0));
   EXPECT_EQ(ipow(2, 3), 8);
   EXPECT_EQ(ipow(3, 4), 81);
   EXPECT_NEAR(static_cast<double>(pow(Real39(2.0), Real39(0.5))), std::sqrt(2.0), 2e-11);
+  // The library's errors type a message and go on; no overflow indicator.
   clear_overflow_indicator();
-  log(Real39(-1.0));
-  EXPECT_TRUE(overflow_indicator());
-  clear_overflow_indicator();
+  clear_library_errors();
+  EXPECT_EQ(log(Real39(-1.0)), Real39(0.0));
   EXPECT_EQ(exp(Real39(-300.0)), Real39(0.0));
-  exp(Real39(300.0));
-  EXPECT_TRUE(overflow_indicator());
+  EXPECT_EQ(exp(Real39(300.0)), W(077777377, 037777777));
+  EXPECT_EQ(sqrt(Real39(-4.0)), Real39(2.0));
+  EXPECT_EQ(pow(Real39(0.0), Real39(0.0)), Real39(1.0));
+  EXPECT_EQ(library_errors(), "LOG EXP SQRT 0**N");
+  EXPECT_FALSE(overflow_indicator());
 }
 
 // The accuracy table of README.md: maximum |error| in units of the 39th bit of the exact
-// (long double) result over a sweep of each function's useful range.
+// (long double) result, or of 0.5..1 (2^-38) where the result is below 0.5 in magnitude:
+// the 1965 library's routines work in fixed point, so their error is absolute there.
 struct Acc { const char* name; double worst; long double at; };
 
 template <class F, class R>
@@ -290,7 +314,8 @@ Acc sweep(const char* name, F f, R ref, long double lo, long double hi, int n, s
     const Real39 x = Real39::from_long_double(u(g));
     const long double exact = ref(x.to_long_double());
     if (exact == 0) continue;
-    const double err = static_cast<double>(std::fabs((f(x).to_long_double() - exact) / ulp_of(exact)));
+    const long double unit = ulp_of(std::fabs(exact) < 0.5L ? 0.5L : exact);
+    const double err = static_cast<double>(std::fabs((f(x).to_long_double() - exact) / unit));
     if (err > a.worst) a.worst = err, a.at = x.to_long_double();
   }
   return a;

@@ -1,5 +1,7 @@
-// runtime_test.cpp — the run-time's POPs (fortran/runtime/fp.s) on the emulated 920
-// against the C++ twin (fortran/float39.h): identical bits required.
+// runtime_test.cpp — the run-time's POPs (fortran/runtime/fp.s) and library functions
+// (math*.s) on the emulated 920 against the C++ twin (fortran/float39.h): identical bits
+// required. (tests/fortran/original_test.cpp holds both against the 1963 run-time and the
+// 1965-66 library themselves.)
 //
 //   FLM with A:B = 1.5 and 2.5 at 03000 -> A:B = 3.75, exactly the twin's flm(1.5, 2.5)
 //
@@ -79,8 +81,8 @@ TEST(Runtime, PopDeclarationsAgreeWithRuntimeAbi) {
       EXPECT_EQ(std::stoul(code, nullptr, 8), p->code) << f << ": " << line;
       ++n;
     }
-    if (f == "mathsqrt.s") {
-      EXPECT_GT(n, 10);
+    if (f == "mathpow.s") {
+      EXPECT_GE(n, 8);
     }
   }
 }
@@ -107,7 +109,9 @@ TEST(Runtime, KnownValues) {
             from_signed(-12000));
   EXPECT_EQ(h.pop("XDV", Real39(), std::vector<Word>{7}, 0, false, Harness::kOperand, from_signed(-100)).a,
             from_signed(-14));
-  EXPECT_EQ(h.pop("FLN", Real39(0.5), std::vector<Word>{}).value, Real39(-0.5));
+  // -0.5 comes out as NOD leaves it: a fraction of -1.0, exponent -1.
+  EXPECT_EQ(h.pop("FLN", Real39(0.5), std::vector<Word>{}).value, W(0777, 040000000));
+  EXPECT_EQ(static_cast<double>(fln(Real39(0.5))), -0.5);
 }
 
 TEST(Runtime, OverflowIndicatorAndDivideByZero) {
@@ -118,13 +122,22 @@ TEST(Runtime, OverflowIndicatorAndDivideByZero) {
   EXPECT_EQ(r.value, W(077777377, 037777777));
   r = h.pop("FLD", Real39(-5.0), Real39(0.0));
   EXPECT_TRUE(r.indicator);
-  EXPECT_EQ(r.value, W(01377, 040000000));
+  EXPECT_EQ(r.value, W(0377, 040000000)) << "negative overflow: a fraction of -1.0 * 2**255";
+  EXPECT_EQ(h.cell(abi::kOverflowFlag), 040000000u) << "the indicator is set to the sign bit, as in RT63";
   r = h.pop("FLM", scale(Real39(0.5), -200), scale(Real39(0.5), -200));
   EXPECT_FALSE(r.indicator);
   EXPECT_EQ(r.value, Real39(0.0));
+  // A quotient exponent of 511 and more wraps the 9-bit field past -1: 0, no indicator.
+  r = h.pop("FLD", scale(Real39(0.75), 255), scale(Real39(0.5), -256));
+  EXPECT_EQ(r.value, fld(scale(Real39(0.75), 255), scale(Real39(0.5), -256)));
+  EXPECT_EQ(r.value, Real39());
+  EXPECT_FALSE(r.indicator);
+  // XDV by zero: the 920's DIV overflow, OV on, no indicator (as RT63).
   r = h.pop("XDV", Real39(), std::vector<Word>{0}, 0, false, Harness::kOperand, 5);
-  EXPECT_TRUE(r.indicator);
-  EXPECT_FALSE(h.cpu().regs().ov) << "a POP leaves OV as it found it";
+  EXPECT_FALSE(r.indicator);
+  EXPECT_TRUE(r.ov);
+  r = h.pop("FLA", Real39(1.0), Real39(2.0));
+  EXPECT_FALSE(r.ov) << "a POP leaves OV as it found it";
 }
 
 TEST(Runtime, IndexedRealOperandDoublesXAndKeepsIt) {
@@ -192,10 +205,13 @@ TEST(RuntimeProperty, HundredThousandPairsPerPopMatchTheTwin) {
     ASSERT_EQ((std::uint64_t{r.a} << 24) | r.b, (u + v) & m48) << std::oct << u << " + " << v;
     r = h.pop("DPS", Real39::from_words(static_cast<Word>(u & 077777777), static_cast<Word>(u >> 24)), mem);
     ASSERT_EQ((std::uint64_t{r.a} << 24) | r.b, (u - v) & m48) << std::oct << u << " - " << v;
-    const std::int32_t p1 = static_cast<std::int32_t>(d() & 077777777) - (1 << 23), p2 = static_cast<std::int32_t>(d() % 2000001) - 1000000;
-    r = h.pop("DPM", Real39(), std::vector<Word>{from_signed(p2)}, 0, false, Harness::kOperand, from_signed(p1));
-    ASSERT_EQ((std::uint64_t{r.a} << 24) | r.b, static_cast<std::uint64_t>(static_cast<std::int64_t>(p1) * p2) & m48)
-        << p1 << " * " << p2;
+    // DPM: 48-bit fractions, the high 48 bits of the product (the twin's dpm).
+    const Word al = static_cast<Word>(d() & 077777777), ah = static_cast<Word>(d() & 077777777);
+    const Word ml = static_cast<Word>(d() & 077777777), mh = static_cast<Word>(d() & 077777777);
+    r = h.pop("DPM", Real39::from_words(al, ah), std::vector<Word>{ml, mh});
+    const auto want = dpm(ah, al, ml, mh);
+    ASSERT_EQ(r.a, want[0]) << octal(ah) << " " << octal(al) << " * " << octal(mh) << " " << octal(ml);
+    ASSERT_EQ(r.b, want[1]) << octal(ah) << " " << octal(al) << " * " << octal(mh) << " " << octal(ml);
   }
   for (int i = 0; i < n; ++i) {
     const Real39 x = g.real();
@@ -219,7 +235,7 @@ TEST(RuntimeProperty, HundredThousandPairsPerPopMatchTheTwin) {
                     from_signed(k)).a,
               from_signed(static_cast<std::int64_t>(k) * j))
         << "XMP " << k << " " << j;
-    if (j != 0 && !(k == -(1 << 23) && j == -1)) {
+    if (j != 0 && !(k == -(1 << 23) && j == -1) && k / j < (1 << 23) && k / j >= -(1 << 23)) {
       ASSERT_EQ(h.pop("XDV", Real39(), std::vector<Word>{from_signed(j)}, 0, false, Harness::kOperand,
                       from_signed(k)).a,
                 from_signed(k / j))
@@ -240,15 +256,16 @@ TEST(RuntimeProperty, RunsUnchangedOnThe930) {
   }
 }
 
-// The library functions (math.s) through the real calling sequence (FFA, BRM; the
-// callee's 201SYS/FSD/202SYS from stmt.s) against the twin's functions.
+// The library functions (math*.s, one deck per function as the 1965 library) through the
+// real calling sequence (FFA, BRM) against the twin's functions, on a machine with a
+// typewriter: the errors type ERR xxxx and go on.
 class Library : public ::testing::Test {
  protected:
-  Harness h{test::arithmetic_units()};
+  Harness h{test::arithmetic_units(), CpuConfig::sds920(), true};
 };
 
-// One deck per function, as the 1965 library: a program that calls SQRT pulls SQRT and
-// the helpers, not EXP or ATAN.
+// One deck per function, as the 1965 library: a program that calls SQRT pulls SQRT, not
+// EXP or ATAN.
 TEST(LibraryDecks, TheLinkerPullsOnlyWhatIsCalled) {
   std::vector<loader::ObjectUnit> units, library;
   auto add = [](std::vector<loader::ObjectUnit>& v, const std::string& f) {
@@ -257,7 +274,7 @@ TEST(LibraryDecks, TheLinkerPullsOnlyWhatIsCalled) {
     ASSERT_TRUE(r.ok()) << r.errors();
     v.push_back(*r.unit);
   };
-  auto m = loader::assemble(" IDENT MAIN\n REF SQRT\nFFA POPD 0115\nSTART FFA X\n BRM SQRT\n HLT\nX DATA 3,020000000\n END START\n",
+  auto m = loader::assemble(" IDENT MAIN\n REF SQRT\nFFA POPD 0115\nSTART FFA X\n BRM SQRT\n HLT\nX DATA 4,020000000\n END START\n",
                             "main.s");
   ASSERT_TRUE(m.ok()) << m.errors();
   units.push_back(*m.unit);
@@ -270,20 +287,23 @@ TEST(LibraryDecks, TheLinkerPullsOnlyWhatIsCalled) {
   std::vector<std::string> names;
   for (const auto& u : l.units) names.push_back(u.name);
   EXPECT_NE(std::find(names.begin(), names.end(), "SQRT"), names.end());
-  EXPECT_NE(std::find(names.begin(), names.end(), "MATH"), names.end());
   EXPECT_EQ(std::find(names.begin(), names.end(), "EXP"), names.end());
   EXPECT_EQ(std::find(names.begin(), names.end(), "ATAN"), names.end());
   Cpu cpu;
   loader::load_image(l.image, cpu);
   cpu.run(100000);
-  EXPECT_EQ(Real39::from_words(cpu.regs().b, cpu.regs().a), Real39(2.0)) << "SQRT(4.0)";
+  EXPECT_EQ(Real39::from_words(cpu.regs().b, cpu.regs().a), sqrt(Real39(8.0))) << "SQRT(8.0)";
 }
 
 TEST_F(Library, KnownValues) {
-  EXPECT_EQ(h.call("SQRT", {Harness::real(Real39(4.0))}).value, Real39(2.0));
+  EXPECT_EQ(h.call("SQRT", {Harness::real(Real39(2.0))}).value, W(046376001, 026501171));
   EXPECT_EQ(h.call("SQRTF", {Harness::real(Real39(2.0))}).value, sqrt(Real39(2.0)));
-  EXPECT_EQ(h.call("EXP", {Harness::real(Real39(0.0))}).value, Real39(1.0));
-  EXPECT_EQ(h.call("ALOG", {Harness::real(Real39(1.0))}).value, Real39(0.0));
+  EXPECT_EQ(h.call("EXP", {Harness::real(Real39(1.0))}).value, W(013043002, 025576052));
+  EXPECT_EQ(h.call("ALOG", {Harness::real(Real39(2.0))}).value, log(Real39(2.0)));
+  EXPECT_NEAR(static_cast<double>(h.call("ALOG", {Harness::real(Real39(2.0))}).value), 0.693147180559945, 1e-11);
+  EXPECT_EQ(h.call("ATAN", {Harness::real(Real39(1.0))}).value, W(024210000, 031103755));
+  EXPECT_NEAR(static_cast<double>(h.call("SIN", {Harness::real(Real39(1.0))}).value), 0.841470984807897, 1e-11);
+  EXPECT_NEAR(static_cast<double>(h.call("COS", {Harness::real(Real39(1.0))}).value), 0.540302305868140, 1e-11);
   EXPECT_EQ(h.call("ABS", {Harness::real(Real39(-3.0))}).value, Real39(3.0));
   EXPECT_EQ(h.call("IABS", {Harness::integer(-7)}).a, 7u);
   EXPECT_EQ(h.call("FLOAT", {Harness::integer(-7)}).value, Real39(-7.0));
@@ -296,10 +316,43 @@ TEST_F(Library, KnownValues) {
   EXPECT_EQ(h.call("POWER", {Harness::integer(2), Harness::integer(3)}).a, 8u);
   EXPECT_EQ(h.call("POWER", {Harness::real(Real39(2.0)), Harness::real(Real39(0.5))}).value,
             pow(Real39(2.0), Real39(0.5)));
-  auto r = h.call("ALOG", {Harness::real(Real39(-1.0))});
-  EXPECT_TRUE(r.indicator);
-  EXPECT_EQ(r.stop, StopReason::Halt);
   EXPECT_EQ(h.cell(0230) >> 15, 01u) << "230SYS slot holds BRU POWER";
+}
+
+// The errors: ERR xxxx on the typewriter (BRM 0401), then the function goes on with the
+// 1965 library's value; no halt, no overflow indicator.
+TEST_F(Library, ErrorsTypeAndGoOn) {
+  struct Case {
+    const char* f;
+    std::vector<Harness::Arg> args;
+    const char* typed;
+    Real39 value;
+  };
+  const Real39 big = W(077777377, 037777777);
+  const Case cases[] = {
+      {"SQRT", {Harness::real(Real39(-4.0))}, "ERR SQRT   \r", sqrt(Real39(4.0))},
+      {"ALOG", {Harness::real(Real39(0.0))}, "ERR LOG    \r", Real39()},
+      {"ALOG", {Harness::real(Real39(-2.0))}, "ERR LOG    \r", Real39()},
+      {"EXP", {Harness::real(Real39(200.0))}, "ERR EXP    \r", big},
+      {"POWER", {Harness::real(Real39()), Harness::real(fln(Real39()))}, "ERR 0**N   \r", Real39(1.0)},
+      {"POWER", {Harness::real(Real39(-2.0)), Harness::real(Real39(2.5))}, "ERR N**F   \r", pow(Real39(2.0), Real39(2.5))},
+      {"POWER", {Harness::real(Real39(10.0)), Harness::real(Real39(100.0))}, "ERR EXP    \r", big},
+  };
+  for (const Case& c : cases) {
+    const std::size_t before = h.paper().size();
+    const auto r = h.call(c.f, c.args);
+    EXPECT_EQ(r.stop, StopReason::Halt) << c.f;
+    EXPECT_EQ(r.halt_at, Harness::kProgram + static_cast<Word>(c.args.size()) + 2) << c.f << ": no halt of its own";
+    EXPECT_EQ(r.value, c.value) << c.f;
+    EXPECT_FALSE(r.indicator) << c.f;
+    std::string typed = h.paper().substr(before);
+    EXPECT_NE(typed.find(c.typed), std::string::npos) << c.f << " typed [" << typed << "]";
+  }
+  // No error: nothing typed. An underflow: 0, silently.
+  const std::size_t before = h.paper().size();
+  EXPECT_EQ(h.call("EXP", {Harness::real(Real39(-200.0))}).value, Real39());
+  EXPECT_EQ(h.call("POWER", {Harness::real(Real39()), Harness::real(Real39(2.5))}).value, Real39());
+  EXPECT_EQ(h.paper().size(), before);
 }
 
 TEST_F(Library, FunctionsMatchTheTwinBitForBit) {
@@ -308,7 +361,7 @@ TEST_F(Library, FunctionsMatchTheTwinBitForBit) {
     return Real39::from_long_double(std::uniform_real_distribution<long double>(lo, hi)(g));
   };
   auto wide = [&] {
-    const int e = static_cast<int>(g() % 200) - 100;
+    const int e = static_cast<int>(g() % 511) - 255;
     const Real39 m = uni(0.5L, 1.0L);
     return scale((g() & 1) ? fln(m) : m, e);
   };
@@ -331,47 +384,38 @@ TEST_F(Library, FunctionsMatchTheTwinBitForBit) {
     }
     const Real39 b = uni(0.01L, 100), y = uni(-5, 5);
     ASSERT_EQ(h.call("POWER", {Harness::real(b), Harness::real(y)}).value, pow(b, y)) << octal_words(b) << " " << octal_words(y);
-    const auto i1 = static_cast<std::int32_t>(g() % 20) + 1, j1 = static_cast<std::int32_t>(g() % 6);
+    const auto i1 = static_cast<std::int32_t>(g() % 41) - 20, j1 = static_cast<std::int32_t>(g() % 21) - 5;
     ASSERT_EQ(h.call("POWER", {Harness::integer(i1), Harness::integer(j1)}).a, from_signed(ipow(i1, j1))) << i1 << "**" << j1;
-    // REAL ** INTEGER, negative bases and exponents too: repeated squaring, bit for bit.
-    const Real39 xb = uni(-20, 20);
-    const auto n = static_cast<std::int32_t>(g() % 41) - 20;
+    // A negative base with an integral REAL exponent (the compiler floats X**I, X**2).
+    const Real39 xb = uni(-20, 20), yi = float_int(static_cast<std::int32_t>(g() % 21) - 10);
     clear_overflow_indicator();
-    const Real39 want = powi(xb, n);
-    const bool ind = overflow_indicator();
-    const auto got = h.call("POWER", {Harness::real(xb), Harness::integer(n)});
-    ASSERT_EQ(got.value, want) << octal_words(xb) << "**" << n;
-    ASSERT_EQ(got.indicator, ind) << octal_words(xb) << "**" << n;
+    const Real39 want = pow(xb, yi);
+    const auto got = h.call("POWER", {Harness::real(xb), Harness::real(yi)});
+    ASSERT_EQ(got.value, want) << octal_words(xb) << "**" << octal_words(yi);
   }
 }
 
-// An INTEGER exponent is multiplication, so a negative base works as FORTRAN means it,
-// exactly where the products are exact; 0**N, and the most negative N (unsigned halving).
-TEST_F(Library, PowerWithIntegerExponentMultiplies) {
-  auto pw = [&](Real39 x, std::int32_t n) { return h.call("POWER", {Harness::real(x), Harness::integer(n)}); };
-  EXPECT_EQ(pw(Real39(-2.0), 3).value, Real39(-8.0));
-  EXPECT_EQ(pw(Real39(-2.0), 2).value, Real39(4.0));
-  EXPECT_EQ(pw(Real39(1.5), 0).value, Real39(1.0));
-  EXPECT_EQ(pw(Real39(2.0), -2).value, Real39(0.25));
-  EXPECT_EQ(pw(Real39(3.0), 5).value, Real39(243.0));
-  EXPECT_EQ(pw(Real39(0.0), 3).value, Real39(0.0));
-  EXPECT_TRUE(pw(Real39(0.0), 0).indicator);
-  EXPECT_EQ(pw(Real39(1.0), -8388608).value, Real39(1.0));  // halts: the loop ends
-  // A REAL exponent of integral value is one too (the compiler passes X**2 as 2.0).
+// ** as the 1965 library does it: y = 2.0 is x*x; a negative base with an integral y is
+// (-x)**y with the sign of the odd power; I**J multiplies.
+TEST_F(Library, PowerSpecialCases) {
   auto pr = [&](Real39 x, Real39 y) { return h.call("POWER", {Harness::real(x), Harness::real(y)}).value; };
-  EXPECT_EQ(pr(Real39(-2.0), Real39(2.0)), Real39(4.0));
-  EXPECT_EQ(pr(Real39(-2.0), Real39(-1.0)), Real39(-0.5));
-  EXPECT_EQ(pr(Real39(-7.0), Real39(0.0)), Real39(1.0));
-  EXPECT_EQ(pr(Real39(1.7), Real39(3.0)), powi(Real39(1.7), 3));
-  EXPECT_EQ(pr(Real39(1.7), Real39(2.5)), exp(Real39(2.5) * log(Real39(1.7))));
-  EXPECT_EQ(pr(Real39(1.7), Real39(16777216.0)), pow(Real39(1.7), Real39(16777216.0)));  // 2^24: EXP/ALOG
+  EXPECT_EQ(pr(Real39(-3.0), Real39(2.0)), flm(Real39(-3.0), Real39(-3.0)));
+  EXPECT_EQ(pr(Real39(1.7), Real39(2.0)), flm(Real39(1.7), Real39(1.7)));
+  EXPECT_NE(pr(Real39(1.7), Real39(3.0)), flm(flm(Real39(1.7), Real39(1.7)), Real39(1.7))) << "3.0 is EXP/ALOG";
+  EXPECT_TRUE(pr(Real39(-2.0), Real39(3.0)).negative());
+  EXPECT_NEAR(static_cast<double>(pr(Real39(-2.0), Real39(3.0))), -8.0, 1e-9);
+  EXPECT_FALSE(pr(Real39(-2.0), Real39(4.0)).negative());
+  EXPECT_EQ(pr(Real39(0.0), Real39(3.0)), Real39());
   EXPECT_EQ(h.call("POWER", {Harness::integer(-2), Harness::integer(3)}).a, from_signed(-8));
+  EXPECT_EQ(h.call("POWER", {Harness::integer(-1), Harness::integer(-3)}).a, from_signed(-1));
+  EXPECT_EQ(h.call("POWER", {Harness::integer(5), Harness::integer(-1)}).a, 0u);
+  EXPECT_EQ(h.call("POWER", {Harness::integer(7), Harness::integer(0)}).a, 1u);
   EXPECT_EQ(ipow(-3, 3), -27);
 }
 
-// The fixed-point cores' branches and boundaries: EXP's |x| < 1/4 path (shift counts up
-// to 256), the nearest-n decision at odd multiples of ln2/2, the exponents at overflow and
-// underflow; ALOG around sqrt(1/2), at 1 (y = 0) and 1 +- 2^-38, the extreme exponents.
+// The fixed-point cores' branches and boundaries: EXP's e < -2 path (shifts up to 47),
+// the exponents at overflow and underflow; ALOG's factor table at each leading-bit group
+// and near 1; SQRT's eight cubics.
 TEST_F(Library, FixedPointEdgesMatchTheTwin) {
   std::vector<Real39> xs;
   const auto add = [&](Real39 v) {
@@ -381,26 +425,25 @@ TEST_F(Library, FixedPointEdgesMatchTheTwin) {
       const std::uint64_t u = static_cast<std::uint64_t>(f) & ((std::uint64_t{1} << 39) - 1);
       const Real39 w = Real39::from_words(static_cast<Word>(((u & 077777) << 9) | (static_cast<unsigned>(v.exponent()) & 0777)),
                                           static_cast<Word>(u >> 15));
+      if ((w.hi() >> 22) != 1) continue;  // normalised arguments only
       xs.push_back(w);
       xs.push_back(fln(w));
     }
   };
-  for (const long double v : {0.25L, 0.5L, 1.0L, 0.34657359L, 1.0397208L, 176.0L, 176.75L, 177.4L, 88.7L, 255.9L,
-                              0.70710678118654752L, 1.41421356237309505L, 0.99999999L, 2.0L, 1e-10L})
+  for (const long double v : {0.25L, 0.5L, 0.5625L, 0.625L, 0.6875L, 0.75L, 0.8125L, 0.875L, 0.9375L, 0.987L, 1.0L,
+                              1.0397208L, 176.0L, 176.75L, 177.4L, 88.7L, 255.9L, 0.70710678118654752L,
+                              1.41421356237309505L, 0.99999999L, 2.0L, 1e-10L})
     add(Real39::from_long_double(v));
   for (const int e : {-256, -100, -49, -48, -47, -46, -10, -3, -2, -1, 0, 1, 8, 9, 255})
     add(scale(Real39(0.75), e)), add(scale(Real39(0.5), e));
   for (const Real39 x : xs) {
     struct F { const char* name; Real39 (*twin)(Real39); };
-    for (const F& f : {F{"EXP", exp}, F{"ALOG", log}}) {
-      clear_overflow_indicator();
+    for (const F& f : {F{"EXP", exp}, F{"ALOG", log}, F{"SQRT", sqrt}, F{"SIN", sin}, F{"ATAN", atan}}) {
       const Real39 want = f.twin(x);
-      const bool ind = overflow_indicator();
       const auto got = h.call(f.name, {Harness::real(x)});
       ASSERT_EQ(got.stop, StopReason::Halt) << f.name;
       ASSERT_EQ(got.value, want) << f.name << "(" << octal_words(x) << " = " << x.to_long_double() << ") got "
                                  << octal_words(got.value) << " want " << octal_words(want);
-      ASSERT_EQ(got.indicator, ind) << f.name << " " << octal_words(x);
     }
   }
 }

@@ -1,7 +1,7 @@
 // timing_probe_test.cpp — `sds920 timing-probe` (listings/timing_probe.h): the 1965
 // Digitek compiler, loader, library and run-time run the probe on our 920 beside our own
-// system, and the figures hang together; our run-time is held to the 1965 one's speed
-// where the reproduction's time goes (README "Timing").
+// system, and the figures hang together; our run-time keeps the 1965 one's speed where
+// the reproduction's time goes (README "Timing").
 #include "listings/timing_probe.h"
 
 #include <gtest/gtest.h>
@@ -50,23 +50,21 @@ TEST(TimingProbe, PowerIsExpOfLogInBothRunTimes) {
     EXPECT_NEAR(t("Z=X**Y"), t("Z=EXP(Y*ALOG(X))"), 0.12 * t("Z=X**Y"))
         << (ours ? "ours" : "Digitek");
   }
-  // X**2, an INTEGER exponent, is multiplication in the 1965 library: under two FLMs'
-  // worth, far from EXP and ALOG.
+  // X**2 (the compiler passes 2.0) is 230SYS's special case, one FLM: far from EXP and
+  // ALOG.
   EXPECT_LT(row(r, "Z=X**2").digitek_us, 0.3 * row(r, "Z=X**Y").digitek_us);
 }
 
 TEST(TimingProbe, OurRunTimeKeepsThe1965Pace) {
   const ProbeResult r = probe();
   ASSERT_TRUE(r.ok) << r.error;
-  // The memo's program spends its time in ** and the arithmetic POPs (README "Timing").
-  // Load and store: within 25 % of Digitek's; add and multiply: within 70 % (now 40-45 %).
-  EXPECT_LT(row(r, "Z=X").ours_us, 1.25 * row(r, "Z=X").digitek_us);
-  EXPECT_LT(row(r, "Z=X+Y").ours_us, 1.7 * row(r, "Z=X+Y").digitek_us);
-  EXPECT_LT(row(r, "Z=X*Y").ours_us, 1.7 * row(r, "Z=X*Y").digitek_us);
-  // ** and its EXP and ALOG, once five times the 1965 library's, now in fixed point.
-  for (const char* s : {"Z=X**Y", "Z=EXP(X)", "Z=ALOG(X)"})
-    EXPECT_LT(row(r, s).ours_us, 1.1 * row(r, s).digitek_us) << s;
-  // An integral exponent is multiplication in both (under the EXP/ALOG path's time).
+  // The POPs and the library functions are the 1963 run-time's and the 1965-66
+  // library's, cycle for cycle (tests/fortran/original_test.cpp); what is left between the
+  // two columns is the compiled code around them (now within 1 %: Z=X+Y 928 against 936
+  // µs, Z=X**Y 11864 against 11768).
+  for (const char* s : {"Z=X", "Z=X+Y", "Z=X*Y", "Z=X**Y", "Z=EXP(X)", "Z=ALOG(X)", "Z=X**2"})
+    EXPECT_NEAR(row(r, s).ours_us / row(r, s).digitek_us, 1.0, 0.05) << s;
+  // So in ours.
   EXPECT_LT(row(r, "Z=X**2").ours_us, 0.8 * row(r, "Z=X**Y").ours_us);
 }
 
