@@ -1,30 +1,36 @@
-// bench_runtime.cpp — emulated 920 time of each floating POP and library function of the
-// run-time (fortran/runtime/fp.s, math.s), and host speed of the float39 twin.
+// bench_runtime.cpp — emulated 920 time of each floating POP and library function of our
+// run-time (fortran/runtime/fp.s, math*.s) beside the 1965 system's (frun.bo repaired,
+// flib_corrected, from ../shared/sds-software when it is there), and host speed of the
+// float39 twin.
 //
 //   ./bench_runtime --benchmark_filter=none     prints only the emulated-time table:
-//   | FLA | 2000 | 314 | 408 |  ...             (median and worst microseconds at 8 us/cycle)
+//   | FLA | 2000 | 73 | 584 | 73 | 584 | 1.000 |  ...  (median cycles and us, ours, 1965)
 //
 // Emulated time = memory cycles from the POP word (or the FFA of a call) to the return,
-// times the 920's 8.0 us cycle (sds920-timing.md §2), with the ISA table's cycle counts.
-// Compared with SDS's brochure figures for the 920's programmed 39-bit floating point:
-// add 368 us, multiply 600 us (sds920-timing.md §3.6).
+// at the 920's 8.0 us cycle (sds920-timing.md §2), with the ISA table's cycle counts. Both
+// systems run on the same emulated CPU; the library functions of both are called with
+// their own run-time's FFA. SDS's brochure: programmed 39-bit add 368 us, multiply 600
+// us (sds920-timing.md §3.6).
 // Known inaccuracies: shift, MUL and DIV costs are the emulator's guesses (flat; see
 // isa.h), so the absolute figures inherit them; operands are random normalised numbers
-// with exponents in -20..20.
+// with exponents in -20..20 (functions: their useful ranges).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <memory>
 #include <random>
 #include <vector>
 
 #include "fortran/float39.h"
-#include "tests/fortran/runtime_harness.h"
+#include "tests/fortran/original_harness.h"
 
 namespace {
 
 using sds::fortran::Real39;
 using sds::fortran::test::Harness;
+using sds::fortran::test::OriginalSystem;
+using sds::fortran::test::PopDriver;
 
 Real39 random_real(std::mt19937_64& g, int span) {
   const int e = static_cast<int>(g() % static_cast<unsigned>(2 * span + 1)) - span;
@@ -33,61 +39,73 @@ Real39 random_real(std::mt19937_64& g, int span) {
   return (g() & 1) ? -r : r;
 }
 
-struct Row {
-  const char* name;
-  std::vector<double> us;
-};
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
 
-void print_row(Row& r, const char* brochure) {
-  std::sort(r.us.begin(), r.us.end());
-  std::printf("| %-6s | %5zu | %7.0f | %7.0f | %s |\n", r.name, r.us.size(), r.us[r.us.size() / 2], r.us.back(),
-              brochure);
+void print_row(const char* name, std::size_t n, double ours, double theirs, double us) {
+  if (theirs > 0)
+    std::printf("| %-6s | %5zu | %6.0f | %7.0f | %6.0f | %7.0f | %.3f |\n", name, n, ours, ours * us, theirs,
+                theirs * us, ours / theirs);
+  else
+    std::printf("| %-6s | %5zu | %6.0f | %7.0f | - | - | - |\n", name, n, ours, ours * us);
 }
 
 void timing_table() {
   Harness h{sds::fortran::test::arithmetic_units()};
+  std::string why;
+  std::unique_ptr<OriginalSystem> o = OriginalSystem::open(why);
   const double us = h.cpu().config().cycle_us;
-  std::mt19937_64 g(920);
   const int n = 2000;
-  std::printf("Emulated SDS 920 time per operation (us, %.1f us memory cycle), %d random operands\n", us, n);
-  std::printf("| op | n | median | worst | brochure (BR900 via sds920-timing.md 3.6) |\n|---|---|---|---|---|\n");
-  const std::pair<const char*, const char*> pops[] = {
-      {"FLA", "368 (add)"}, {"FLS", ""}, {"FLM", "600 (multiply)"}, {"FLD", ""}, {"FLN", ""},
-      {"LDP", ""}, {"STD", ""}, {"FTA", ""}, {"LTX", ""}};
-  for (const auto& [name, ref] : pops) {
-    Row r{name, {}};
+  std::printf("Emulated SDS 920 time per operation, median of %d random operands (%.1f us memory cycle)\n", n, us);
+  if (!o) std::printf("(the 1965 system is not here: %s)\n", why.c_str());
+  std::printf("| op | n | ours cycles | ours us | 1965 cycles | 1965 us | ratio |\n|---|---|---|---|---|---|---|\n");
+  const char* pops[] = {"FLA", "FLS", "FLM", "FLD", "FLN", "LDP", "STD", "FTA", "FTM", "LTX", "XST"};
+  for (const char* name : pops) {
+    std::mt19937_64 g(920);
+    std::vector<double> a, b;
     for (int i = 0; i < n; ++i) {
-      const auto res = h.pop(name, random_real(g, 20), random_real(g, 20));
-      r.us.push_back(static_cast<double>(res.cycles) * us);
+      const Real39 x = random_real(g, 20), y = random_real(g, 20);
+      a.push_back(static_cast<double>(h.pop(name, x, y).cycles));
+      if (o) b.push_back(static_cast<double>(o->pop(name, x, y).cycles));
     }
-    print_row(r, ref);
+    print_row(name, a.size(), median(a), median(b), us);
   }
-  {
-    Row r{"LTF", {}};
+  for (const char* name : {"LTF", "FST"}) {
+    std::mt19937_64 g(921);
+    std::vector<double> a, b;
     for (int i = 0; i < n; ++i) {
       const auto k = static_cast<sds::Word>(g() & 077777777);
-      r.us.push_back(static_cast<double>(h.pop("LTF", Real39(), std::vector<sds::Word>{k}).cycles) * us);
+      a.push_back(static_cast<double>(h.pop(name, Real39(), std::vector<sds::Word>{k, 0}, 0, false, PopDriver::kOperand, k).cycles));
+      if (o) b.push_back(static_cast<double>(o->pop(name, Real39(), std::vector<sds::Word>{k, 0}, 0, false, PopDriver::kOperand, k).cycles));
     }
-    print_row(r, "");
+    print_row(name, a.size(), median(a), median(b), us);
   }
-  struct F { const char* name; int span; };
-  const F fs[] = {{"ABS", 20}, {"SQRT", 20}, {"EXP", 5}, {"ALOG", 20}, {"SIN", 3}, {"COS", 3}, {"ATAN", 6}};
+  struct F { const char* name; int span; bool positive; };
+  const F fs[] = {{"ABS", 20, false}, {"SQRT", 20, true}, {"EXP", 5, false}, {"ALOG", 20, true},
+                  {"SIN", 3, false},  {"COS", 3, false},  {"ATAN", 6, false}};
   for (const F& f : fs) {
-    Row r{f.name, {}};
+    std::mt19937_64 g(922);
+    std::vector<double> a, b;
     for (int i = 0; i < n / 4; ++i) {
       Real39 x = random_real(g, f.span);
-      if (f.name[0] == 'S' && f.name[1] == 'Q') x = sds::fortran::abs(x);
-      if (f.name[0] == 'A' && f.name[1] == 'L') x = sds::fortran::abs(x);
-      r.us.push_back(static_cast<double>(h.call(f.name, {Harness::real(x)}).cycles) * us);
+      if (f.positive) x = sds::fortran::abs(x);
+      a.push_back(static_cast<double>(h.call(f.name, {PopDriver::real(x)}).cycles));
+      if (o) b.push_back(static_cast<double>(o->call(f.name, {PopDriver::real(x)}).cycles));
     }
-    print_row(r, "call incl. FFA, BRM, 201/202SYS");
+    print_row(f.name, a.size(), median(a), median(b), us);
   }
-  Row r{"**", {}};
+  std::mt19937_64 g(923);
+  std::vector<double> a, b;
   for (int i = 0; i < n / 4; ++i) {
     const Real39 x = sds::fortran::abs(random_real(g, 5)), y = random_real(g, 2);
-    r.us.push_back(static_cast<double>(h.call("POWER", {Harness::real(x), Harness::real(y)}).cycles) * us);
+    a.push_back(static_cast<double>(h.call("POWER", {PopDriver::real(x), PopDriver::real(y)}).cycles));
+    if (o) b.push_back(static_cast<double>(o->call("230SYS", {PopDriver::real(x), PopDriver::real(y)}).cycles));
   }
-  print_row(r, "230SYS incl. FFA, FNA, BRM");
+  print_row("**", a.size(), median(a), median(b), us);
+  std::printf("(functions: the call from its FFA to the return, with each system's own FFA)\n");
 }
 
 void BM_TwinFlm(benchmark::State& state) {
