@@ -43,8 +43,10 @@ void add_reproduce_command(CLI::App& app) {
     std::printf("920 time %.1f s (%.2f min)", r.emulated_s, r.emulated_s / 60);
     if (r.cycles.size() >= 2) {
       const double per = (r.cycles.back().emulated_s - r.cycles.front().emulated_s) / (r.cycles.size() - 1);
-      std::printf(", %.1f s = %.2f min per engine cycle (memo: about 2.5 min)", per, per / 60);
+      std::printf(", %.1f s = %.2f min per engine cycle (memo: about 2.5 min with type-outs)", per, per / 60);
     }
+    if (r.breakpoint_typeout_s > 0)
+      std::printf(", %.1f s per breakpoint typeout (memo: 3 to 4 s)", r.breakpoint_typeout_s);
     std::printf("; host %.2f s", r.host_s);
     if (r.cycles.size() >= 2) {
       const double per = (r.cycles.back().host_s - r.cycles.front().host_s) / (r.cycles.size() - 1);

@@ -369,18 +369,21 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     r.profiled_s = static_cast<double>(prof.total()) * s.m.cpu().config().cycle_us * 1e-6;
     s.m.console().execute("det all");
     r.host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    {  // the breakpoint typeouts (S SW 3, T2) at the typewriter's rate
+      std::size_t chars = 0, lines = 0;
+      std::istringstream in(r.transcript);
+      for (std::string line; std::getline(in, line);) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        for (const char* t2 : {"COMP INL", "EX CL", "PB=PBREF,Y", "3/", "COMP OUTL", "EX OP"})
+          if (line.rfind(t2, 0) == 0) chars += line.size() + 2, ++lines;
+      }
+      r.breakpoint_typeout_s = lines ? chars * s.m.typewriter().char_seconds / double(lines) : 0;
+    }
     if (!o.out.empty()) {
       write(o.out / "map.txt", r.map);
       write(o.out / "typewriter.txt", r.transcript);
       if (o.profile) write(o.out / "profile.txt", r.profile);
-      // A breakpoint typeout's time at the typewriter: its characters at the
-      // typewriter's rate (the computation between its characters is not counted).
-      std::size_t chars = 0, lines = 0;
-      std::istringstream in(r.transcript);
-      for (std::string line; std::getline(in, line);)
-        if (line.find("ODP") != std::string::npos || line.find("P/") == 0) chars += line.size() + 1, ++lines;
-      const double typeout_s = lines ? chars * s.m.typewriter().char_seconds / double(lines) : 0;
-      write(o.out / "timing.json", timing_json(o, r, typeout_s));
+      write(o.out / "timing.json", timing_json(o, r, r.breakpoint_typeout_s));
       if (o.mode == "odp") {  // the native model, cycle by cycle
         model::RunOptions mo;
         mo.cycles = static_cast<int>(r.cycles.size());

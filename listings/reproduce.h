@@ -70,6 +70,10 @@ struct ReproduceResult {
   std::string profile;             // the breakdown of the 920's time (with options.profile)
   std::vector<TimeShare> time_by_what_ran;  // its "by what ran" rows; they add up to profiled_s
   double profiled_s = 0;           // 920 time profiled (odp: from the first RPM typeout on)
+  // A breakpoint typeout (S SW 3, the memo's T2 lines COMP INL, EX CL, PB=PBREF,Y, 3/,
+  // COMP OUTL, EX OP; memo §5.1 "3 to 4 seconds"): its characters, the blank line its
+  // FORMAT starts with and the carriage return, at the typewriter's rate; 0 if none typed.
+  double breakpoint_typeout_s = 0;
   std::vector<std::filesystem::path> figures;  // the pictures written (with options.figures)
 };
 
