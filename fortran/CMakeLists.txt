@@ -3,7 +3,8 @@
 # model does not link the compiler.
 add_library(sds_float39 float39.h float39.cpp float39_constants.inc)
 target_include_directories(sds_float39 PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sds_float39 PRIVATE sds_warnings)
+# It reaches the 920's MUL and DIV (emulator/arith.h, header-only) through sds_cpu.
+target_link_libraries(sds_float39 PUBLIC sds_cpu PRIVATE sds_warnings)
 
 # sds_fortran — the FORTRAN II compiler (one file per phase: cards, lexer, parser, sema,
 # codegen, compiler driver) and runtime_abi.h, the interface shared with

@@ -3,7 +3,7 @@ sds_add_test(test_float39
   LIBS sds_float39 sds_cpu)
 sds_add_test(test_runtime
   SOURCES runtime_test.cpp
-  LIBS sds_float39 sds_fortran sds_loader)
+  LIBS sds_float39 sds_fortran sds_loader sds_machine)
 
 # The FORTRAN II compiler: phases, original's goldens, diagnostics, corpus/*.f.
 sds_add_test(test_fortran_compiler
@@ -19,3 +19,8 @@ sds_add_test(test_runtime_io
 sds_add_test(test_fortran_go
   SOURCES go_test.cpp
   LIBS sds_toolchain)
+
+# Our run-time beside the 1965 system of ../shared/sds-software (frun.bo, flib_corrected).
+sds_add_test(test_original
+  SOURCES original_test.cpp
+  LIBS sds_float39 sds_fortran sds_loader sds_machine)
