@@ -8,7 +8,8 @@
 #include <sstream>
 
 #include "app/commands.h"
-#include "emulator/console.h"
+#include "app/data_paths.h"
+#include "emulator/machine.h"
 
 namespace sds::app {
 
@@ -19,9 +20,10 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("scripts", scripts, "scripts to time (default: the ../shared/simh loops)");
   cmd->add_option("--repeat", repeat, "runs per script; the best is reported")->check(CLI::PositiveNumber);
   cmd->callback([] {
-    if (scripts.empty())
-      for (const char* s : {"bench_add.sim", "bench_muldiv.sim"})
-        scripts.push_back(std::string(SDS_SHARED_DIR) + "/simh/" + s);
+    if (scripts.empty()) {
+      const auto shared = shared_root("bench", "simh/bench_add.sim", "the SIMH speed-test scripts");
+      for (const char* s : {"bench_add.sim", "bench_muldiv.sim"}) scripts.push_back((shared / "simh" / s).string());
+    }
     for (const std::string& path : scripts) {
       if (!std::filesystem::exists(path)) {
         std::cerr << path << ": no such script\n";
@@ -32,11 +34,11 @@ void add_bench_command(CLI::App& app) {
       std::uint64_t instructions = 0;
       double emulated = 0;
       for (int r = 0; r < repeat; ++r) {
-        Cpu cpu;
         std::ostringstream sink;
-        Console console(cpu, sink, std::cerr);
+        Machine m(sink, std::cerr);
+        Cpu& cpu = m.cpu();
         auto t0 = std::chrono::steady_clock::now();
-        if (console.run_script(path) != 0) exit_status() = 1;
+        if (m.console().run_script(path) != 0) exit_status() = 1;
         best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         instructions = cpu.instructions();
         emulated = cpu.seconds();

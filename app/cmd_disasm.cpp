@@ -14,7 +14,7 @@
 #include "emulator/disasm.h"
 #include "fortran/runtime_abi.h"
 #include "loader/digitek_deck.h"
-#include "loader/console_load.h"
+#include "toolchain/console_load.h"
 
 namespace sds::app {
 namespace {

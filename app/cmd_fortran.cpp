@@ -25,6 +25,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/data_paths.h"
 #include "app/loader_files.h"
 #include "fortran/compiler.h"
 #include "loader/assembler.h"
@@ -46,7 +47,7 @@ bool write_text(const std::string& path, const std::string& text) {
 // The original compiler on the emulated 920.
 void run_digitek(const std::string& input, const std::string& source, const std::string& decks_option,
                  const std::string& listing, const std::string& deck) {
-  const auto decks = toolchain::find_digitek_decks(decks_option, SDS_SOURCE_DIR);
+  const auto decks = toolchain::find_digitek_decks(decks_option, source_tree());
   if (!decks.ok()) {
     std::cerr << "sds920 fortran --digitek: " << decks.error << "\n";
     exit_status() = 1;
@@ -75,7 +76,7 @@ void run_digitek(const std::string& input, const std::string& source, const std:
 
 // Ours against the original, unit by unit.
 void run_compare(const std::string& input, const std::string& source, const std::string& decks_option) {
-  const auto decks = toolchain::find_digitek_decks(decks_option, SDS_SOURCE_DIR);
+  const auto decks = toolchain::find_digitek_decks(decks_option, source_tree());
   if (!decks.ok()) {
     std::cerr << "sds920 fortran --compare: " << decks.error << "\n";
     exit_status() = 1;

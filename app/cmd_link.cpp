@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/data_paths.h"
 #include "app/loader_files.h"
 #include "loader/linker.h"
 #include "toolchain/digitek.h"
@@ -21,7 +22,7 @@ namespace {
 
 void link_digitek(const std::vector<std::string>& inputs, const std::string& decks_option, const std::string& output,
                   const std::string& map) {
-  const auto decks = toolchain::find_digitek_decks(decks_option, SDS_SOURCE_DIR);
+  const auto decks = toolchain::find_digitek_decks(decks_option, source_tree());
   if (!decks.ok()) {
     std::cerr << "sds920 link --digitek: " << decks.error << "\n";
     return;

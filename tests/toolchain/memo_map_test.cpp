@@ -3,7 +3,7 @@
 // FORTRAN units and our standard binary decks of the two SYMBOL units (DMATH1, DACON;
 // `sds920 asm --deck`) go through the original loader with the original library; our
 // compiler's units, our assembler's and our run-time through our linker
-// (fortran::build_program, LinkOptions::original_loader). Every program unit's line of
+// (toolchain::build_program, LinkOptions::original_loader). Every program unit's line of
 // the original loader's map equals ours (name, entry, origin, last, size, COMMON, base),
 // the words of every unit below its BASE are identical, and our map prints those values
 // in the memo's layout. The run-time and library lines are ours in place of theirs.
@@ -13,7 +13,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "fortran/go.h"
+#include "toolchain/build_program.h"
 #include "loader/assembler.h"
 #include "loader/sds_binary.h"
 #include "toolchain/digitek.h"
@@ -78,7 +78,7 @@ TEST(MemoProgram, TheOriginalLoadersMapOfItIsOurs) {
   std::vector<fs::path> sources;
   for (const char* f : kFortran) sources.push_back(kListings / f);
   for (const char* f : kSymbol) sources.push_back(kListings / f);
-  const auto ours = fortran::build_program(sources, fs::path(SDS_SOURCE_DIR) / "fortran" / "runtime", 8192);
+  const auto ours = toolchain::build_program(sources, fs::path(SDS_SOURCE_DIR) / "fortran" / "runtime", 8192);
   ASSERT_TRUE(ours.ok());
 
   const std::vector<std::string> names = {"$$$$$$$$", "INTRKPMC", "ACCEL",  "TIMEPLOT", "CONPLOT1", "XYAXES",
