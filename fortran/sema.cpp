@@ -80,6 +80,17 @@ class Analyzer {
     s_->order.erase(std::remove(s_->order.begin(), s_->order.end(), s), s_->order.end());
   }
 
+  std::vector<std::pair<int, const Stmt*>> do_stack_;  // open DOs: end label, the DO
+
+  void unit_header();
+  void declarations();
+  void labels();
+  void check_target(int label, SourcePos p, bool format);
+  void statements();
+  void statement_function(Stmt& st);
+  void statement(Stmt& st);
+  void close_do_ranges(const Stmt& st);
+  void function_value();
   void expr(Expr& e, bool allow_whole_array = false);
   void int_operand(Expr& e, const char* what, bool allow_const = true);
   void io_items(std::vector<IoItem>& items, bool input);
@@ -326,8 +337,20 @@ void Analyzer::equivalence() {
       if (s->in_common && find(s).first == c) s_->common_listing.push_back(s);
 }
 
+// The phases in order: the unit's header, declarations and COMMON, labels, the
+// executable statements and statement functions, a FUNCTION's value.
 std::unique_ptr<Sema> Analyzer::run() {
-  // unit header
+  unit_header();
+  declarations();
+  labels();
+  statements();
+  cur_ = nullptr;
+  function_value();
+  return std::move(s_);
+}
+
+// SUBROUTINE/FUNCTION name (args): the unit's name and its dummy arguments.
+void Analyzer::unit_header() {
   for (const Stmt& st : ast_.stmts) {
     if (st.kind != K::Subroutine && st.kind != K::Function) continue;
     cur_ = &st;
@@ -342,7 +365,11 @@ std::unique_ptr<Sema> Analyzer::run() {
       s_->dummies.push_back(p);
     }
   }
-  // declarations, then COMMON addresses (needed by EQUIVALENCE)
+}
+
+// DIMENSION, COMMON, EQUIVALENCE: declarations, then COMMON addresses (needed by
+// EQUIVALENCE), then the equivalence classes.
+void Analyzer::declarations() {
   for (const Stmt& st : ast_.stmts) {
     cur_ = &st;
     declare(st);
@@ -356,8 +383,10 @@ std::unique_ptr<Sema> Analyzer::run() {
   s_->common_low = top;
   equivalence();
   if (s_->common.empty() && s_->common_low == abi::kCommonTop + 1) s_->common_low = 0100000;
+}
 
-  // labels
+// Statement numbers: each defined once.
+void Analyzer::labels() {
   for (const Stmt& st : ast_.stmts) {
     if (!st.label) continue;
     if (s_->labels.count(st.label)) {
@@ -366,20 +395,23 @@ std::unique_ptr<Sema> Analyzer::run() {
     }
     s_->labels[st.label] = &st;
   }
-  auto check_target = [&](int label, SourcePos p, bool format) {
-    auto it = s_->labels.find(label);
-    if (it == s_->labels.end()) {
-      err(p, "statement number " + std::to_string(label) + " is not defined");
-      return;
-    }
-    bool is_format = it->second->kind == K::Format;
-    if (format && !is_format) err(p, "statement " + std::to_string(label) + " is not a FORMAT");
-    if (!format && is_format) err(p, "cannot jump to FORMAT statement " + std::to_string(label));
-    if (!format && !it->second->executable()) err(p, "statement " + std::to_string(label) + " is not executable");
-  };
+}
 
-  // executable statements and statement functions, in order
-  std::vector<std::pair<int, const Stmt*>> do_stack;
+// A jump's or an I/O statement's statement number: defined, and a FORMAT or not.
+void Analyzer::check_target(int label, SourcePos p, bool format) {
+  auto it = s_->labels.find(label);
+  if (it == s_->labels.end()) {
+    err(p, "statement number " + std::to_string(label) + " is not defined");
+    return;
+  }
+  bool is_format = it->second->kind == K::Format;
+  if (format && !is_format) err(p, "statement " + std::to_string(label) + " is not a FORMAT");
+  if (!format && is_format) err(p, "cannot jump to FORMAT statement " + std::to_string(label));
+  if (!format && !it->second->executable()) err(p, "statement " + std::to_string(label) + " is not executable");
+}
+
+// The executable statements and statement functions, in order.
+void Analyzer::statements() {
   for (const Stmt& cst : ast_.stmts) {
     Stmt& st = const_cast<Stmt&>(cst);
     cur_ = &st;
@@ -387,143 +419,155 @@ std::unique_ptr<Sema> Analyzer::run() {
       Symbol* s = s_->find(st.lhs->name);
       bool array = s && s->array();
       if (!array && !(s && (s->kind == Symbol::Kind::External))) {
-        if (executable_seen_) {
-          err(st.pos, "SYNTAX: " + st.lhs->name +
-                          " is not dimensioned, and statement functions must come before the first "
-                          "executable statement");
-          continue;
-        }
-        st.kind = K::StmtFunc;
-        Symbol* f = get(st.lhs->name, st.lhs->pos);
-        if (f->dummy || f->in_common || f->is_unit_name) {
-          err(st.lhs->pos, st.lhs->name + " cannot be a statement function name");
-          continue;
-        }
-        f->kind = Symbol::Kind::StmtFunc;
-        s_->order.erase(std::remove(s_->order.begin(), s_->order.end(), f), s_->order.end());
-        StmtFunc sf;
-        sf.sym = f;
-        sf.stmt = &st;
-        sf.first_slot = s_->dummy_slots();
-        for (auto& a : st.lhs->args) {
-          if (a->kind != Expr::Kind::Ref || a->has_args) {
-            err(a->pos, "a statement function's arguments are simple names");
-            continue;
-          }
-          sf.dummies.push_back(a->name);
-          sf.dummy_types.push_back(implicit_type(a->name));
-        }
-        s_->stmt_funcs.push_back(sf);
-        sf_ = &s_->stmt_funcs.back();
-        expr(*st.rhs);
-        sf_ = nullptr;
+        statement_function(st);
         continue;
       }
     }
     if (st.executable()) executable_seen_ = true;
-    switch (st.kind) {
-      case K::Assign:
-        expr(*st.lhs);
-        expr(*st.rhs);
-        if (st.lhs->ref != RK::Scalar && st.lhs->ref != RK::Element)
-          err(st.lhs->pos, "cannot assign to " + st.lhs->name);
-        break;
-      case K::Goto:
-        check_target(st.labels[0], st.label_pos[0], false);
-        break;
-      case K::ComputedGoto:
-      case K::AssignedGoto:
-        expr(*st.rhs);
-        if (st.kind == K::ComputedGoto && st.rhs->type != Type::Int)
-          err(st.rhs->pos, "the computed GO TO index must be an integer variable");
-        for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
-        break;
-      case K::AssignLabel:
-        expr(*st.rhs);
-        check_target(st.labels[0], st.label_pos[0], false);
-        break;
-      case K::ArithIf:
-        expr(*st.rhs);
-        for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
-        break;
-      case K::IfSenseSwitch:
-      case K::IfSenseLight:
-        for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
-        break;
-      case K::Do: {
-        int_operand(*st.do_var, "the DO variable", false);
-        if (st.do_var->sym && st.do_var->sym->dummy)
-          err(st.do_var->pos, "the DO variable cannot be a dummy argument here; copy it to a local");
-        int_operand(*st.m1, "a DO parameter");
-        int_operand(*st.m2, "a DO parameter");
-        if (st.m3) int_operand(*st.m3, "a DO parameter");
-        auto it = s_->labels.find(st.do_end);
-        if (it == s_->labels.end() || it->second <= &st)
-          err(st.label_pos[0], "DO " + std::to_string(st.do_end) + ": statement " + std::to_string(st.do_end) +
-                                   " does not follow the DO");
-        else if (!it->second->executable() || it->second->kind == K::Do)
-          err(st.label_pos[0], "DO " + std::to_string(st.do_end) + " must end on an executable statement");
-        else
-          do_stack.push_back({st.do_end, &st});
-        break;
-      }
-      case K::Io: {
-        bool input = st.io == IoKind::Read || st.io == IoKind::Accept || st.io == IoKind::AcceptTape ||
-                     st.io == IoKind::ReadInputTape || st.io == IoKind::ReadTape;
-        if (st.rhs) {
-          expr(*st.rhs);
-          if (st.rhs->type != Type::Int) err(st.rhs->pos, "the tape unit must be an integer");
-        }
-        if (st.format_label) check_target(st.format_label, st.format_pos, true);
-        io_items(st.items, input);
-        break;
-      }
-      case K::Rewind:
-      case K::Backspace:
-      case K::EndFile:
+    statement(st);
+    close_do_ranges(st);
+  }
+}
+
+// F(A,B) = expression, before the first executable statement.
+void Analyzer::statement_function(Stmt& st) {
+  if (executable_seen_) {
+    err(st.pos, "SYNTAX: " + st.lhs->name +
+                    " is not dimensioned, and statement functions must come before the first "
+                    "executable statement");
+    return;
+  }
+  st.kind = K::StmtFunc;
+  Symbol* f = get(st.lhs->name, st.lhs->pos);
+  if (f->dummy || f->in_common || f->is_unit_name) {
+    err(st.lhs->pos, st.lhs->name + " cannot be a statement function name");
+    return;
+  }
+  f->kind = Symbol::Kind::StmtFunc;
+  s_->order.erase(std::remove(s_->order.begin(), s_->order.end(), f), s_->order.end());
+  StmtFunc sf;
+  sf.sym = f;
+  sf.stmt = &st;
+  sf.first_slot = s_->dummy_slots();
+  for (auto& a : st.lhs->args) {
+    if (a->kind != Expr::Kind::Ref || a->has_args) {
+      err(a->pos, "a statement function's arguments are simple names");
+      continue;
+    }
+    sf.dummies.push_back(a->name);
+    sf.dummy_types.push_back(implicit_type(a->name));
+  }
+  s_->stmt_funcs.push_back(sf);
+  sf_ = &s_->stmt_funcs.back();
+  expr(*st.rhs);
+  sf_ = nullptr;
+}
+
+// One executable statement: its expressions resolved, its targets checked.
+void Analyzer::statement(Stmt& st) {
+  switch (st.kind) {
+    case K::Assign:
+      expr(*st.lhs);
+      expr(*st.rhs);
+      if (st.lhs->ref != RK::Scalar && st.lhs->ref != RK::Element)
+        err(st.lhs->pos, "cannot assign to " + st.lhs->name);
+      break;
+    case K::Goto:
+      check_target(st.labels[0], st.label_pos[0], false);
+      break;
+    case K::ComputedGoto:
+    case K::AssignedGoto:
+      expr(*st.rhs);
+      if (st.kind == K::ComputedGoto && st.rhs->type != Type::Int)
+        err(st.rhs->pos, "the computed GO TO index must be an integer variable");
+      for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
+      break;
+    case K::AssignLabel:
+      expr(*st.rhs);
+      check_target(st.labels[0], st.label_pos[0], false);
+      break;
+    case K::ArithIf:
+      expr(*st.rhs);
+      for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
+      break;
+    case K::IfSenseSwitch:
+    case K::IfSenseLight:
+      for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
+      break;
+    case K::Do: {
+      int_operand(*st.do_var, "the DO variable", false);
+      if (st.do_var->sym && st.do_var->sym->dummy)
+        err(st.do_var->pos, "the DO variable cannot be a dummy argument here; copy it to a local");
+      int_operand(*st.m1, "a DO parameter");
+      int_operand(*st.m2, "a DO parameter");
+      if (st.m3) int_operand(*st.m3, "a DO parameter");
+      auto it = s_->labels.find(st.do_end);
+      if (it == s_->labels.end() || it->second <= &st)
+        err(st.label_pos[0], "DO " + std::to_string(st.do_end) + ": statement " + std::to_string(st.do_end) +
+                                 " does not follow the DO");
+      else if (!it->second->executable() || it->second->kind == K::Do)
+        err(st.label_pos[0], "DO " + std::to_string(st.do_end) + " must end on an executable statement");
+      else
+        do_stack_.push_back({st.do_end, &st});
+      break;
+    }
+    case K::Io: {
+      bool input = st.io == IoKind::Read || st.io == IoKind::Accept || st.io == IoKind::AcceptTape ||
+                   st.io == IoKind::ReadInputTape || st.io == IoKind::ReadTape;
+      if (st.rhs) {
         expr(*st.rhs);
         if (st.rhs->type != Type::Int) err(st.rhs->pos, "the tape unit must be an integer");
-        break;
-      case K::Call: {
-        Symbol* s = get(st.name, st.name_pos);
-        if (s->kind == Symbol::Kind::Variable && (s->array() || s->in_common || s->dummy || s->is_unit_name ||
-                                                   s->first_use != uses_))
-          err(st.name_pos, st.name + " is a variable, not a subroutine");
-        else if (s->kind == Symbol::Kind::StmtFunc)
-          err(st.name_pos, st.name + " is a statement function; use it in an expression");
-        else {
-          make_external(s, st.name_pos);
-          s->called = true;
-        }
-        for (auto& a : st.args) expr(*a, true);
-        break;
       }
-      case K::Return:
-        if (ast_.kind == UnitAst::Kind::Main) err(st.pos, "RETURN in a main program");
-        break;
-      default: break;
+      if (st.format_label) check_target(st.format_label, st.format_pos, true);
+      io_items(st.items, input);
+      break;
     }
-    // DO ranges closing on this statement (innermost first)
-    if (st.label) {
-      while (!do_stack.empty() && do_stack.back().first == st.label) do_stack.pop_back();
-      for (const auto& [end, dost] : do_stack)
-        if (end == st.label)
-          err(dost->label_pos[0], "DO ranges overlap: the DO ending at " + std::to_string(end) +
-                                      " contains an unfinished inner DO");
+    case K::Rewind:
+    case K::Backspace:
+    case K::EndFile:
+      expr(*st.rhs);
+      if (st.rhs->type != Type::Int) err(st.rhs->pos, "the tape unit must be an integer");
+      break;
+    case K::Call: {
+      Symbol* s = get(st.name, st.name_pos);
+      if (s->kind == Symbol::Kind::Variable && (s->array() || s->in_common || s->dummy || s->is_unit_name ||
+                                                 s->first_use != uses_))
+        err(st.name_pos, st.name + " is a variable, not a subroutine");
+      else if (s->kind == Symbol::Kind::StmtFunc)
+        err(st.name_pos, st.name + " is a statement function; use it in an expression");
+      else {
+        make_external(s, st.name_pos);
+        s->called = true;
+      }
+      for (auto& a : st.args) expr(*a, true);
+      break;
     }
+    case K::Return:
+      if (ast_.kind == UnitAst::Kind::Main) err(st.pos, "RETURN in a main program");
+      break;
+    default: break;
   }
-  cur_ = nullptr;
-  if (ast_.kind == UnitAst::Kind::Function) {
-    Symbol* self = s_->find(ast_.name);
-    bool assigned = false;
-    std::function<void(const Stmt&)> chk = [&](const Stmt& st) {
-      if (st.kind == K::Assign && st.lhs->sym == self) assigned = true;
-    };
-    for (const Stmt& st : ast_.stmts) chk(st);
-    if (!assigned && !ast_.stmts.empty())
-      d_.error(ast_.stmts[0].name_pos, "FUNCTION " + ast_.name + " never assigns its value", ast_.stmts[0].card);
-  }
-  return std::move(s_);
+}
+
+// DO ranges closing on this statement (innermost first); one left open inside overlaps.
+void Analyzer::close_do_ranges(const Stmt& st) {
+  if (!st.label) return;
+  while (!do_stack_.empty() && do_stack_.back().first == st.label) do_stack_.pop_back();
+  for (const auto& [end, dost] : do_stack_)
+    if (end == st.label)
+      err(dost->label_pos[0], "DO ranges overlap: the DO ending at " + std::to_string(end) +
+                                  " contains an unfinished inner DO");
+}
+
+// FUNCTION F: F is assigned somewhere.
+void Analyzer::function_value() {
+  if (ast_.kind != UnitAst::Kind::Function) return;
+  Symbol* self = s_->find(ast_.name);
+  bool assigned = false;
+  for (const Stmt& st : ast_.stmts)
+    if (st.kind == K::Assign && st.lhs->sym == self) assigned = true;
+  if (!assigned && !ast_.stmts.empty())
+    d_.error(ast_.stmts[0].name_pos, "FUNCTION " + ast_.name + " never assigns its value", ast_.stmts[0].card);
 }
 
 }  // namespace
