@@ -98,7 +98,7 @@ void add_link_command(CLI::App& app) {
     }
     auto r = loader::link(units, lib, opt);
     if (!r.ok()) {
-      for (const auto& e : r.errors) std::cerr << "link: " << e << "\n";
+      for (const Diagnostic& d : r.diagnostics) std::cerr << "link: " << d.str();
       return;
     }
     std::ofstream o(output, std::ios::binary);

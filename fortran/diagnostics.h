@@ -16,24 +16,18 @@
 #include <string>
 #include <vector>
 
+#include "emulator/diagnostic.h"
+
 namespace sds::fortran {
 
-struct SourcePos {
-  int line = 0;  // 1-based line (card) in the source file
-  int col = 0;   // 1-based column on the card
-};
-
-struct Diagnostic {
-  SourcePos pos;
-  std::string message;
-  std::string card;  // the card text (columns 1-72) for the caret display
-};
+using sds::Diagnostic;  // source_line: the card text (columns 1-72) for the caret display
+using sds::SourcePos;
 
 class Diagnostics {
  public:
   explicit Diagnostics(std::string file = "<input>") : file_(std::move(file)) {}
   void error(SourcePos pos, std::string message, std::string card = {}) {
-    list_.push_back({pos, std::move(message), std::move(card)});
+    list_.push_back({file_, pos, std::move(message), std::move(card), "error"});
   }
   // Orders the errors from `from` on by position (the phases report in their own order).
   void sort_from(std::size_t from) {
@@ -48,14 +42,7 @@ class Diagnostics {
   // "file:line:col: error: message" then the card and a caret line, for every error.
   std::string format() const {
     std::string out;
-    for (const Diagnostic& d : list_) {
-      out += file_ + ":" + std::to_string(d.pos.line) + ":" + std::to_string(d.pos.col) +
-             ": error: " + d.message + "\n";
-      if (!d.card.empty()) {
-        out += d.card + "\n";
-        out += std::string(d.pos.col > 1 ? static_cast<std::size_t>(d.pos.col - 1) : 0, ' ') + "^\n";
-      }
-    }
+    for (const Diagnostic& d : list_) out += d.str();
     return out;
   }
 

@@ -13,17 +13,6 @@
 
 namespace sds::loader {
 
-std::string Diagnostic::str() const {
-  std::string s = file + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + message + "\n";
-  s += source_line + "\n";
-  // The caret keeps tabs of the source line so it sits under the column in a terminal.
-  std::string pad;
-  for (int i = 0; i + 1 < col && static_cast<std::size_t>(i) < source_line.size(); ++i)
-    pad += source_line[static_cast<std::size_t>(i)] == '\t' ? '\t' : ' ';
-  while (static_cast<int>(pad.size()) + 1 < col) pad += ' ';
-  return s + pad + "^\n";
-}
-
 std::string AssembleResult::errors() const {
   std::string s;
   for (const Diagnostic& d : diagnostics) s += d.str();
@@ -101,7 +90,7 @@ class Assembler {
     pass2();
     AssembleResult r;
     std::stable_sort(diags_.begin(), diags_.end(),
-                     [](const Diagnostic& a, const Diagnostic& b) { return a.line < b.line; });
+                     [](const Diagnostic& a, const Diagnostic& b) { return a.pos.line < b.pos.line; });
     r.diagnostics = diags_;
     r.listing = listing();
     if (diags_.empty()) r.unit = std::move(unit_);
@@ -112,7 +101,7 @@ class Assembler {
   // ---------------------------------------------------------------- diagnostics
   void error(const Line& l, int col, const std::string& msg) {
     if (soft_) return;
-    diags_.push_back({file_, l.no, col < 1 ? 1 : col, msg, l.text});
+    diags_.push_back({file_, {l.no, col < 1 ? 1 : col}, msg, l.text, ""});
   }
 
   // ---------------------------------------------------------------- line splitting
@@ -629,7 +618,7 @@ class Assembler {
       end.no = static_cast<int>(lines_.size());
       end.text = lines_.empty() ? "" : lines_.back().text;
       soft_ = false;
-      diags_.push_back({file_, end.no < 1 ? 1 : end.no, 1, "missing END", end.text});
+      diags_.push_back({file_, {end.no < 1 ? 1 : end.no, 1}, "missing END", end.text, ""});
       pool_abs_ = abs_;
       pool_start_ = here();
     }

@@ -22,19 +22,13 @@
 #include <string_view>
 #include <vector>
 
+#include "emulator/diagnostic.h"
 #include "loader/object.h"
 
 namespace sds::loader {
 
-struct Diagnostic {
-  std::string file;
-  int line = 0;  // 1-based
-  int col = 0;   // 1-based
-  std::string message;
-  std::string source_line;
-  // "file:line:col: message\n<source line>\n<caret>\n"
-  std::string str() const;
-};
+// "file:line:col: message\n<source line>\n<caret>\n" (emulator/diagnostic.h)
+using sds::Diagnostic;
 
 struct AssembleResult {
   std::optional<ObjectUnit> unit;        // empty when there were errors

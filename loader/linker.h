@@ -38,6 +38,7 @@
 #include <string>
 #include <vector>
 
+#include "emulator/diagnostic.h"
 #include "loader/image.h"
 #include "loader/object.h"
 
@@ -73,12 +74,13 @@ struct PlacedUnit {
 struct LinkResult {
   Image image;
   std::string map;
-  std::vector<std::string> errors;
+  std::vector<Diagnostic> diagnostics;  // every error (no location: a unit's, named in the text)
   std::vector<PlacedUnit> units;
   std::map<std::string, Word> entries;  // every DEF, absolute address
   Word common_base = 0, common_size = 0;
   Word first_free = 0;                  // after the last relocatable unit
-  bool ok() const { return errors.empty(); }
+  bool ok() const { return diagnostics.empty(); }
+  std::string errors() const;  // every diagnostic's text, one line each
 };
 
 LinkResult link(const std::vector<ObjectUnit>& units, const std::vector<ObjectUnit>& library,

@@ -60,7 +60,7 @@ loader::LinkResult build_program(const std::vector<fs::path>& sources, const fs:
   auto l = loader::link(units, library, opt);
   if (!l.ok()) {
     std::string e;
-    for (auto& s : l.errors) e += "link: " + s + "\n";
+    for (const Diagnostic& d : l.diagnostics) e += "link: " + d.str();
     throw std::runtime_error(e);
   }
   return l;

@@ -118,7 +118,7 @@ TEST(DigitekIdentical, OurReaderAndLinkerLoadTheOriginalsDecksAsItsLoaderDoes) {
   loader::LinkOptions opt;
   opt.origin = theirs.map.front().origin;
   const auto ours = loader::link(units, lib.units, opt);
-  ASSERT_TRUE(ours.ok()) << ours.errors[0];
+  ASSERT_TRUE(ours.ok()) << ours.errors();
   for (std::size_t k = 0; k < units.size(); ++k) {
     const auto* m = theirs.find(units[k].name);
     ASSERT_NE(m, nullptr) << units[k].name;

@@ -107,7 +107,7 @@ class OriginalSystem : private OriginalMachine, public PopDriver {
     opt.memory_words = 16384;
     opt.origin = origin;
     const loader::LinkResult l = loader::link(all, {}, opt);
-    for (const std::string& e : l.errors) throw std::runtime_error("link: " + e);
+    if (!l.ok()) throw std::runtime_error("link: " + l.diagnostics[0].message);
     std::map<std::string, Word> out;
     for (const loader::PlacedUnit& p : l.units) {
       if (p.name == "ORIGINAL") continue;

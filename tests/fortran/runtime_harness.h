@@ -183,7 +183,7 @@ class Harness : private OwnMachine, public PopDriver {
     for (const std::string& u : units) objs.push_back(assemble_unit(u));
     for (const loader::ObjectUnit& u : extra) objs.push_back(u);
     loader::LinkResult l = loader::link(objs, {});
-    for (const std::string& e : l.errors) throw std::runtime_error("link: " + e);
+    if (!l.ok()) throw std::runtime_error("link: " + l.diagnostics[0].message);
     loader::load_image(l.image, m.cpu());
     entries() = l.entries;
     first_free_ = l.first_free;

@@ -81,7 +81,7 @@ struct IoRun {
     if (!r.ok()) throw std::runtime_error(r.errors());
     units.insert(units.begin(), *r.unit);
     link = loader::link(units, {});
-    for (const std::string& e : link.errors) throw std::runtime_error("link: " + e);
+    if (!link.ok()) throw std::runtime_error("link: " + link.diagnostics[0].message);
     loader::load_image(link.image, m.cpu());
     m.set_echo_typewriter(false);
     if (!keys.empty()) {

@@ -303,7 +303,7 @@ TEST(LibraryDecks, TheLinkerPullsOnlyWhatIsCalled) {
   for (const std::string& f : test::arithmetic_units())
     if (f.rfind("math", 0) == 0) add(library, f);
   const loader::LinkResult l = loader::link(units, library);
-  ASSERT_TRUE(l.ok()) << (l.errors.empty() ? "" : l.errors[0]);
+  ASSERT_TRUE(l.ok()) << l.errors();
   std::vector<std::string> names;
   for (const auto& u : l.units) names.push_back(u.name);
   EXPECT_NE(std::find(names.begin(), names.end(), "SQRT"), names.end());

@@ -39,7 +39,7 @@ class DaconRig {
       objs.push_back(*r.unit);
     }
     auto l = sds::loader::link(objs, {});
-    for (auto& e : l.errors) throw std::runtime_error("link: " + e);
+    if (!l.ok()) throw std::runtime_error("link: " + l.diagnostics[0].message);
     sds::loader::load_image(l.image, m_.cpu());
     dacon_ = l.entries.at("DACON");
   }

@@ -253,8 +253,8 @@ TEST_P(AssemblerErrors, AreLocatedAndStopTheObject) {
   EXPECT_FALSE(r.ok());
   ASSERT_FALSE(r.diagnostics.empty()) << c.source;
   const Diagnostic& d = r.diagnostics.front();
-  EXPECT_EQ(d.line, c.line) << r.errors();
-  EXPECT_EQ(d.col, c.col) << r.errors();
+  EXPECT_EQ(d.pos.line, c.line) << r.errors();
+  EXPECT_EQ(d.pos.col, c.col) << r.errors();
   EXPECT_NE(d.message.find(c.message), std::string::npos) << r.errors();
   EXPECT_EQ(d.str().rfind("bad.s:" + std::to_string(c.line) + ":" + std::to_string(c.col) + ": ", 0), 0u);
 }
@@ -307,10 +307,10 @@ TEST(Assembler, ReportsEveryErrorOfAUnitWithCaret) {
   auto r = assemble("A LDA B\n FROB\nA DATA 1\n LDA 5,7\n END\n", "many.s");
   EXPECT_FALSE(r.ok());
   ASSERT_EQ(r.diagnostics.size(), 4u) << r.errors();
-  EXPECT_EQ(r.diagnostics[0].line, 1);
-  EXPECT_EQ(r.diagnostics[1].line, 2);
-  EXPECT_EQ(r.diagnostics[2].line, 3);
-  EXPECT_EQ(r.diagnostics[3].line, 4);
+  EXPECT_EQ(r.diagnostics[0].pos.line, 1);
+  EXPECT_EQ(r.diagnostics[1].pos.line, 2);
+  EXPECT_EQ(r.diagnostics[2].pos.line, 3);
+  EXPECT_EQ(r.diagnostics[3].pos.line, 4);
   EXPECT_EQ(r.diagnostics[0].str(), "many.s:1:7: undefined symbol B\nA LDA B\n      ^\n");
 }
 

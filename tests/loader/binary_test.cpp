@@ -105,7 +105,7 @@ TEST_F(Decks, RunTimeDeckParsesAndDisassembles) {
   EXPECT_EQ(rt.words[0].reloc, Reloc::Relative);
   // Loaded at 0 as the two-card absolute loader does, 00001 holds BRU 365.
   auto r = link({rt}, {}, LinkOptions{8192, 0, {}});
-  ASSERT_TRUE(r.ok()) << r.errors.front();
+  ASSERT_TRUE(r.ok()) << r.diagnostics.front().message;
   EXPECT_EQ(r.image.words[1], 00100365u);
 }
 
@@ -139,7 +139,7 @@ TEST_F(Decks, LinkingPullsLibraryDecksAndResolvesTheirRefChains) {
   m.words.push_back({Section::Relocatable, 0, 04300000, Reloc::External, "207SYS"});
   m.words.push_back({Section::Relocatable, 1, 04300000, Reloc::External, "230SYS"});
   auto r = link({m}, d.units, LinkOptions{8192, 03206, {}});
-  ASSERT_TRUE(r.ok()) << r.errors.front();
+  ASSERT_TRUE(r.ok()) << r.diagnostics.front().message;
   std::vector<std::string> names;
   for (const auto& p : r.units) names.push_back(p.name);
   // Pass 1 pulls what MAIN names (library order), pass 2 what those need (230SYS: ALOG,

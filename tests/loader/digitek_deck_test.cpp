@@ -150,7 +150,7 @@ TEST_F(DigitekDeck, OurLinkerLoadsTheOriginalsDecksWithTheOriginalLibrary) {
   LinkOptions opt;
   opt.origin = 03206;
   auto l = link(units, lib.units, opt);
-  ASSERT_TRUE(l.ok()) << l.errors[0];
+  ASSERT_TRUE(l.ok()) << l.diagnostics[0].message;
   ASSERT_GE(l.units.size(), 4u);
   EXPECT_EQ(l.units[1].name, "INTRKPMC");
   EXPECT_EQ(l.units[1].origin, 03232u);  // the golden map: INTRKPMC at 03232, ACCEL at 04153

@@ -32,7 +32,7 @@ TEST(Linker, PlacesUnitsUpwardAndRelocates) {
   LinkOptions opt;
   opt.origin = 01000;
   auto r = link({a, b}, {}, opt);
-  ASSERT_TRUE(r.ok()) << r.errors.front();
+  ASSERT_TRUE(r.ok()) << r.diagnostics.front().message;
   ASSERT_EQ(r.units.size(), 2u);
   EXPECT_EQ(r.units[0].origin, 01000u);
   EXPECT_EQ(r.units[1].origin, 01004u);
@@ -79,7 +79,7 @@ TEST(Linker, CommonSharedByUnitsLandsAtTheTopOfEachMemorySize) {
     opt.memory_words = mem;
     opt.origin = 02730;
     auto r = link({a, b}, {}, opt);
-    ASSERT_TRUE(r.ok()) << r.errors.front();
+    ASSERT_TRUE(r.ok()) << r.diagnostics.front().message;
     const Word top = mem == 8192 ? 017000 : 037000;
     EXPECT_EQ(r.common_size, 144u);
     EXPECT_EQ(r.common_base, top + 0560);
@@ -133,7 +133,7 @@ TEST(Linker, LibrarySearchRepeatsUntilClosureAndPullsOnlyWhatIsNeeded) {
       unit(" IDENT L4\n DEF F4\nF4 DATA 0\n BRR F4\n END\n", "l4.s"),
   };
   auto r = link({main}, lib, LinkOptions{8192, 01000, {}});
-  ASSERT_TRUE(r.ok()) << r.errors.front();
+  ASSERT_TRUE(r.ok()) << r.diagnostics.front().message;
   std::vector<std::string> names;
   for (const auto& p : r.units) names.push_back(p.name);
   EXPECT_EQ(names, (std::vector<std::string>{"MAIN", "L1", "L2", "L3"}));
@@ -158,7 +158,7 @@ TEST(Linker, UndefinedExternalNamesTheUnit) {
   auto main = unit(" IDENT MAIN\n REF NOPE\n BRM NOPE\n END\n", "main.s");
   auto r = link({main}, {}, {});
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.errors.front(), "undefined external NOPE (referenced by unit MAIN (main.s))");
+  EXPECT_EQ(r.diagnostics.front().message, "undefined external NOPE (referenced by unit MAIN (main.s))");
 }
 
 TEST(Linker, MemoryOverflowNamesTheUnit) {
@@ -166,8 +166,8 @@ TEST(Linker, MemoryOverflowNamesTheUnit) {
   auto big = unit(" IDENT BIG\nC CEQU 077000\n LDA C\n BSS 04100\n END\n", "big.s");
   auto r = link({a, big}, {}, LinkOptions{4096, 02730, {}});
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.errors.front().find("memory overflow: unit BIG (big.s)"), std::string::npos) << r.errors.front();
-  EXPECT_NE(r.errors.front().find("COMMON starts at 07000"), std::string::npos) << r.errors.front();
+  EXPECT_NE(r.diagnostics.front().message.find("memory overflow: unit BIG (big.s)"), std::string::npos) << r.diagnostics.front().message;
+  EXPECT_NE(r.diagnostics.front().message.find("COMMON starts at 07000"), std::string::npos) << r.diagnostics.front().message;
 }
 
 TEST(Linker, DuplicateEntryPointsAndOverlapsAreErrors) {
@@ -175,12 +175,12 @@ TEST(Linker, DuplicateEntryPointsAndOverlapsAreErrors) {
   auto b = unit(" IDENT B\n DEF X\nX DATA 0\n END\n", "b.s");
   auto r = link({a, b}, {}, {});
   ASSERT_FALSE(r.ok());
-  EXPECT_EQ(r.errors.front(), "entry point X is defined by both unit A (a.s) and unit B (b.s)");
+  EXPECT_EQ(r.diagnostics.front().message, "entry point X is defined by both unit A (a.s) and unit B (b.s)");
   auto p = unit(" IDENT P\n AORG 0300\n DATA 1\n END\n", "p.s");
   auto q = unit(" IDENT Q\n AORG 0300\n DATA 2\n END\n", "q.s");
   auto o = link({p, q}, {}, {});
   ASSERT_FALSE(o.ok());
-  EXPECT_EQ(o.errors.front(), "unit Q (q.s) overlaps unit P (p.s) at 00300");
+  EXPECT_EQ(o.diagnostics.front().message, "unit Q (q.s) overlaps unit P (p.s) at 00300");
 }
 
 TEST(Linker, BadMemorySizeAndEmptyInput) {
@@ -188,7 +188,7 @@ TEST(Linker, BadMemorySizeAndEmptyInput) {
   auto a = unit(" DATA 1\n END\n", "a.s");
   auto r = link({a}, {}, LinkOptions{5000, {}, {}});
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.errors.front().find("not 4K, 8K, 12K or 16K"), std::string::npos);
+  EXPECT_NE(r.diagnostics.front().message.find("not 4K, 8K, 12K or 16K"), std::string::npos);
 }
 
 TEST(ObjectFormat, WritesAndReadsBackEveryField) {

@@ -93,7 +93,7 @@ TEST_P(SimhLoops, ProduceTheDepositedWords) {
   const std::string sim = shared(std::string("simh/") + GetParam().first);
   if (!std::filesystem::exists(sim)) GTEST_SKIP() << sim << " is not there";
   auto r = link({must_assemble(GetParam().second)}, {}, LinkOptions{16384, {}, {}});
-  ASSERT_TRUE(r.ok()) << r.errors.front();
+  ASSERT_TRUE(r.ok()) << r.diagnostics.front().message;
   const auto dep = simh_deposits(sim);
   ASSERT_EQ(dep.size(), r.image.count());
   for (auto [addr, v] : dep) {
@@ -174,7 +174,7 @@ void expect_demo_result(Cpu& cpu, Stop s, std::size_t mem = 8192) {
 
 TEST(Demo, AssembledAndLinkedProgramRunsToItsResult) {
   auto r = link_demo();
-  ASSERT_TRUE(r.ok()) << r.errors.front();
+  ASSERT_TRUE(r.ok()) << r.diagnostics.front().message;
   std::vector<std::string> names;
   for (const auto& p : r.units) names.push_back(p.name);
   EXPECT_EQ(names, (std::vector<std::string>{"DEMO", "FILL", "TWICE"}));
@@ -416,7 +416,7 @@ TEST(Speed, AssembleAndLinkA2000LineSource) {
   auto sub = must_assemble(" IDENT SUB\n DEF SUB\nSUB DATA 0\n BRR SUB\n END\n");
   auto r = link({*a.unit, sub}, {}, LinkOptions{8192, 01000, {}});
   auto t1 = std::chrono::steady_clock::now();
-  ASSERT_TRUE(r.ok()) << r.errors.front();
+  ASSERT_TRUE(r.ok()) << r.diagnostics.front().message;
   const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   std::printf("assemble+link of a %zu-line source (%u words): %.2f ms\n", lines + 1, a.unit->size, ms);
   RecordProperty("assemble_link_ms", std::to_string(ms));
