@@ -293,12 +293,10 @@ class Gen {
   int temps_now_ = 0;
   int temp_max_ = 0;
   int temp_base_ = 0;  // cells the statement functions keep (their bodies' temporaries)
-  int alloc_temp(bool keep = false) {
-    (void)keep;
+  int alloc_temp() {
     temp_max_ = std::max(temp_max_, temps_now_ + 1);
     return 2 * temps_now_++;
   }
-  void free_temps(int) {}
   void reset_temps() { temps_now_ = temp_base_; }
   static Target temp_t(int off) { return {Target::Kind::Temp, nullptr, off, {}}; }
 
@@ -359,7 +357,7 @@ class Gen {
       o.idx = true;
     }
   }
-  void index_to_x(const Expr& e, std::vector<Line>& out, bool keep, int* kept_temp);
+  void index_to_x(const Expr& e, std::vector<Line>& out, int* kept_temp);
   void index_into(const Expr& e, std::vector<Line>& out, int t);
   std::optional<Operand> operand(const Expr& e, Type ctx, bool allow_clobber);
   std::optional<Operand> element(const Expr& e, bool allow_clobber);
@@ -401,7 +399,7 @@ class Gen {
     Operand o;
     Type type;
   };
-  void call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out, int& temps);
+  void call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out);
   void pass(const std::vector<Arg>& args);
   void call(const Expr& e);
   void store(const Expr& target, Type value_type, int kept_temp);
@@ -422,7 +420,7 @@ class Gen {
   void format(const Stmt& st);
 
   // ---- output
-  std::string operand_text(const Line& l, const Layout& lay) const;
+  std::string operand_text(const Line& l) const;
   Word item(const Line& l) const;
   Word digitek_address(const Target& t) const;
 };
@@ -489,15 +487,24 @@ void Gen::scan_codes() {
 }
 
 // Names that are in COMMON or EQUIVALENCE but not in the code get their codes after
-// the others, in the order of those statements (the original's tables end with them).
+// the others (the original's tables end with them): the EQUIVALENCE statements' names
+// that it puts in COMMON, then the COMMON statements' names, then the EQUIVALENCE
+// statements' local names, each in statement order. (ACCEL's EQUIVALENCE into C;
+// generator seed 11 program 48: COMMON Y,MY,IK5ZO,ER751 with EQUIVALENCE (Y(2),H) gives
+// H before ER751; seeds 15 and 19: a local EQUIVALENCE name after the COMMON ones.)
 void Gen::leftover_codes() {
-  for (const Stmt& st : s_.ast->stmts) {
+  auto equivalenced = [&](bool in_common) {
+    for (const Stmt& st : s_.ast->stmts)
+      if (st.kind == K::Equivalence)
+        for (const auto& g : st.groups)
+          for (const auto& e : g)
+            if (const Symbol* s = s_.find(e->name); s && s->in_common == in_common) note_scalar(s);
+  };
+  equivalenced(true);
+  for (const Stmt& st : s_.ast->stmts)
     if (st.kind == K::Common)
       for (const auto& [name, pos] : st.names) note_scalar(s_.find(name));
-    if (st.kind == K::Equivalence)
-      for (const auto& g : st.groups)
-        for (const auto& e : g) note_scalar(s_.find(e->name));
-  }
+  equivalenced(false);
 }
 
 // The slot area after the transfer vector (observed; codegen.h). The original reads a
@@ -592,12 +599,11 @@ void Gen::prepool(const Stmt& st) {
 // The linear subscript i + d1*(j + d2*k), in Horner's order from the last subscript, into
 // A at run time (even for constants, fortran2.md §5.2), then a temporary and X; a dummy
 // array's X is then moved back by the first element's subscript (EAX).
-void Gen::index_to_x(const Expr& e, std::vector<Line>& out, bool keep, int* kept_temp) {
-  const int t = alloc_temp(keep);  // the subscript's cell is taken before its expression's
+void Gen::index_to_x(const Expr& e, std::vector<Line>& out, int* kept_temp) {
+  const int t = alloc_temp();  // the subscript's cell is taken before its expression's
   index_into(e, out, t);
   if (kept_temp) *kept_temp = t;
   else out.push_back(insn("LDX", temp_t(t)));
-  if (!keep) free_temps(1);
 }
 
 // The linear subscript into temporary cell t.
@@ -635,7 +641,7 @@ std::optional<Operand> Gen::element(const Expr& e, bool allow_clobber) {
     o.setup.push_back(insn("LDX", temp_t(it->second), false, false, "the subscript"));
   } else {
     if (!allow_clobber) return std::nullopt;
-    index_to_x(e, o.setup, false, nullptr);
+    index_to_x(e, o.setup, nullptr);
     o.clobbers = true;
   }
   if (s->dummy)
@@ -666,7 +672,7 @@ void Gen::precompute_subscripts(const std::vector<const Expr*>& roots) {
   };
   for (const Expr* r : roots) find(*r);
   std::vector<int> cells;
-  for (std::size_t i = 0; i < elements.size(); ++i) cells.push_back(alloc_temp(true));
+  for (std::size_t i = 0; i < elements.size(); ++i) cells.push_back(alloc_temp());
   for (std::size_t i = 0; i < elements.size(); ++i) {
     std::vector<Line> setup;
     index_into(*elements[i], setup, cells[i]);
@@ -897,7 +903,6 @@ bool Gen::load_value(const Expr& e, Type want) {
     int t = alloc_temp();
     emit("STA", temp_t(t), false, false, "temporary");
     emit("LTF", temp_t(t), false, false, "float it");
-    free_temps(1);
     return false;
   }
   switch (e.kind) {
@@ -959,7 +964,6 @@ bool Gen::load_value(const Expr& e, Type want) {
 void Gen::power(const Expr& e, Type mode) {
   // the exponent first, then the base (the original's order when both need computing)
   std::vector<Arg> args(2);
-  int temps = 0;
   const Expr* xs[] = {e.lhs.get(), e.rhs.get()};
   for (int k = 1; k >= 0; --k) {
     const Expr* x = xs[k];
@@ -981,7 +985,6 @@ void Gen::power(const Expr& e, Type mode) {
         load(*x, mode);
       }
       int t = alloc_temp();
-      ++temps;
       emit(mode == Type::Real ? "STD" : "STA", temp_t(t), false, false, "temporary");
       a.o.t = temp_t(t);
       a.o.type = mode;
@@ -989,10 +992,9 @@ void Gen::power(const Expr& e, Type mode) {
   }
   pass(args);
   sys(abi::kSysPower);
-  free_temps(temps);
 }
 
-void Gen::call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out, int& temps) {
+void Gen::call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out) {
   for (const auto& ap : args) {
     const Expr* x = ap.get();
     while (x->kind == Expr::Kind::Neg && x->lhs->kind == Expr::Kind::Neg) x = x->lhs->lhs.get();  // -(-y) is y
@@ -1006,7 +1008,6 @@ void Gen::call_args(const std::vector<ExprPtr>& args, std::vector<Arg>& out, int
     } else {
       load(a, a.type);
       int t = alloc_temp();
-      ++temps;
       emit(a.type == Type::Real ? "STD" : "STA", temp_t(t), false, false, "argument value");
       g.o.t = temp_t(t);
     }
@@ -1023,8 +1024,7 @@ void Gen::pass(const std::vector<Arg>& args) {
 
 void Gen::call(const Expr& e) {
   std::vector<Arg> args;
-  int temps = 0;
-  call_args(e.args, args, temps);
+  call_args(e.args, args);
   pass(args);
   if (e.ref == RK::StmtFuncCall) {
     for (std::size_t i = 0; i < s_.stmt_funcs.size(); ++i)
@@ -1034,7 +1034,6 @@ void Gen::call(const Expr& e) {
     for (std::size_t i = 0; i < s_.externals.size(); ++i)
       if (s_.externals[i] == e.sym) emit("BRM", {Target::Kind::Transfer, nullptr, static_cast<int>(i), {}}, true, false, e.name);
   }
-  free_temps(temps);
 }
 
 // Stores A (integer) or A:B (real) of type `value_type` into `target`.
@@ -1299,14 +1298,12 @@ void Gen::statement(const Stmt& st) {
         precompute_subscripts(roots);
       }
       std::vector<Arg> args;
-      int temps = 0;
-      call_args(st.args, args, temps);
+      call_args(st.args, args);
       pass(args);
       const Symbol* f = s_.find(st.name);
       for (std::size_t i = 0; i < s_.externals.size(); ++i)
         if (s_.externals[i] == f)
           emit("BRM", {Target::Kind::Transfer, nullptr, static_cast<int>(i), {}}, true, false, "CALL " + st.name);
-      free_temps(temps);
       break;
     }
     default: break;  // declarations, CONTINUE, FREQUENCY: no code
@@ -1372,7 +1369,7 @@ Word Gen::item(const Line& l) const {
   return w & kWordMask;
 }
 
-std::string Gen::operand_text(const Line& l, const Layout& lay) const {
+std::string Gen::operand_text(const Line& l) const {
   const Target& t = l.t;
   std::string s;
   switch (t.kind) {
@@ -1394,7 +1391,6 @@ std::string Gen::operand_text(const Line& l, const Layout& lay) const {
       break;
     case Target::Kind::Transfer: s = p_ + "BASE" + (t.n ? "+" + std::to_string(t.n) : ""); break;
   }
-  (void)lay;
   return s + (l.idx ? ",2" : "");
 }
 
@@ -1578,7 +1574,7 @@ CodeGen Gen::run() {
       }
       case Line::Kind::Insn: {
         std::string op = x.op + (x.ind ? "*" : "");
-        add("", op, operand_text(x, l), x.comment, 1);
+        add("", op, operand_text(x), x.comment, 1);
         break;
       }
     }

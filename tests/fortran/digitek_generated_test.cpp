@@ -95,13 +95,11 @@ void report(const Batch& b, std::uint64_t seed) {
     for (std::size_t i = 0; i < b.failures.size(); ++i) {
       std::ofstream(fs::path(dir) / ("fail" + std::to_string(i) + ".txt")) << b.failures[i];
       const std::string& f = b.failures[i];
-      const auto start = f.find(":\n") + 2, end = f.find("      END\n", start);
-      std::string prog = f.substr(start);
+      const auto start = f.find(":\n") + 2;
       // the program is everything up to the line after the last END of its deck
       std::size_t last = start;
       for (std::size_t at = f.find("      END\n", start); at != std::string::npos; at = f.find("      END\n", at + 1))
         last = at + 10;
-      (void)end;
       std::ofstream(fs::path(dir) / ("fail" + std::to_string(i) + ".f")) << f.substr(start, last - start);
     }
   std::printf("  seed %llu: %d programs, %d of %d units identical to the original compiler's\n",
