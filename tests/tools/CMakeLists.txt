@@ -3,3 +3,16 @@ sds_add_test(test_layer_check
   SOURCES layer_check_test.cpp
   LIBS sds_layer_check_lib)
 add_test(NAME layers COMMAND sds_layer_check ${PROJECT_BINARY_DIR}/layers.txt ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
+# Tested documentation: every command block of README.md and docs/*.md runs in a copy of
+# the repository (tools/doc_test.py), and the checker itself fails where it must.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/doc_test.py
+    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} $<TARGET_FILE:sds920>)
+  set_tests_properties(docs PROPERTIES TIMEOUT 1800)
+  add_test(NAME doc_test_check COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/doc_test_check.py
+    ${PROJECT_SOURCE_DIR} $<TARGET_FILE:sds920>)
+else()
+  message(WARNING "python3 not found: the documentation test (tools/doc_test.py) is not added")
+endif()
