@@ -16,6 +16,7 @@
 //  - HLT-and-stop messages are not compared (their disassembly spellings differ, e.g.
 //    SIMH prints 04610012 as "CLB CBA"); the registers examined after them are.
 #include <gtest/gtest.h>
+#include "tests/common/shared.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -224,8 +225,8 @@ std::string run_simh(const std::string& script) {
 // The shared SIMH scripts examine the same values in `sds920 sim` as in /usr/bin/sds, and
 // the values the scripts' comments promise.
 TEST(SimhScripts, SharedLoopsExamineTheSameValues) {
-  const std::string dir = std::string(SDS_SHARED_DIR) + "/simh/";
-  if (!std::filesystem::exists(dir)) GTEST_SKIP() << dir << " absent";
+  SDS_REQUIRE_SHARED("simh/bench_add.sim", "simh/bench_muldiv.sim", "simh/step_probe.sim");
+  const std::string dir = sds::test::shared_path("simh") + "/";
   const bool have_simh = std::filesystem::exists(kSimh);
   for (const char* name : {"bench_add.sim", "bench_muldiv.sim", "step_probe.sim"}) {
     Cpu cpu;  // the 920 is the default; these loops do not depend on 930 behaviour

@@ -1,13 +1,14 @@
 // compiler_test.cpp — the FORTRAN II compiler, phase by phase, against the original's
 // goldens, and over the one-feature corpus in corpus/*.f.
 //
-//   ctest -R Fortran     (the golden tests read ../shared/sds-software, see SDS_SHARED_DIR)
+//   ctest -R Fortran     (the golden tests read ../shared/sds-software: tests/common/shared.h)
 //
 // Golden allocation tests parse the original compiler's typewriter output (golden S1, S2,
 // S4 typewriter.txt) at run time and compare it with our listing of the same sources.
 // Known inaccuracies: the corpus' expected outputs (corpus/*.out) are checked here only
 // for presence; tests/fortran/runtime_io_test.cpp runs them on the emulator.
 #include <gtest/gtest.h>
+#include "tests/common/shared.h"
 
 #include <filesystem>
 #include <fstream>
@@ -295,7 +296,8 @@ TEST(FortranCodegen, DoLoopAndIoList) {
 
 TEST(FortranCodegen, HeaderAndSizesOfTheGoldenHelpers) {
   // The original loader's map (golden S4): FMATH1 21 words, the driver main 20 words.
-  std::string shared = SDS_SHARED_DIR;
+  SDS_REQUIRE_SHARED("sds-software/golden", "sds-software/programs", "sds-software/decks/fortran");
+  const std::string shared = sds::test::shared_dir().string();
   auto fm = must_compile(slurp(shared + "/sds-software/programs/fmath1.f"));
   ASSERT_EQ(fm.units.size(), 1u);
   EXPECT_EQ(fm.units[0].words, 21);
@@ -370,7 +372,8 @@ void expect_same(const GoldenUnit& want, const GoldenUnit& got, const std::strin
 }  // namespace
 
 TEST(FortranGolden, S1FiiexampleAllocation) {
-  std::string shared = SDS_SHARED_DIR;
+  SDS_REQUIRE_SHARED("sds-software/golden", "sds-software/programs", "sds-software/decks/fortran");
+  const std::string shared = sds::test::shared_dir().string();
   auto g = golden_units(slurp(shared + "/sds-software/golden/S1-compile-fiiexample/typewriter.txt"));
   ASSERT_EQ(g.size(), 1u);
   auto r = must_compile(slurp(shared + "/sds-software/decks/fortran/fiiexample.f"));
@@ -380,7 +383,8 @@ TEST(FortranGolden, S1FiiexampleAllocation) {
 }
 
 TEST(FortranGolden, S2HelloAllocation) {
-  std::string shared = SDS_SHARED_DIR;
+  SDS_REQUIRE_SHARED("sds-software/golden", "sds-software/programs", "sds-software/decks/fortran");
+  const std::string shared = sds::test::shared_dir().string();
   auto g = golden_units(slurp(shared + "/sds-software/golden/S2-compile-hello/typewriter.txt"));
   ASSERT_EQ(g.size(), 1u);
   auto r = must_compile(slurp(shared + "/sds-software/decks/fortran/hello.f"));
@@ -403,7 +407,8 @@ std::vector<std::string> shifted(const std::vector<std::string>& v, int delta) {
 }
 
 TEST(FortranGolden, S4MemoSubprogramsAndHelpers) {
-  std::string shared = SDS_SHARED_DIR;
+  SDS_REQUIRE_SHARED("sds-software/golden", "sds-software/programs", "sds-software/decks/fortran");
+  const std::string shared = sds::test::shared_dir().string();
   auto g = golden_units(slurp(shared + "/sds-software/golden/S4-intrkpmc-accel/typewriter.txt"));
   ASSERT_EQ(g.size(), 4u);
   const char* files[] = {"intrkpmc.f", "accel.f", "drvmain.f", "fmath1.f"};
@@ -454,7 +459,8 @@ void expect_map(const MapUnit& want, const CompiledUnit& got, const std::string&
 }  // namespace
 
 TEST(FortranGolden, S4UnitSizesAndLabelAddressesAsTheOriginalLoaderMap) {
-  std::string shared = SDS_SHARED_DIR;
+  SDS_REQUIRE_SHARED("sds-software/golden", "sds-software/programs", "sds-software/decks/fortran");
+  const std::string shared = sds::test::shared_dir().string();
   auto map = loader_map(slurp(shared + "/sds-software/golden/S4-intrkpmc-accel/typewriter.txt"));
   ASSERT_EQ(map.count("INTRKPMC"), 1u);
   ASSERT_EQ(map.count("ACCEL"), 1u);
@@ -504,7 +510,8 @@ std::vector<std::string> our_cards(const std::string& listing) {
 }  // namespace
 
 TEST(FortranGolden, CardListingIsTheOriginalsLineForLine) {
-  std::string shared = SDS_SHARED_DIR;
+  SDS_REQUIRE_SHARED("sds-software/golden", "sds-software/programs", "sds-software/decks/fortran");
+  const std::string shared = sds::test::shared_dir().string();
   auto s1 = golden_cards(slurp(shared + "/sds-software/golden/S1-compile-fiiexample/typewriter.txt"));
   ASSERT_EQ(s1.size(), 1u);
   EXPECT_EQ(join(s1[0]), join(our_cards(must_compile(slurp(shared + "/sds-software/decks/fortran/fiiexample.f")).listing)));
@@ -518,7 +525,8 @@ TEST(FortranGolden, CardListingIsTheOriginalsLineForLine) {
 }
 
 TEST(FortranGolden, S3HelloSizeAndLabel) {
-  std::string shared = SDS_SHARED_DIR;
+  SDS_REQUIRE_SHARED("sds-software/golden", "sds-software/programs", "sds-software/decks/fortran");
+  const std::string shared = sds::test::shared_dir().string();
   auto map = loader_map(slurp(shared + "/sds-software/golden/S3-load-run-hello/typewriter.txt"));
   ASSERT_EQ(map.count("$$$$$$$$"), 1u);
   auto r = must_compile(slurp(shared + "/sds-software/decks/fortran/hello.f"));

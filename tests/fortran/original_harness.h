@@ -22,6 +22,7 @@
 #pragma once
 
 #include <unistd.h>
+#include "tests/common/shared.h"
 
 #include <cstdlib>
 #include <filesystem>
@@ -51,10 +52,7 @@ inline constexpr Rt63Repair kRt63Repairs[] = {
     {01245, 06000072, 06000034, "XFA/FFA: SKR E0SIZT"},
 };
 
-inline std::filesystem::path shared_dir() {
-  if (const char* e = std::getenv("SDS_SHARED"); e && *e) return e;
-  return SDS_SHARED_DIR;
-}
+using sds::test::shared_dir;
 
 // The driver: one reference to each library routine the tests call.
 inline const char* kOriginalDriver =

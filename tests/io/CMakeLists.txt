@@ -9,7 +9,7 @@ target_link_libraries(test_io_golden PRIVATE sds_warnings GTest::gtest_main sds_
 target_compile_definitions(test_io_golden PRIVATE SDS_SHARED_DIR="${SDS_SHARED_DIR}"
   SDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SDS_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_test(NAME io_golden COMMAND test_io_golden)
-set_tests_properties(io_golden PROPERTIES LABELS slow TIMEOUT 1200)
+set_tests_properties(io_golden PROPERTIES LABELS slow TIMEOUT 1200 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
 # The machine layer without the render layer: builds and links without Cairo.
 sds_add_test(test_machine_without_pictures

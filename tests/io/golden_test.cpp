@@ -14,11 +14,13 @@
 
 #include "emulator/machine.h"
 
+#include "tests/common/shared.h"
+
 using namespace sds;
 namespace fs = std::filesystem;
 
 namespace {
-const fs::path kPack = fs::path(SDS_SHARED_DIR) / "sds-software";
+const fs::path kPack = sds::test::shared_dir() / "sds-software";
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -69,7 +71,7 @@ std::map<int, std::string> our_halts(const std::string& out) {
 }
 
 void run_scenario(const std::string& name, const char* model) {
-  if (!fs::exists(kPack / "golden" / name / "simh.sim")) GTEST_SKIP() << "no " << (kPack / "golden" / name) << " (../shared absent)";
+  if (!fs::exists(kPack / "golden" / name / "simh.sim")) GTEST_SKIP() << sds::test::shared_missing({"sds-software/golden"}) << " (no " << (kPack / "golden" / name) << ")";
   PackCopy pack;
   const fs::path gold = kPack / "golden" / name;
   // The script writes its punch/printer output into its own (copied) folder.
@@ -115,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(
 // unchanged: no console errors, the listing typed as SIMH typed it.
 TEST(GoldenS6, AlgolRunsUnchanged) {
   const std::string name = "S6-algol-prime";
-  if (!fs::exists(kPack / "golden" / name / "simh.sim")) GTEST_SKIP() << "no " << (kPack / "golden" / name) << " (../shared absent)";
+  if (!fs::exists(kPack / "golden" / name / "simh.sim")) GTEST_SKIP() << sds::test::shared_missing({"sds-software/golden"}) << " (no " << (kPack / "golden" / name) << ")";
   PackCopy pack;
   std::ostringstream out, err;
   Machine m(out, err);

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/common/shared.h"
+
 namespace {
 
 using sds::listings::ProbeOptions;
@@ -20,7 +22,7 @@ const sds::listings::ProbeRow& row(const ProbeResult& r, const std::string& s) {
 ProbeResult probe() {
   ProbeOptions o;
   o.root = SDS_SOURCE_DIR;
-  o.shared = SDS_SHARED_DIR;
+  o.shared = sds::test::shared_dir().string();
   o.iterations = 20;
   o.statements = {"Z=X",   "Z=X+Y", "Z=X*Y", "Z=X**Y", "Z=EXP(X)", "Z=ALOG(X)", "Z=EXP(Y*ALOG(X))",
                   "Z=X**2"};
@@ -28,6 +30,8 @@ ProbeResult probe() {
 }
 
 TEST(TimingProbe, BothSystemsRunEveryLoop) {
+  SDS_REQUIRE_SHARED("sds-software/decks/fortran/fort", "sds-software/decks/fortran/fldr",
+                     "sds-software/decks/fortran/flib_corrected");
   const ProbeResult r = probe();
   ASSERT_TRUE(r.ok) << r.error;
   ASSERT_EQ(r.rows.size(), 8u);
@@ -42,6 +46,8 @@ TEST(TimingProbe, BothSystemsRunEveryLoop) {
 }
 
 TEST(TimingProbe, PowerIsExpOfLogInBothRunTimes) {
+  SDS_REQUIRE_SHARED("sds-software/decks/fortran/fort", "sds-software/decks/fortran/fldr",
+                     "sds-software/decks/fortran/flib_corrected");
   const ProbeResult r = probe();
   ASSERT_TRUE(r.ok) << r.error;
   // X**Y with a REAL exponent is EXP(Y*ALOG(X)) in 230SYS, in 1965 as in ours.
@@ -56,6 +62,8 @@ TEST(TimingProbe, PowerIsExpOfLogInBothRunTimes) {
 }
 
 TEST(TimingProbe, OurRunTimeKeepsThe1965Pace) {
+  SDS_REQUIRE_SHARED("sds-software/decks/fortran/fort", "sds-software/decks/fortran/fldr",
+                     "sds-software/decks/fortran/flib_corrected");
   const ProbeResult r = probe();
   ASSERT_TRUE(r.ok) << r.error;
   // The POPs and the library functions are the 1963 run-time's and the 1965-66

@@ -20,8 +20,7 @@ using test::shared;
 class Decks : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!std::filesystem::exists(shared("sds-software/decks/fortran/flib_corrected")))
-      GTEST_SKIP() << "../shared/sds-software is not beside the checkout";
+    SDS_REQUIRE_SHARED("sds-software/decks/fortran/flib_corrected", "sds-software/decks/fortran/frun.bo");
   }
 };
 

@@ -90,8 +90,9 @@ const char* kBenchMulDiv =
 class SimhLoops : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
 
 TEST_P(SimhLoops, ProduceTheDepositedWords) {
-  const std::string sim = shared(std::string("simh/") + GetParam().first);
-  if (!std::filesystem::exists(sim)) GTEST_SKIP() << sim << " is not there";
+  const std::string rel = std::string("simh/") + GetParam().first;
+  SDS_REQUIRE_SHARED(rel.c_str());
+  const std::string sim = shared(rel);
   auto r = link({must_assemble(GetParam().second)}, {}, LinkOptions{16384, {}, {}});
   ASSERT_TRUE(r.ok()) << r.errors.front();
   const auto dep = simh_deposits(sim);
@@ -113,7 +114,11 @@ TEST_P(SimhLoops, ProduceTheDepositedWords) {
 
 INSTANTIATE_TEST_SUITE_P(Both, SimhLoops,
                          ::testing::Values(std::pair{"bench_add.sim", kBenchAdd},
-                                           std::pair{"bench_muldiv.sim", kBenchMulDiv}));
+                                           std::pair{"bench_muldiv.sim", kBenchMulDiv}),
+                         [](const auto& info) {  // the script's name: Both/SimhLoops.X/bench_add
+                           const std::string f = info.param.first;
+                           return f.substr(0, f.find('.'));
+                         });
 
 // The demo: a main program, a unit sharing COMMON, and a library routine pulled by name.
 const char* kDemoMain =

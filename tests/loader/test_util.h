@@ -2,6 +2,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include "tests/common/shared.h"
 
 #include <fstream>
 #include <iterator>
@@ -31,6 +32,6 @@ inline std::vector<std::uint8_t> read_file(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-inline std::string shared(const std::string& rel) { return std::string(SDS_SHARED_DIR) + "/" + rel; }
+inline std::string shared(const std::string& rel) { return sds::test::shared_path(rel); }
 
 }  // namespace sds::loader::test

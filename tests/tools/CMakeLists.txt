@@ -16,3 +16,9 @@ if(Python3_Interpreter_FOUND)
 else()
   message(WARNING "python3 not found: the documentation test (tools/doc_test.py) is not added")
 endif()
+
+# The suite without ../shared, as on a user's clone (labelled slow: once, in the Release pass).
+if(Python3_Interpreter_FOUND)
+  add_test(NAME user_clone COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/user_clone.py ${PROJECT_BINARY_DIR})
+  set_tests_properties(user_clone PROPERTIES LABELS slow TIMEOUT 1800)
+endif()
