@@ -5,9 +5,9 @@
 // Known inaccuracies: see analysis.h.
 #include "model/analysis.h"
 
-#include <cstdio>
 
 #include "model/adaptive.h"
+#include "model/csv.h"
 #include "model/number39.h"
 #include "model/run.h"
 
@@ -16,15 +16,12 @@ namespace sds::model {
 void write_cycles_csv(std::ostream& out, const std::vector<CycleRecord>& cycles) {
   out << "cycle,y_idp,y_odp,rpm,pdel,tdel,tnew,ghp,sfc,pb_odp,mm,period,x_idp,x_odp,ydot_idp,ydot_odp,"
          "pd1,pdm,yoo,f,wdel,wmean,pinl,beyond_oml\n";
-  char buf[512];
   for (const auto& c : cycles) {
-    std::snprintf(buf, sizeof buf,
-                  "%d,%.6f,%.6f,%.3f,%.4f,%.4f,%.4f,%.4f,%.6g,%.4f,%ld,%.7f,%.7f,%.7f,%.4f,%.4f,%.4f,%.4f,%.6f,%.3f,"
-                  "%.6g,%.6f,%.4f,%d\n",
-                  c.cycle, c.y_idp, c.y_odp, c.rpm, c.pdel, c.tdel, c.tnew, c.ghp, c.sfc, c.pb_odp, c.mm, c.period,
-                  c.x_idp, c.x_odp, c.ydot_idp, c.ydot_odp, c.pd1, c.pdm, c.yoo, c.f_burnt, c.wdel, c.wmean, c.pinl,
-                  c.beyond_oml ? 1 : 0);
-    out << buf;
+    CsvRow r;
+    r << c.cycle << c.y_idp << c.y_odp << c.rpm << c.pdel << c.tdel << c.tnew << c.ghp << c.sfc << c.pb_odp << c.mm
+      << c.period << c.x_idp << c.x_odp << c.ydot_idp << c.ydot_odp << c.pd1 << c.pdm << c.yoo << c.f_burnt << c.wdel
+      << c.wmean << c.pinl << c.beyond_oml;
+    out << r.str() << '\n';
   }
 }
 
@@ -88,11 +85,10 @@ std::vector<CycleError> float39_difference_per_cycle(const Deck& deck, int cycle
 
 void write_errors_csv(std::ostream& out, const std::vector<CycleError>& errs) {
   out << "cycle,y_idp,y_odp,rpm,d_y_idp,d_y_odp,d_time,d_pdel,d_pb_odp\n";
-  char buf[256];
   for (const auto& e : errs) {
-    std::snprintf(buf, sizeof buf, "%d,%.6f,%.6f,%.3f,%.3e,%.3e,%.3e,%.3e,%.3e\n", e.cycle, e.y_idp, e.y_odp, e.rpm,
-                  e.d_y_idp, e.d_y_odp, e.d_time, e.d_pdel, e.d_pb_odp);
-    out << buf;
+    CsvRow r;
+    r << e.cycle << e.y_idp << e.y_odp << e.rpm << e.d_y_idp << e.d_y_odp << e.d_time << e.d_pdel << e.d_pb_odp;
+    out << r.str() << '\n';
   }
 }
 

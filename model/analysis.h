@@ -2,7 +2,8 @@
 //
 // Example:
 //   write_cycles_csv(std::cout, run_odp_start<double>(deck, {.cycles = 3}).cycles);
-//   // cycle,y_idp,y_odp,rpm,pdel,tdel,tnew,ghp,sfc,pb_odp,...
+//   // cycle,y_idp,y_odp,rpm,pdel,tdel,tnew,ghp,sfc,pb_odp,...  (doubles in round-trip
+//   // precision, csv.h; the columns' units are in docs/MODEL.md)
 //   auto e = pmc_error_per_cycle(deck, 400);   // e[k].d_y_odp: PMC minus DP45, one cycle
 //
 // The error per cycle is local: at the start of every cycle the PMC program's whole
