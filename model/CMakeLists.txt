@@ -1,6 +1,8 @@
 # sds_model — the native C++ model of the free-piston gasifier (memo §3, App. B/C/E/F).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+# Eigen: vectors and the Butcher tableau of the adaptive integrator (adaptive.cpp).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(sds_model
   deck.cpp
@@ -11,6 +13,7 @@ add_library(sds_model
 )
 target_include_directories(sds_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sds_model PRIVATE sds_warnings PUBLIC PkgConfig::CAIRO)
+target_link_libraries(sds_model PUBLIC Eigen3::Eigen)
 # The 39-bit floating-point twin (fortran/float39.h) lives in the fortran library.
 if(TARGET sds_fortran AND EXISTS "${PROJECT_SOURCE_DIR}/fortran/float39.h")
   target_link_libraries(sds_model PUBLIC sds_fortran)

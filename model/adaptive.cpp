@@ -6,25 +6,37 @@
 // Known inaccuracies: see adaptive.h.
 #include "model/adaptive.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <type_traits>
 #include <vector>
 
 namespace sds::model {
 namespace {
 
-// Dormand & Prince (1980) RK5(4)7M tableau.
-// (The nodes c2..c5 = 1/5, 3/10, 4/5, 8/9 are not needed: the ODE is autonomous.)
-constexpr double a21 = 1.0 / 5;
-constexpr double a31 = 3.0 / 40, a32 = 9.0 / 40;
-constexpr double a41 = 44.0 / 45, a42 = -56.0 / 15, a43 = 32.0 / 9;
-constexpr double a51 = 19372.0 / 6561, a52 = -25360.0 / 2187, a53 = 64448.0 / 6561, a54 = -212.0 / 729;
-constexpr double a61 = 9017.0 / 3168, a62 = -355.0 / 33, a63 = 46732.0 / 5247, a64 = 49.0 / 176,
-                 a65 = -5103.0 / 18656;
-constexpr double b1 = 35.0 / 384, b3 = 500.0 / 1113, b4 = 125.0 / 192, b5 = -2187.0 / 6784, b6 = 11.0 / 84;
-constexpr double e1 = 71.0 / 57600, e3 = -71.0 / 16695, e4 = 71.0 / 1920, e5 = -17253.0 / 339200,
-                 e6 = 22.0 / 525, e7 = -1.0 / 40;
+// Dormand & Prince (1980) RK5(4)7M as its Butcher tableau: stage i's state is
+// x + h·Σ_j A(i,j)·k_j; the step x + h·Σ b_j k_j (5th order; A's last row, so the 7th stage
+// is the next step's first: FSAL); the error estimate h·Σ e_j k_j, e = b - b̂ (4th order).
+// The nodes c = 0, 1/5, 3/10, 4/5, 8/9, 1, 1 are not needed: the ODE is autonomous.
+// The coefficients are constexpr arrays seen through Eigen::Map: the tableau as matrices,
+// its numbers still constants to the compiler.
+constexpr double kA[7][7] = {
+    {0, 0, 0, 0, 0, 0, 0},
+    {1.0 / 5, 0, 0, 0, 0, 0, 0},
+    {3.0 / 40, 9.0 / 40, 0, 0, 0, 0, 0},
+    {44.0 / 45, -56.0 / 15, 32.0 / 9, 0, 0, 0, 0},
+    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729, 0, 0, 0},
+    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656, 0, 0},
+    {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84, 0}};
+constexpr double kE[7] = {71.0 / 57600, 0, -71.0 / 16695, 71.0 / 1920, -17253.0 / 339200, 22.0 / 525, -1.0 / 40};
+struct DormandPrince {
+  Eigen::Map<const Eigen::Matrix<double, 7, 7, Eigen::RowMajor>> A{&kA[0][0]};
+  Eigen::Map<const Eigen::Matrix<double, 7, 1>> e{kE};
+};
+const DormandPrince kDp{};
 
 struct Event {
   std::function<double(double y, double v)> g;  // > 0 before the event
@@ -63,34 +75,35 @@ double AdaptiveIntegrator::accel(const Program<double>& p, double y, int jb, int
 
 template <class Rhs>
 AdaptiveIntegrator::State AdaptiveIntegrator::dp_step(const State& s, double h, Rhs&& rhs, double* err) const {
-  // y' = v, v' = a(y, v): stages k = (v, a).
-  auto f = [&](double y, double v, double& dy, double& dv) {
-    dy = v;
-    dv = rhs(y, v);
+  // x = (y, ẏ); x' = f(x) = (ẏ, a(y, ẏ)); K's columns are the stages f(x_i).
+  using Vec2 = Eigen::Vector2d;
+  auto f = [&](const Vec2& x) { return Vec2(x[1], rhs(x[0], x[1])); };
+  Eigen::Matrix<double, 2, 7> K;
+  const Vec2 x0(s.y, s.v);
+  K.col(0) = f(x0);
+  // Stage I's state from the I stages before it, x0 + h·K·A(I, 0..I-1)ᵀ, summed in stage
+  // order component by component: Eigen's product (or Vector2d sums) for these 2×I
+  // blocks measured 30-40 % slower per cycle (bench_model BM_ModelAdaptiveCycle, medians,
+  // 150 against 205 µs), this 0-10 %.
+  auto stage = [&]<int I>(std::integral_constant<int, I>) {
+    double a = 0, b = 0;
+    for (int j = 0; j < I; ++j) a += kDp.A(I, j) * K(0, j), b += kDp.A(I, j) * K(1, j);
+    return Vec2(x0[0] + h * a, x0[1] + h * b);
   };
-  double ky[8], kv[8];
-  f(s.y, s.v, ky[1], kv[1]);
-  f(s.y + h * a21 * ky[1], s.v + h * a21 * kv[1], ky[2], kv[2]);
-  f(s.y + h * (a31 * ky[1] + a32 * ky[2]), s.v + h * (a31 * kv[1] + a32 * kv[2]), ky[3], kv[3]);
-  f(s.y + h * (a41 * ky[1] + a42 * ky[2] + a43 * ky[3]), s.v + h * (a41 * kv[1] + a42 * kv[2] + a43 * kv[3]), ky[4],
-    kv[4]);
-  f(s.y + h * (a51 * ky[1] + a52 * ky[2] + a53 * ky[3] + a54 * ky[4]),
-    s.v + h * (a51 * kv[1] + a52 * kv[2] + a53 * kv[3] + a54 * kv[4]), ky[5], kv[5]);
-  f(s.y + h * (a61 * ky[1] + a62 * ky[2] + a63 * ky[3] + a64 * ky[4] + a65 * ky[5]),
-    s.v + h * (a61 * kv[1] + a62 * kv[2] + a63 * kv[3] + a64 * kv[4] + a65 * kv[5]), ky[6], kv[6]);
-  State n;
-  n.t = s.t + h;
-  n.y = s.y + h * (b1 * ky[1] + b3 * ky[3] + b4 * ky[4] + b5 * ky[5] + b6 * ky[6]);
-  n.v = s.v + h * (b1 * kv[1] + b3 * kv[3] + b4 * kv[4] + b5 * kv[5] + b6 * kv[6]);
+  K.col(1) = f(stage(std::integral_constant<int, 1>{}));
+  K.col(2) = f(stage(std::integral_constant<int, 2>{}));
+  K.col(3) = f(stage(std::integral_constant<int, 3>{}));
+  K.col(4) = f(stage(std::integral_constant<int, 4>{}));
+  K.col(5) = f(stage(std::integral_constant<int, 5>{}));
+  const Vec2 x1 = stage(std::integral_constant<int, 6>{});  // A's last row is b
   if (err) {
-    f(n.y, n.v, ky[7], kv[7]);
-    double ey = h * (e1 * ky[1] + e3 * ky[3] + e4 * ky[4] + e5 * ky[5] + e6 * ky[6] + e7 * ky[7]);
-    double ev = h * (e1 * kv[1] + e3 * kv[3] + e4 * kv[4] + e5 * kv[5] + e6 * kv[6] + e7 * kv[7]);
-    double sy = rtol_ * (1.0 + std::max(std::fabs(s.y), std::fabs(n.y)));
-    double sv = rtol_ * (100.0 + std::max(std::fabs(s.v), std::fabs(n.v)));
-    *err = std::max(std::fabs(ey) / sy, std::fabs(ev) / sv);
+    K.col(6) = f(x1);
+    const Vec2 ex = h * (K * kDp.e);
+    const double sy = rtol_ * (1.0 + std::max(std::fabs(s.y), std::fabs(x1[0])));
+    const double sv = rtol_ * (100.0 + std::max(std::fabs(s.v), std::fabs(x1[1])));
+    *err = std::max(std::fabs(ex[0]) / sy, std::fabs(ex[1]) / sv);
   }
-  return n;
+  return State{s.t + h, x1[0], x1[1]};
 }
 
 namespace {
