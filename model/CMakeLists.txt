@@ -1,7 +1,8 @@
 # sds_model — the native C++ model of the free-piston gasifier (memo §3, App. B/C/E/F).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-# Eigen: vectors and the Butcher tableau of the adaptive integrator (adaptive.cpp).
+# Eigen: the adaptive integrator's tableau (adaptive.cpp), the limit cycle's state vectors,
+# Newton solves and Floquet multipliers (limit_cycle.h).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_library(sds_model
@@ -10,6 +11,9 @@ add_library(sds_model
   analysis.cpp
   appendix_f.cpp
   plots.cpp
+  limit_cycle.cpp
+  sweep.cpp
+  sweep_plots.cpp
 )
 target_include_directories(sds_model PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sds_model PRIVATE sds_warnings PUBLIC PkgConfig::CAIRO)

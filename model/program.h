@@ -493,6 +493,8 @@ class Program {
   }
 
   const std::vector<CycleRecord>& records() const { return records_; }
+  // The limit-cycle solver (limit_cycle.h) runs one cycle at a time on copies.
+  void clear_records() { records_.clear(); }
   const CycleRecord& last_cycle() const { return records_.back(); }
   const CycleRecord& current_cycle() const { return cur_; }
   int cycle() const { return cycle_; }
