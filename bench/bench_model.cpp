@@ -6,12 +6,24 @@
 //   BM_ModelLimitCycle       one engine cycle at the limit cycle (items/s = cycles/s)
 //   BM_ModelAdaptiveCycle    one cycle with the DP45 integrator at rtol 1e-11
 //   BM_ModelFloat39Cycle     one cycle in the SDS 39-bit arithmetic (if built)
+//   BM_ModelLimitCycleSolve/W  the limit cycle by Newton shooting (limit_cycle.h), memo's
+//                            method, W = 23.57 and 23.7 lb (Arg: W x 100); compare with
+//                            BM_ModelOdpStart400, the start it replaces
+//   BM_ModelLimitCycleSolveAdaptive  the same with the DP45 integrator (against
+//                            BM_ModelOdpStart400Adaptive)
+//   BM_ModelSweepPoint       one point of `model sweep` (F1 = 75, PBREF = 65: a point
+//                            where the program's map has no fixed point, so the section
+//                            map's is finished: the expensive case)
+//   BM_ModelSweep15/threads  `model sweep --param F1=60:80:5 --param PBREF=50:70:3`, wall
+//                            time on 1 and 2 threads
 //
 // Known inaccuracies: the machine is shared; figures vary by tens of per cent.
 #include <benchmark/benchmark.h>
 
+#include "model/limit_cycle.h"
 #include "model/number39.h"
 #include "model/run.h"
+#include "model/sweep.h"
 
 namespace {
 using namespace sds::model;
@@ -28,6 +40,20 @@ void BM_ModelOdpStart400(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations() * 400);
 }
 BENCHMARK(BM_ModelOdpStart400)->Unit(benchmark::kMillisecond);
+
+void BM_ModelOdpStart400Adaptive(benchmark::State& st) {
+  Deck d = appendix_e_deck();
+  RunOptions o;
+  o.cycles = 400;
+  o.integrator = Integrator::kAdaptive;
+  for (auto _ : st) {
+    auto r = run_odp_start<double>(d, o);
+    const double rpm = r.cycles.back().rpm;
+    benchmark::DoNotOptimize(rpm);
+  }
+  st.SetItemsProcessed(st.iterations() * 400);
+}
+BENCHMARK(BM_ModelOdpStart400Adaptive)->Unit(benchmark::kMillisecond);
 
 template <class T>
 Program<T> at_limit_cycle() {
@@ -79,6 +105,60 @@ void BM_ModelFloat39Cycle(benchmark::State& st) {
 }
 BENCHMARK(BM_ModelFloat39Cycle)->Unit(benchmark::kMillisecond);
 #endif
+
+void BM_ModelLimitCycleSolve(benchmark::State& st) {
+  Deck d = appendix_e_deck();
+  d.W = static_cast<double>(st.range(0)) / 100;
+  long cycles = 0;
+  for (auto _ : st) {
+    const LimitCycle lc = find_limit_cycle(d);
+    cycles = lc.evaluations;
+    const double rpm = lc.cycle.rpm;
+    benchmark::DoNotOptimize(rpm);
+  }
+  st.counters["cycles"] = static_cast<double>(cycles);
+}
+BENCHMARK(BM_ModelLimitCycleSolve)->Arg(2357)->Arg(2370)->Unit(benchmark::kMillisecond);
+
+void BM_ModelLimitCycleSolveAdaptive(benchmark::State& st) {
+  LimitCycleOptions o;
+  o.integrator = Integrator::kAdaptive;
+  long cycles = 0;
+  for (auto _ : st) {
+    const LimitCycle lc = find_limit_cycle(appendix_e_deck(), o);
+    cycles = lc.evaluations;
+    const double rpm = lc.cycle.rpm;
+    benchmark::DoNotOptimize(rpm);
+  }
+  st.counters["cycles"] = static_cast<double>(cycles);
+}
+BENCHMARK(BM_ModelLimitCycleSolveAdaptive)->Unit(benchmark::kMillisecond);
+
+void BM_ModelSweepPoint(benchmark::State& st) {
+  Deck d = appendix_e_deck();
+  d.C[27] = 75;  // F1
+  d.C[12] = 65;  // PBREF
+  SweepOptions o;
+  for (auto _ : st) {
+    const SweepPoint p = run_point(d, o);
+    const double rpm = p.cycle.rpm;
+    benchmark::DoNotOptimize(rpm);
+  }
+}
+BENCHMARK(BM_ModelSweepPoint)->Unit(benchmark::kMillisecond);
+
+void BM_ModelSweep15(benchmark::State& st) {
+  SweepOptions o;
+  o.params = {parse_sweep_param("F1=60:80:5"), parse_sweep_param("PBREF=50:70:3")};
+  o.threads = static_cast<int>(st.range(0));
+  for (auto _ : st) {
+    const SweepResult r = run_sweep(appendix_e_deck(), o);
+    const double rpm = r.points.back().cycle.rpm;
+    benchmark::DoNotOptimize(rpm);
+  }
+  st.SetItemsProcessed(st.iterations() * 15);
+}
+BENCHMARK(BM_ModelSweep15)->ArgName("threads")->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 BENCHMARK_MAIN();
