@@ -8,17 +8,21 @@
 //   sds920 model appendix-f                              # the Appendix F test case
 //   sds920 model limit --transient 400                   # the limit cycle by Newton shooting
 //   sds920 model sweep --param F1=60:80:5 --param PBREF=50:70:3 --csv s.csv --plots s
+//   sds920 model sweep --param F1=60:80:3 --emulated 2     # and 2 points on the emulated 920
 //
 // Known inaccuracies: --float39 needs fortran/float39.h (the 39-bit twin) in the build.
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 
 #include "app/commands.h"
+#include "listings/reproduce.h"
 #include "model/analysis.h"
 #include "model/appendix_f.h"
 #include "model/csv.h"
@@ -210,8 +214,143 @@ struct SweepArgs {
   std::vector<std::string> params;
   std::string integrator = "pmc", csv = "sweep.csv", plots;
   int cycles = 0, threads = 0, warmup = 5;
+  int emulated = 0, emulated_cycles = 40;
   bool section_only = false, quiet = false;
 };
+
+// ---- model sweep --emulated: grid points on the emulated 920 -------------------------
+// The app layer, so that the model library needs neither emulator nor listings: each
+// sampled point's parameters become a card deck for `reproduce odp` (listings/reproduce.h),
+// whose typed RPM, ODP stroke and bounce pressure are compared with the native model's
+// ODP start over the same cycles (in the 920's 39-bit arithmetic where the build has
+// fortran/float39.h, else double) and with the point's limit cycle.
+
+// A card field for F12.6 (statement 505) with the decimal point punched: as many decimals
+// as fit in 12 columns.
+std::string card_field(double v) {
+  char buf[64];
+  for (int d = 10; d >= 1; --d) {
+    const int n = std::snprintf(buf, sizeof buf, "%.*f", d, v);
+    if (n <= 11) return std::string(static_cast<size_t>(12 - n), ' ') + buf;  // a blank between fields
+  }
+  std::snprintf(buf, sizeof buf, "%12.5E", v);
+  return buf;
+}
+
+// The 9 cards of statement 105 for `deck`: its 8 (FORMAT 505) and the ninth (K1-K5, MO,
+// NUM, NC, N1, N2, J1) of listings/data/appendix-e.dat.
+std::string emulated_cards(const sds::model::Deck& d) {
+  std::ifstream f(SDS_SOURCE_DIR "/listings/data/appendix-e.dat");
+  std::string line, ninth;
+  for (int n = 0; n < 9 && std::getline(f, line); ++n) ninth = line;
+  if (ninth.empty()) throw sds::model::ModelError("listings/data/appendix-e.dat: cannot read its ninth card");
+  const std::vector<std::vector<double>> cards = {
+      {d.C[12]},
+      {d.C[15], d.C[16], d.C[17], d.C[18], d.C[19], d.C[20]},
+      {d.C[21], d.C[22], d.C[23], d.C[24], d.C[25]},
+      {d.C[26], d.C[27], d.C[28], d.C[29], d.C[30], d.C[31]},
+      {d.C[32], d.C[33], d.C[34], d.C[35]},
+      {d.AB, d.AC, d.AD, d.CYB, d.CYC, d.CYD},
+      {d.W, d.YOML, d.VREC},
+      {d.XK1, d.XK2, d.XK4, d.XK5}};
+  std::string text;
+  for (const auto& c : cards) {
+    for (double v : c) text += card_field(v);
+    text += "\n";
+  }
+  return text + ninth + "\n";
+}
+
+struct EmulatedPoint {
+  size_t index;
+  bool ok = false;
+  std::string error;
+  int cycles = 0;
+  long mm_920 = 0, mm_model = 0;
+  double y_920 = NAN, y_model = NAN, pb_920 = NAN, pb_model = NAN, host_s = 0;
+};
+
+// Runs `n` points of the sweep, evenly spread over its grid, one after the other.
+std::vector<EmulatedPoint> run_emulated(const sds::model::SweepResult& r, int n, int cycles, const std::string& dir) {
+  using namespace sds::model;
+  std::vector<size_t> pick;
+  const size_t total = r.points.size();
+  const size_t want = std::min<size_t>(static_cast<size_t>(n), total);
+  for (size_t i = 0; i < want; ++i) pick.push_back(want == 1 ? total / 2 : (i * (total - 1) + (want - 1) / 2) / (want - 1));
+  std::vector<EmulatedPoint> out;
+  std::filesystem::create_directories(dir);
+  for (size_t k : pick) {
+    EmulatedPoint e;
+    e.index = k;
+    const Deck& d = r.points[k].deck;
+    const std::string cards = (std::filesystem::path(dir) / ("point-" + std::to_string(k) + ".dat")).string();
+    {
+      std::ofstream f(cards);
+      f << emulated_cards(d);
+      if (!f) throw ModelError(cards + ": cannot write the deck");
+    }
+    sds::listings::ReproduceOptions o;
+    o.mode = "odp";
+    o.cycles = cycles;
+    o.root = SDS_SOURCE_DIR;
+    o.deck = cards;
+    std::fprintf(stderr, "emulated 920: point %zu of the grid (%s), %d cycles ...", k, cards.c_str(), cycles);
+    const sds::listings::ReproduceResult rr = sds::listings::reproduce(o);
+    e.host_s = rr.host_s;
+    std::fprintf(stderr, " %.1f s\n", rr.host_s);
+    if (!rr.ok || rr.cycles.empty()) {
+      e.error = rr.ok ? "no RPM typed" : rr.message;
+      out.push_back(e);
+      continue;
+    }
+    const sds::listings::CycleTime& c = rr.cycles.back();
+    e.cycles = c.cycle;
+    e.mm_920 = c.rpm;
+    e.y_920 = c.y_odp;
+    e.pb_920 = c.pb_odp;
+    RunOptions ro;
+    ro.cycles = c.cycle;
+    try {
+#if defined(SDS_MODEL_HAVE_FLOAT39) && SDS_MODEL_HAVE_FLOAT39
+      const CycleRecord m = run_odp_start<sds::fortran::Real39>(d, ro).cycles.back();
+#else
+      const CycleRecord m = run_odp_start<double>(d, ro).cycles.back();
+#endif
+      e.mm_model = m.mm;
+      e.y_model = m.y_odp;
+      e.pb_model = m.pb_odp;
+      e.ok = true;
+    } catch (const std::exception& ex) {
+      e.error = std::string("native model: ") + ex.what();
+    }
+    out.push_back(e);
+  }
+  return out;
+}
+
+void write_emulated_csv(std::ostream& f, const sds::model::SweepResult& r, const std::vector<EmulatedPoint>& pts) {
+  using namespace sds::model;
+  CsvRow h;
+  for (const auto& p : r.params) h << p.name;
+  for (const char* c : {"ok", "status", "cycles", "model_arithmetic", "rpm_920", "rpm_model", "y_odp_920", "y_odp_model",
+                        "pb_odp_920", "pb_odp_model", "rpm_limit", "y_odp_limit", "pb_odp_limit", "host_seconds"})
+    h << c;
+  f << h.str() << "\n";
+#if defined(SDS_MODEL_HAVE_FLOAT39) && SDS_MODEL_HAVE_FLOAT39
+  const char* arithmetic = "float39";
+#else
+  const char* arithmetic = "double";
+#endif
+  for (const EmulatedPoint& e : pts) {
+    CsvRow row;
+    const SweepPoint& p = r.points[e.index];
+    for (double v : p.values) row << v;
+    row << e.ok << (e.ok ? std::string("ok") : "error: " + e.error) << e.cycles << arithmetic << e.mm_920 << e.mm_model
+        << e.y_920 << e.y_model << e.pb_920 << e.pb_model << (p.ok ? p.cycle.rpm : NAN) << (p.ok ? p.cycle.y_odp : NAN)
+        << (p.ok ? p.cycle.pb_odp : NAN) << e.host_s;
+    f << row.str() << "\n";
+  }
+}
 
 // A progress bar on stderr, drawn only when stderr is a terminal.
 struct ProgressBar {
@@ -244,6 +383,39 @@ int run_sweep_command(const SweepArgs& a) {
     std::ofstream f(a.csv);
     if (!f) throw ModelError(a.csv + ": cannot write the CSV file");
     write_sweep_csv(f, r);
+  }
+  if (a.emulated > 0) {
+    const std::filesystem::path csv(a.csv);
+    const std::string stem = (csv.parent_path() / csv.stem()).string();
+    auto pts = run_emulated(r, a.emulated, a.emulated_cycles, stem + "-emulated-decks");
+    {
+      std::ofstream f(stem + "-emulated.csv");
+      if (!f) throw ModelError(stem + "-emulated.csv: cannot write the CSV file");
+      write_emulated_csv(f, r, pts);
+    }
+    // The largest differences, emulated 920 minus native model at the same cycle, and
+    // emulated 920 minus the limit cycle (which adds how far the start still is from it).
+    long d_mm = 0;
+    double d_y = 0, d_pb = 0, l_rpm = 0, l_y = 0, l_pb = 0;
+    size_t ran = 0;
+    for (const auto& e : pts) {
+      if (!e.ok) continue;
+      ++ran;
+      const CycleRecord& lc = r.points[e.index].cycle;
+      d_mm = std::max(d_mm, std::labs(e.mm_920 - e.mm_model));
+      d_y = std::max(d_y, std::fabs(e.y_920 - e.y_model));
+      d_pb = std::max(d_pb, std::fabs(e.pb_920 - e.pb_model));
+      if (r.points[e.index].ok) {
+        l_rpm = std::max(l_rpm, std::fabs(e.mm_920 - lc.rpm));
+        l_y = std::max(l_y, std::fabs(e.y_920 - lc.y_odp));
+        l_pb = std::max(l_pb, std::fabs(e.pb_920 - lc.pb_odp));
+      }
+    }
+    std::printf("emulated 920, %zu of %zu sampled points ran %d cycles (%s-emulated.csv):\n", ran, pts.size(),
+                a.emulated_cycles, stem.c_str());
+    std::printf("  largest |920 - native model| at the same cycle: RPM (typed) %ld, ODP y %.4g in, PB %.4g psi\n",
+                d_mm, d_y, d_pb);
+    std::printf("  largest |920 - limit cycle|: RPM %.4g, ODP y %.4g in, PB %.4g psi\n", l_rpm, l_y, l_pb);
   }
   size_t failed = 0, unconverged = 0;
   for (const auto& p : r.points) {
@@ -371,6 +543,11 @@ void add_model_command(CLI::App& app) {
   sweep->add_option("--csv", sw.csv, "the CSV file to write")->capture_default_str();
   sweep->add_option("--plots", sw.plots, "write RPM, GHP, PDEL, SFC, TDEL, ODP against the first parameter (PNG, SVG)");
   sweep->add_flag("--quiet", sw.quiet, "no progress bar");
+  sweep->add_option("--emulated", sw.emulated, "also run N points of the grid on the emulated 920 (reproduce odp)")
+      ->check(CLI::Range(1, 100000));
+  sweep->add_option("--emulated-cycles", sw.emulated_cycles, "engine cycles of each emulated run")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   sweep->callback([] {
     try {
       exit_status() = run_sweep_command(sw);

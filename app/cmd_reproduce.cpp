@@ -20,6 +20,7 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--cycles", o.cycles, "odp: engine cycles to run")->check(CLI::Range(1, 100000));
   cmd->add_option("--out", o.out, "directory for map.txt, typewriter.txt, timing.json, pictures");
   cmd->add_option("--root", o.root, "the source tree holding listings/ and fortran/runtime/");
+  cmd->add_option("--deck", o.deck, "parameter cards for statement 105 (default listings/data/appendix-e.dat)");
   cmd->add_flag("--quiet", quiet, "do not echo the typewriter");
   cmd->add_flag("--profile", o.profile, "charge the 920's time to what it was spent on (profile.txt)");
   static bool fast = false;

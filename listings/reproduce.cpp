@@ -326,6 +326,15 @@ std::string timing_json(const ReproduceOptions& o, const ReproduceResult& r, dou
   return j.str();
 }
 
+// The native model's deck from the emulated run's cards: statement 105's first eight
+// (the ninth, K1..J1 MO NUM NC N1 N2 J1, sets the display and the unmonitored run).
+model::Deck model_deck(const fs::path& cards) {
+  std::ifstream f(cards);
+  std::string text, line;
+  for (int n = 0; n < 8 && std::getline(f, line); ++n) text += line + "\n";
+  return model::parse_deck(text, cards.string());
+}
+
 }  // namespace
 
 ReproduceResult reproduce(const ReproduceOptions& o) {
@@ -347,8 +356,9 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
       s.m.console().execute("att plot " + (o.out / "plotter.png").string());
       s.m.console().execute("att scope " + (o.out / "oscilloscope.png").string());
     }
-    if (!s.m.console().execute("att cr " + (data / "scale-factors.dat").string() + "," +
-                               (data / "appendix-e.dat").string()))
+    const fs::path deck = o.deck.empty() ? data / "appendix-e.dat" : o.deck;
+    if (!fs::exists(deck)) throw std::runtime_error(deck.string() + ": no such deck");
+    if (!s.m.console().execute("att cr " + (data / "scale-factors.dat").string() + "," + deck.string()))
       throw std::runtime_error("cannot attach the data decks: " + s.err.str());
     if (o.interactive) {
       s.sw(4, true);  // §5.1: S SW 4 SET to read the parameters from cards
@@ -384,7 +394,7 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
       if (o.mode == "odp") {  // the native model, cycle by cycle
         model::RunOptions mo;
         mo.cycles = static_cast<int>(r.cycles.size());
-        auto native = model::run_odp_start<double>(model::appendix_e_deck(), mo);
+        auto native = model::run_odp_start<double>(o.deck.empty() ? model::appendix_e_deck() : model_deck(deck), mo);
         std::ostringstream csv;
         csv << "cycle,rpm_emulated,rpm_model,y_odp_emulated,y_odp_model,pb_odp_emulated,pb_odp_model\n";
         for (std::size_t i = 0; i < r.cycles.size() && i < native.cycles.size(); ++i)

@@ -33,6 +33,8 @@ struct ReproduceOptions {
   int cycles = 40;                      // odp: engine cycles to run
   std::filesystem::path out;            // where to write the results (none if empty)
   std::filesystem::path root;           // the source tree (listings/, fortran/runtime/)
+  std::filesystem::path deck;           // the parameter cards read at 105 (9 cards, as
+                                        // listings/data/appendix-e.dat, which is the default)
   std::ostream* progress = nullptr;     // a line per engine cycle / typeout
   std::ostream* typewriter = nullptr;   // the typewriter's paper as it is typed
   bool profile = false;                 // charge the 920's time to what it was spent on
