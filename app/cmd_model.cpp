@@ -422,8 +422,8 @@ int run_sweep_command(const SweepArgs& a) {
     if (!p.ok) ++failed;
     else if (r.cycles == 0 && !p.limit.converged) ++unconverged;
   }
-  std::fprintf(stderr, "%zu points on %d threads in %.2f s; wrote %s", r.points.size(), r.threads, r.wall_seconds,
-               a.csv.c_str());
+  std::fprintf(stderr, "%zu points on %d thread%s in %.2f s; wrote %s", r.points.size(), r.threads,
+               r.threads == 1 ? "" : "s", r.wall_seconds, a.csv.c_str());
   if (!a.plots.empty()) {
     auto files = write_sweep_plots(a.plots, r);
     std::fprintf(stderr, " and %zu picture files in %s", files.size(), a.plots.c_str());

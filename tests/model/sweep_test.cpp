@@ -4,10 +4,10 @@
 // Example: F1 = 60:80:5 at the memo's PBREF = 60 gives RPM 1726.6, 1779.1, 1823.7,
 // 1861.5, 1900.1 and GHP 14.4 ... 26.3 hp.
 //
-// Known inaccuracies: the trends are asserted where the model has one limit cycle; below
-// PBREF = 55 and F1 = 67 the memo's method has two stable ones (e.g. F1 = 65, PBREF = 50:
-// 1519 and 1585 RPM, the compressor's outlet opening before or with the exhaust ports)
-// and the sweep reports the one its warm-up leads to (docs/MODEL.md).
+// Known inaccuracies: the trends are asserted where the memo's method has one limit
+// cycle; at PBREF = 50-55 with F1 up to about 65 it has two stable ones (F1 = 65,
+// PBREF = 50: 1519 and 1585 RPM, the compressor's outlet opening before or with the
+// exhaust ports) and the sweep reports the one its warm-up leads to (docs/MODEL.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
