@@ -9,19 +9,18 @@
 //   sds920 model limit --transient 400                   # the limit cycle by Newton shooting
 //   sds920 model sweep --param F1=60:80:5 --param PBREF=50:70:3 --csv s.csv --plots s
 //   sds920 model sweep --param F1=60:80:3 --emulated 2     # and 2 points on the emulated 920
-//
-// Known inaccuracies: --float39 needs fortran/float39.h (the 39-bit twin) in the build.
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/data_paths.h"
 #include "listings/reproduce.h"
 #include "model/analysis.h"
 #include "model/appendix_f.h"
@@ -37,7 +36,7 @@ namespace {
 
 struct ModelArgs {
   int cycles = 0;  // 0: 400 for odp, 1 for idp
-  std::string deck = SDS_SOURCE_DIR "/model/data/appendix-e.deck";
+  std::string deck;  // default: model/data/appendix-e.deck of the data root
   double weight = 0;
   std::string csv, plots, integrator = "pmc";
   bool typeouts = false, float39 = false;
@@ -45,14 +44,18 @@ struct ModelArgs {
 
 void add_common(CLI::App* c, ModelArgs& a) {
   c->add_option("--cycles", a.cycles, "engine cycles to run")->check(CLI::Range(1, 1000000));
-  c->add_option("--deck", a.deck, "parameter deck (statement 105's layout)");
+  c->add_option("--deck", a.deck, "parameter deck (statement 105's layout; default: model/data/appendix-e.deck)");
   c->add_option("--weight", a.weight, "piston weight W in lb (overrides the deck)")->check(CLI::PositiveNumber);
   c->add_option("--csv", a.csv, "write the per-cycle values to this CSV file");
 }
 
+std::string deck_file(const ModelArgs& a) {
+  return a.deck.empty() ? (data_root() / "model" / "data" / "appendix-e.deck").string() : a.deck;
+}
+
 int run_start(const ModelArgs& a, bool idp) {
   using namespace sds::model;
-  Deck deck = read_deck_file(a.deck);
+  Deck deck = read_deck_file(deck_file(a));
   if (a.weight > 0) deck.W = a.weight;
   RunOptions o;
   o.cycles = a.cycles ? a.cycles : (idp ? 1 : 400);
@@ -66,12 +69,8 @@ int run_start(const ModelArgs& a, bool idp) {
   auto t0 = std::chrono::steady_clock::now();
   RunResult r;
   if (a.float39) {
-#if defined(SDS_MODEL_HAVE_FLOAT39) && SDS_MODEL_HAVE_FLOAT39
     if (o.integrator != Integrator::kPmc) throw ModelError("model: --float39 runs the memo's method (--integrator pmc)");
     r = idp ? run_idp_start<sds::fortran::Real39>(deck, o) : run_odp_start<sds::fortran::Real39>(deck, o);
-#else
-    throw ModelError("model: --float39: this build has no fortran/float39.h");
-#endif
   } else {
     r = idp ? run_idp_start<double>(deck, o) : run_odp_start<double>(deck, o);
   }
@@ -103,7 +102,7 @@ int run_start(const ModelArgs& a, bool idp) {
 // ---- model limit ---------------------------------------------------------------------
 
 struct LimitArgs {
-  std::string deck = SDS_SOURCE_DIR "/model/data/appendix-e.deck";
+  std::string deck;  // default: model/data/appendix-e.deck of the data root
   double weight = 0;
   std::string integrator = "pmc", csv;
   int warmup = 5, transient = 0;
@@ -127,7 +126,7 @@ sds::model::LimitCycleOptions limit_options(const std::string& integrator, int w
 
 int run_limit(const LimitArgs& a) {
   using namespace sds::model;
-  Deck deck = read_deck_file(a.deck);
+  Deck deck = read_deck_file(a.deck.empty() ? (data_root() / "model" / "data" / "appendix-e.deck").string() : a.deck);
   if (a.weight > 0) deck.W = a.weight;
   SweepOptions so;
   so.limit = limit_options(a.integrator, a.warmup, a.section_only);
@@ -209,7 +208,7 @@ int run_limit(const LimitArgs& a) {
 // ---- model sweep ---------------------------------------------------------------------
 
 struct SweepArgs {
-  std::string deck = SDS_SOURCE_DIR "/model/data/appendix-e.deck";
+  std::string deck;  // default: model/data/appendix-e.deck of the data root
   double weight = 0;
   std::vector<std::string> params;
   std::string integrator = "pmc", csv = "sweep.csv", plots;
@@ -222,8 +221,8 @@ struct SweepArgs {
 // The app layer, so that the model library needs neither emulator nor listings: each
 // sampled point's parameters become a card deck for `reproduce odp` (listings/reproduce.h),
 // whose typed RPM, ODP stroke and bounce pressure are compared with the native model's
-// ODP start over the same cycles (in the 920's 39-bit arithmetic where the build has
-// fortran/float39.h, else double) and with the point's limit cycle.
+// ODP start over the same cycles (in the 920's 39-bit arithmetic, fortran/float39.h) and
+// with the point's limit cycle.
 
 // A card field for F12.6 (statement 505) with the decimal point punched: as many decimals
 // as fit in 12 columns.
@@ -240,7 +239,7 @@ std::string card_field(double v) {
 // The 9 cards of statement 105 for `deck`: its 8 (FORMAT 505) and the ninth (K1-K5, MO,
 // NUM, NC, N1, N2, J1) of listings/data/appendix-e.dat.
 std::string emulated_cards(const sds::model::Deck& d) {
-  std::ifstream f(SDS_SOURCE_DIR "/listings/data/appendix-e.dat");
+  std::ifstream f(data_root() / "listings" / "data" / "appendix-e.dat");
   std::string line, ninth;
   for (int n = 0; n < 9 && std::getline(f, line); ++n) ninth = line;
   if (ninth.empty()) throw sds::model::ModelError("listings/data/appendix-e.dat: cannot read its ninth card");
@@ -292,7 +291,7 @@ std::vector<EmulatedPoint> run_emulated(const sds::model::SweepResult& r, int n,
     sds::listings::ReproduceOptions o;
     o.mode = "odp";
     o.cycles = cycles;
-    o.root = SDS_SOURCE_DIR;
+    o.root = data_root();
     o.deck = cards;
     std::fprintf(stderr, "emulated 920: point %zu of the grid (%s), %d cycles ...", k, cards.c_str(), cycles);
     const sds::listings::ReproduceResult rr = sds::listings::reproduce(o);
@@ -311,11 +310,7 @@ std::vector<EmulatedPoint> run_emulated(const sds::model::SweepResult& r, int n,
     RunOptions ro;
     ro.cycles = c.cycle;
     try {
-#if defined(SDS_MODEL_HAVE_FLOAT39) && SDS_MODEL_HAVE_FLOAT39
       const CycleRecord m = run_odp_start<sds::fortran::Real39>(d, ro).cycles.back();
-#else
-      const CycleRecord m = run_odp_start<double>(d, ro).cycles.back();
-#endif
       e.mm_model = m.mm;
       e.y_model = m.y_odp;
       e.pb_model = m.pb_odp;
@@ -336,11 +331,7 @@ void write_emulated_csv(std::ostream& f, const sds::model::SweepResult& r, const
                         "pb_odp_920", "pb_odp_model", "rpm_limit", "y_odp_limit", "pb_odp_limit", "host_seconds"})
     h << c;
   f << h.str() << "\n";
-#if defined(SDS_MODEL_HAVE_FLOAT39) && SDS_MODEL_HAVE_FLOAT39
   const char* arithmetic = "float39";
-#else
-  const char* arithmetic = "double";
-#endif
   for (const EmulatedPoint& e : pts) {
     CsvRow row;
     const SweepPoint& p = r.points[e.index];
@@ -369,7 +360,7 @@ struct ProgressBar {
 
 int run_sweep_command(const SweepArgs& a) {
   using namespace sds::model;
-  Deck deck = read_deck_file(a.deck);
+  Deck deck = read_deck_file(a.deck.empty() ? (data_root() / "model" / "data" / "appendix-e.deck").string() : a.deck);
   if (a.weight > 0) deck.W = a.weight;
   SweepOptions so;
   for (const auto& p : a.params) so.params.push_back(parse_sweep_param(p));
@@ -466,7 +457,7 @@ void add_model_command(CLI::App& app) {
   cmp->callback([] {
     try {
       using namespace sds::model;
-      Deck deck = read_deck_file(cmp_a.deck);
+      Deck deck = read_deck_file(deck_file(cmp_a));
       if (cmp_a.weight > 0) deck.W = cmp_a.weight;
       const int n = cmp_a.cycles ? cmp_a.cycles : 400;
       auto e = cmp_a.float39 ? float39_difference_per_cycle(deck, n) : pmc_error_per_cycle(deck, n);

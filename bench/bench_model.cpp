@@ -90,7 +90,6 @@ void BM_ModelAdaptiveCycle(benchmark::State& st) {
 }
 BENCHMARK(BM_ModelAdaptiveCycle)->Unit(benchmark::kMicrosecond);
 
-#if defined(SDS_MODEL_HAVE_FLOAT39) && SDS_MODEL_HAVE_FLOAT39
 void BM_ModelFloat39Cycle(benchmark::State& st) {
   Program<sds::fortran::Real39> p(appendix_e_deck());
   p.initialize();
@@ -104,7 +103,6 @@ void BM_ModelFloat39Cycle(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 BENCHMARK(BM_ModelFloat39Cycle)->Unit(benchmark::kMillisecond);
-#endif
 
 void BM_ModelLimitCycleSolve(benchmark::State& st) {
   Deck d = appendix_e_deck();

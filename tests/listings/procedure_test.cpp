@@ -11,14 +11,18 @@
 #include <unistd.h>
 
 #include "emulator/io/charset.h"
-#include "fortran/go.h"
+#include "emulator/operator.h"
+#include "listings/reproduce.h"
+#include "listings/session.h"
+#include "toolchain/build_program.h"
+#include "toolchain/go.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-sds::fortran::GoOptions memo_program(const std::string& procedure) {
-  sds::fortran::GoOptions o;
+sds::toolchain::GoOptions memo_program(const std::string& procedure) {
+  sds::toolchain::GoOptions o;
   for (const char* f : {"main.f", "intrkpmc.f", "accel.f", "timeplot.f", "conplot1.f", "xyaxes.f", "setpen.f",
                         "penup.f", "pendown.f", "dmath1.s", "dacon.s"})
     o.sources.push_back(fs::path("listings") / f);
@@ -35,7 +39,8 @@ struct InSourceTree {
 };
 
 // A bundled procedure with its `limit time 6000` replaced by `limit time S`, written to
-// `to`; "" when the procedure has no such limit.
+// `to`; "" when the procedure has no such limit. ${DIR} (the procedure's folder, where
+// its decks are found) stays the bundled one's.
 std::string shortened(const std::string& procedure, int seconds, const fs::path& to) {
   std::ifstream in(procedure);
   std::stringstream ss;
@@ -44,6 +49,8 @@ std::string shortened(const std::string& procedure, int seconds, const fs::path&
   const auto at = text.find("limit time 6000");
   if (at == std::string::npos) return {};
   text.replace(at, 15, "limit time " + std::to_string(seconds));
+  const std::string dir = fs::absolute(fs::path(procedure).parent_path()).string();
+  for (std::size_t p; (p = text.find("${DIR}")) != std::string::npos;) text.replace(p, 6, dir);
   std::ofstream(to) << text;
   return to.string();
 }
@@ -51,7 +58,7 @@ std::string shortened(const std::string& procedure, int seconds, const fs::path&
 TEST(Procedures, IdpStartTypesTheTranscript) {
   InSourceTree here;
   std::ostringstream tty, err;
-  const auto r = sds::fortran::go(memo_program("listings/procedures/idp-start.op"), tty, err);
+  const auto r = sds::toolchain::go(memo_program("listings/procedures/idp-start.op"), tty, err);
   ASSERT_TRUE(r.ok) << r.error << "\n" << err.str();
   const std::string& t = r.typed;
   for (const char* line : {"  725.16990", "2/  150.0000  150.0000   60.0000    0.3000    1.3337  337.7682   21.5102",
@@ -69,7 +76,7 @@ TEST(Procedures, OdpStartRunsEngineCycles) {
   auto o = memo_program(shortened("listings/procedures/odp-start.op", 1600,
                                   fs::temp_directory_path() / ("sds_odp_short_" + std::to_string(::getpid()) + ".op")));
   ASSERT_FALSE(o.procedure.empty());
-  const auto r = sds::fortran::go(o, tty, err);
+  const auto r = sds::toolchain::go(o, tty, err);
   ASSERT_TRUE(r.ok) << r.error << "\n" << err.str();
   // Every engine cycle ends in "nnnn RPM" (statement 235); 1600 s of 920 time hold
   // three cycles or more (about 380-520 s each), each at a plausible engine speed.
@@ -82,6 +89,29 @@ TEST(Procedures, OdpStartRunsEngineCycles) {
     EXPECT_GT(v, 1400);
     EXPECT_LT(v, 2000);
   }
+}
+
+// `sds920 reproduce idp` is this procedure played by the operator: the same paper and the
+// same 920 time, to the cycle, when the operator plays idp-start.op on a Machine with the
+// memo's program loaded (as `sds920 operate --memo listings/procedures/idp-start.op`).
+TEST(Procedures, IdpStartPlaysExactlyAsReproduceIdp) {
+  sds::listings::ReproduceOptions ro;
+  ro.mode = "idp";
+  ro.root = SDS_SOURCE_DIR;
+  const auto rep = sds::listings::reproduce(ro);
+  ASSERT_TRUE(rep.ok) << rep.message;
+
+  std::ostringstream tty, err, log;
+  sds::Machine m(tty, err);
+  sds::toolchain::load_program(sds::listings::build_memo_program(SDS_SOURCE_DIR), m);
+  sds::Operator op(m, log);
+  ASSERT_EQ(op.load(std::string(SDS_SOURCE_DIR) + "/listings/procedures/idp-start.op"), "");
+  ASSERT_EQ(op.run(), 0) << log.str();
+  EXPECT_EQ(op.ending(), sds::Operator::Ending::Stopped);
+  EXPECT_EQ(m.typewriter().printed(), rep.transcript);
+  EXPECT_EQ(m.cpu().seconds(), rep.emulated_s);
+  EXPECT_EQ(m.cpu().instructions(), rep.instructions);
+  EXPECT_NE(rep.transcript.find(" 1666 RPM\r\n"), std::string::npos);
 }
 
 // The unmonitored run of output mode 3 from listings/data/unmonitored-mo3.ptp: the
@@ -97,7 +127,7 @@ TEST(Procedures, UnmonitoredRunReadsItsTapeAndPunchesResults) {
   ASSERT_FALSE(o.procedure.empty());
   o.tape_in = "listings/data/unmonitored-mo3.ptp";
   o.tape_out = (dir / "results.ptp").string();
-  const auto r = sds::fortran::go(o, tty, err);
+  const auto r = sds::toolchain::go(o, tty, err);
   ASSERT_TRUE(r.ok) << r.error << "\n" << err.str();
   EXPECT_NE(r.typed.find("N =  10"), std::string::npos) << r.typed;
   EXPECT_NE(r.typed.find("L,C[L]  27  100.000000"), std::string::npos) << r.typed;
