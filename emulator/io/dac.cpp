@@ -4,9 +4,20 @@
 
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 namespace sds::io {
+namespace {
+
+// A double as the shortest text that reads back as the same double (the sample file's
+// seconds and volts, for anyone comparing runs).
+std::string shortest(double v) {
+  char b[32];
+  return std::string(b, std::to_chars(b, b + sizeof b, v).ptr);
+}
+
+}  // namespace
 
 // ---- plotter -------------------------------------------------------------------------
 
@@ -134,7 +145,7 @@ IoStatus DaConverter::pot(Word value, Cycle now) {
   settled_[static_cast<std::size_t>(channel_)] = now + cycles(settle_seconds);
   samples_.push_back({t, channel_, 10.0 * fr, value & kWordMask});
   if (csv_.is_open())
-    csv_ << t << ',' << channel_ << ',' << 10.0 * fr << ',' << octal(value & kWordMask) << '\n';
+    csv_ << shortest(t) << ',' << channel_ << ',' << shortest(10.0 * fr) << ',' << octal(value & kWordMask) << '\n';
   if (channel_ == 1) x_latch_ = fr;
   if (channel_ == 2) plotter_.move_to(t, x_latch_, fr);
   last_now_ = now;
@@ -148,7 +159,6 @@ bool DaConverter::attach_csv(const std::string& path, std::string& error) {
     error = path + ": cannot create D-A sample file";
     return false;
   }
-  csv_.precision(9);
   csv_ << "seconds,channel,volts,word\n";
   return true;
 }

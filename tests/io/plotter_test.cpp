@@ -143,7 +143,19 @@ TEST(DaConverter, ProgramDrawsASquareOnThePlotterPng) {
   int rows = 0;
   std::getline(csv, line);
   EXPECT_EQ(line, "seconds,channel,volts,word");
-  while (std::getline(csv, line)) ++rows;
+  // Every row's seconds and volts read back as the very doubles the converter kept.
+  const auto& samples = m.dac().samples();
+  while (std::getline(csv, line)) {
+    ASSERT_LT(static_cast<std::size_t>(rows), samples.size());
+    std::istringstream row(line);
+    std::string t, ch, v;
+    std::getline(row, t, ',');
+    std::getline(row, ch, ',');
+    std::getline(row, v, ',');
+    EXPECT_EQ(std::stod(t), samples[static_cast<std::size_t>(rows)].seconds) << line;
+    EXPECT_EQ(std::stod(v), samples[static_cast<std::size_t>(rows)].volts) << line;
+    ++rows;
+  }
   EXPECT_EQ(rows, 10);  // five points, two channels each
   m.finish();
   fs::remove_all(dir);
