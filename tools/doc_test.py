@@ -10,10 +10,12 @@ are run, in one bash per block (`set -e`, so a `cd` carries to the next line; a 
 backslash continues a line); the other lines are the output the doc shows, compared
 with what the commands print: exactly, or with `<!-- doc-test: abridged -->` before the
 block as lines that must appear in that order; `...` in a shown line stands for any
-text (a host time). A fence tagged ```text is never run. `<!-- doc-test: skip REASON -->` before a
+text, and `<!-- doc-test: times -->` lets every number before ms, s or % differ (host
+times); blank lines do not count. A fence tagged ```text is never run. `<!-- doc-test: skip REASON -->` before a
 block leaves it out, with the reason printed (the set-up commands, which CI runs itself).
-A `sds920 ...` code span in the prose must name a subcommand sds920 has, and only
-options that subcommand's --help lists.
+A `sds920 ...` code span in the prose, and a usage line in a block (`[--cycles N]`),
+must name a subcommand sds920 has, and only options that subcommand's --help lists;
+usage lines are checked, not run. A line starting `$ ` is a command too.
 
 The copy is the repository's tracked files (a fresh clone's layout) in a temporary
 folder, with the build tree linked as build/, `sds920` on PATH reading its data from the
@@ -36,7 +38,19 @@ TIMEOUT = 900
 
 def is_command(line):
     s = line.strip()
+    if s.startswith("$ "):
+        return True
     return any(s == c or s.startswith(c + " ") or (c.endswith("/") and s.startswith(c)) for c in COMMANDS)
+
+
+def command_text(line):
+    s = line.strip()
+    return s[2:] if s.startswith("$ ") else line
+
+
+def is_synopsis(command):
+    """`sds920 model odp [--cycles N] ...`: a usage line, checked against --help, not run."""
+    return " [" in command or "|" in command.split("#")[0] and "[" in command
 
 
 def blocks(path):
@@ -92,6 +106,7 @@ def split(block):
                 pending = None
             continue
         if is_command(line):
+            line = command_text(line)
             if line.rstrip().endswith("\\"):
                 pending = line
             else:
@@ -120,24 +135,32 @@ def inline_commands(path):
 
 def check_inline(exe, text, helps):
     """A span names a real subcommand, and every --option it shows is one that command has."""
-    words = text.split()
+    words = text.replace("[", " ").replace("]", " ").split()
     if len(words) < 2 or words[1].startswith("-"):
         return None
-    sub = words[1]
-    if "" not in helps:
-        top = subprocess.run([exe, "--help"], capture_output=True, text=True, stdin=subprocess.DEVNULL).stdout
-        helps[""] = re.findall(r"^  (\S+)", top.split("Subcommands:")[-1], re.M) if "Subcommands:" in top else []
-    if sub not in helps[""]:
-        return f"`{text}`: sds920 has no subcommand {sub}"
-    if sub not in helps:
-        r = subprocess.run([exe, sub, "--help"], capture_output=True, text=True, stdin=subprocess.DEVNULL)
-        helps[sub] = r.stdout if r.returncode == 0 else None
-    if helps[sub] is None:
-        return f"`{text}`: sds920 has no subcommand {sub}"
-    for w in words[2:]:
+
+    def help_of(path):
+        key = " ".join(path)
+        if key not in helps:
+            r = subprocess.run([exe, *path, "--help"], capture_output=True, text=True, stdin=subprocess.DEVNULL)
+            subs = re.findall(r"^  (\S+)", r.stdout.split("Subcommands:")[-1], re.M) if "Subcommands:" in r.stdout else []
+            helps[key] = (r.stdout, subs) if r.returncode == 0 else None
+        return helps[key]
+
+    path = []
+    for w in words[1:]:
+        h = help_of(path)
+        if h and re.fullmatch(r"[a-z][a-z0-9-]*", w) and w in h[1]:
+            path.append(w)
+        else:
+            break
+    if not path:
+        return f"`{text}`: sds920 has no subcommand {words[1]}"
+    name = "sds920 " + " ".join(path)
+    for w in words[1 + len(path):]:
         opt = w.split("=")[0]
-        if opt.startswith("--") and not re.search(re.escape(opt) + r"\b", helps[sub]):
-            return f"`{text}`: sds920 {sub} has no option {opt}"
+        if re.fullmatch(r"--[a-z0-9-]+", opt) and not re.search(re.escape(opt) + r"\b", help_of(path)[0]):
+            return f"`{text}`: {name} has no option {opt}"
     return None
 
 
@@ -162,20 +185,35 @@ def copy_repo(src, dst):
             shutil.copy2(s, d)
 
 
-def same(shown, got):
-    """A shown line equals a printed one; `...` in it stands for any text (a host time)."""
-    if "..." not in shown:
+TIME = re.compile(r"\d+(?:\.\d+)?(?= ?(?:ms|s)\b| ?%)")
+
+
+def same(shown, got, times):
+    """A shown line equals a printed one; `...` in it stands for any text, and with
+    `doc-test: times` a number before ms, s or % for any number (host times)."""
+    if "..." not in shown and not times:
         return shown == got
-    return re.fullmatch(".*".join(re.escape(p) for p in shown.split("...")), got) is not None
+
+    def literal(text):
+        if not times:
+            return re.escape(text)
+        out, at = "", 0
+        for m in TIME.finditer(text):
+            out += re.escape(text[at:m.start()]) + r"\d+(?:\.\d+)?"
+            at = m.end()
+        return out + re.escape(text[at:])
+
+    pattern = ".*".join(literal(p) for p in shown.split("..."))
+    return re.fullmatch(pattern, got) is not None
 
 
-def matches(shown, out, abridged):
-    got = [l.rstrip() for l in out.rstrip("\n").split("\n")] if out.strip() else []
+def matches(shown, out, abridged, times=False):
+    got = [l.rstrip() for l in out.split("\n") if l.strip()]
     if not abridged:
-        return len(got) == len(shown) and all(same(s, g) for s, g in zip(shown, got))
+        return len(got) == len(shown) and all(same(s, g, times) for s, g in zip(shown, got))
     k = 0
     for line in got:
-        if k < len(shown) and same(shown[k], line):
+        if k < len(shown) and same(shown[k], line, times):
             k += 1
     return k == len(shown)
 
@@ -223,6 +261,12 @@ def main():
                     print(f"[skip] {where}: needs ../shared, which is not beside the checkout")
                     skipped += 1
                     continue
+                if all(is_synopsis(c) for c in commands):
+                    errs = [e for e in (check_inline(exe, c.replace("\\\n", " "), {}) for c in commands) if e]
+                    failures.extend(f"{where}: {e}" for e in errs)
+                    if not errs and not listing:
+                        print(f"[ok]   {where}: {len(commands)} usage line(s) checked against --help")
+                    continue
                 abridged = "abridged" in directives
                 if listing:
                     print(f"[run]  {where}: {len(commands)} command(s), {len(shown)} shown line(s)"
@@ -231,17 +275,18 @@ def main():
                 script = "set -eo pipefail\n" + "\n".join(commands) + "\n"
                 try:
                     r = subprocess.run(["bash", "-c", script], cwd=repo, env=env, stdin=subprocess.DEVNULL,
-                                       capture_output=True, text=True, timeout=TIMEOUT)
+                                       stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                       timeout=TIMEOUT)
                 except subprocess.TimeoutExpired:
                     failures.append(f"{where}: still running after {TIMEOUT} s:\n{script}")
                     continue
                 ran += 1
                 if r.returncode != 0:
-                    failures.append(f"{where}: exit status {r.returncode}:\n{script}{r.stdout[-2000:]}{r.stderr[-2000:]}")
-                elif shown and not matches(shown, r.stdout + r.stderr, abridged):
+                    failures.append(f"{where}: exit status {r.returncode}:\n{script}{r.stdout[-4000:]}")
+                elif shown and not matches(shown, r.stdout, abridged, "times" in directives):
                     failures.append(f"{where}: the doc shows\n  " + "\n  ".join(shown)
                                     + "\nbut the commands print\n  "
-                                    + "\n  ".join((r.stdout + r.stderr).rstrip().split("\n")[:40]))
+                                    + "\n  ".join(r.stdout.rstrip().split("\n")[:40]))
                 else:
                     print(f"[ok]   {where}: {len(commands)} command(s)" + (f", {len(shown)} lines shown" if shown else ""))
     finally:
