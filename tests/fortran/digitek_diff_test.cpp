@@ -5,6 +5,8 @@
 // through our assembler — all the same words. Skipped without ../shared's decks.
 #include <gtest/gtest.h>
 
+#include "tests/common/shared.h"
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -25,7 +27,7 @@ using namespace sds::toolchain;
 namespace {
 
 const fs::path kSource = SDS_SOURCE_DIR;
-const fs::path kPack = fs::path(SDS_SHARED_DIR) / "sds-software";
+const fs::path kPack = sds::test::shared_dir() / "sds-software";
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -38,8 +40,11 @@ std::vector<std::uint8_t> bytes(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-#define NEED_DECKS()                                                   \
-  const DeckSearch decks = find_digitek_decks("", SDS_SOURCE_DIR);      \
+// The original decks in ../shared (tests/common/shared.h: $SDS920_SHARED, else beside the
+// source tree), as find_digitek_decks finds them given that folder.
+#define NEED_DECKS()                                                                          \
+  SDS_REQUIRE_SHARED("sds-software/decks/fortran/fort", "sds-software/decks/fortran/fldr");    \
+  const DeckSearch decks = find_digitek_decks(sds::test::shared_path("sds-software/decks/fortran"), SDS_SOURCE_DIR); \
   if (!decks.ok()) GTEST_SKIP() << decks.error
 
 // The words of a unit's relocatable section (0 where none), relocation marks dropped:

@@ -8,6 +8,8 @@
 //   SDS920_GENERATED_DUMP=DIR     writes each failing program there (for sds920 fortran --compare)
 #include <gtest/gtest.h>
 
+#include "tests/common/shared.h"
+
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
@@ -24,8 +26,11 @@ namespace fs = std::filesystem;
 using namespace sds;
 using namespace sds::toolchain;
 
-#define NEED_DECKS()                                                   \
-  const DeckSearch decks = find_digitek_decks("", SDS_SOURCE_DIR);      \
+// The original decks in ../shared (tests/common/shared.h: $SDS920_SHARED, else beside the
+// source tree), as find_digitek_decks finds them given that folder.
+#define NEED_DECKS()                                                                          \
+  SDS_REQUIRE_SHARED("sds-software/decks/fortran/fort", "sds-software/decks/fortran/fldr");    \
+  const DeckSearch decks = find_digitek_decks(sds::test::shared_path("sds-software/decks/fortran"), SDS_SOURCE_DIR); \
   if (!decks.ok()) GTEST_SKIP() << decks.error
 
 // ------------------------------------------------------------------ generated programs

@@ -3,6 +3,8 @@
 // ../shared/sds-software (S1-S4). Skipped, with the reason, when the decks are absent.
 #include <gtest/gtest.h>
 
+#include "tests/common/shared.h"
+
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -16,7 +18,7 @@ using namespace sds::toolchain;
 
 namespace {
 
-const fs::path kPack = fs::path(SDS_SHARED_DIR) / "sds-software";
+const fs::path kPack = sds::test::shared_dir() / "sds-software";
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -35,8 +37,11 @@ std::string without_cr(std::string s) {
   return t;
 }
 
-#define NEED_DECKS()                                              \
-  const DeckSearch decks = find_digitek_decks("", SDS_SOURCE_DIR); \
+// The original decks in ../shared (tests/common/shared.h: $SDS920_SHARED, else beside the
+// source tree), as find_digitek_decks finds them given that folder.
+#define NEED_DECKS()                                                                          \
+  SDS_REQUIRE_SHARED("sds-software/decks/fortran/fort", "sds-software/decks/fortran/fldr");    \
+  const DeckSearch decks = find_digitek_decks(sds::test::shared_path("sds-software/decks/fortran"), SDS_SOURCE_DIR); \
   if (!decks.ok()) GTEST_SKIP() << decks.error
 
 }  // namespace

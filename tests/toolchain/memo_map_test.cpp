@@ -10,6 +10,8 @@
 // Skipped, with the reason, without ../shared/sds-software.
 #include <gtest/gtest.h>
 
+#include "tests/common/shared.h"
+
 #include <fstream>
 #include <sstream>
 
@@ -47,8 +49,11 @@ std::string dec5(long v) {
   return b;
 }
 
-#define NEED_DECKS()                                               \
-  const DeckSearch decks = find_digitek_decks("", SDS_SOURCE_DIR); \
+// The original decks in ../shared (tests/common/shared.h: $SDS920_SHARED, else beside the
+// source tree), as find_digitek_decks finds them given that folder.
+#define NEED_DECKS()                                                                          \
+  SDS_REQUIRE_SHARED("sds-software/decks/fortran/fort", "sds-software/decks/fortran/fldr");    \
+  const DeckSearch decks = find_digitek_decks(sds::test::shared_path("sds-software/decks/fortran"), SDS_SOURCE_DIR); \
   if (!decks.ok()) GTEST_SKIP() << decks.error
 
 }  // namespace
