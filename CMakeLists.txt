@@ -5,8 +5,8 @@ project(sds920 VERSION 0.1 LANGUAGES CXX)
 # (docs/ARCHITECTURE.md); each depends only on the ones below it:
 #   sds_cpu <- sds_devices <- sds_machine;  sds_cpu <- sds_loader, sds_fortran;
 #   sds_render (Cairo) <- sds_pictures (with sds_devices);
-#   sds_fortran + sds_loader + sds_machine <- sds_toolchain;  sds_float39 + sds_render <- sds_model;
-#   sds_toolchain + sds_model + sds_pictures <- sds_listings <- sds920.
+#   sds_fortran + sds_loader + sds_machine <- sds_toolchain <- sds_session <- sds_web (the page);
+#   sds_float39 + sds_render <- sds_model;  sds_session + sds_model + sds_pictures <- sds_listings <- sds920.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -42,7 +42,32 @@ endif()
 get_filename_component(SDS_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 set(SDS_SHARED_DIR "${SDS_SHARED_DIR}" CACHE PATH "The project's ../shared folder")
 
-foreach(dir emulator render loader fortran toolchain model listings app)
+if(EMSCRIPTEN)
+  # The web page (docs/WEB.md: emcmake cmake -S . -B build-web): the layers without
+  # Cairo, the memo's session and web/, nothing else. emcc's exceptions cost a call
+  # through JavaScript at every call that might unwind, so only the functions that catch
+  # what bad input throws catch (mangled names, libc++'s std::__2): the console's
+  # command, set and expect, the card reader's attach, the procedure parser, the
+  # FORTRAN parser's statement recovery and the page's build. Elsewhere a throw unwinds
+  # to the nearest of them.
+  set(SDS_WEB_CATCH
+    _ZN3sds7Console7executeERKNSt3__212basic_stringIcNS1_11char_traitsIcEENS1_9allocatorIcEEEE
+    _ZN3sds7Machine10cmd_expectERKNSt3__26vectorINS1_12basic_stringIcNS1_11char_traitsIcEENS1_9allocatorIcEEEENS6_IS8_EEEE
+    _ZN3sds7Machine10set_deviceERKNSt3__26vectorINS1_12basic_stringIcNS1_11char_traitsIcEENS1_9allocatorIcEEEENS6_IS8_EEEE
+    _ZN3sds2io10CardReader6attachERKNSt3__26vectorINS2_12basic_stringIcNS2_11char_traitsIcEENS2_9allocatorIcEEEENS7_IS9_EEEERS9_
+    _ZN3sds8Operator5parseERKNSt3__212basic_stringIcNS1_11char_traitsIcEENS1_9allocatorIcEEEES9_S9_
+    _ZN3sds7fortran10parse_unitERKNS0_9UnitCardsERNS0_11DiagnosticsE
+    _ZN3sds3web10FrontPanel5buildEv)
+  list(JOIN SDS_WEB_CATCH "," SDS_WEB_CATCH)
+  add_compile_options("-sEXCEPTION_CATCHING_ALLOWED=[${SDS_WEB_CATCH}]")
+  add_link_options("-sEXCEPTION_CATCHING_ALLOWED=[${SDS_WEB_CATCH}]")
+  foreach(dir emulator loader fortran toolchain listings web)
+    add_subdirectory(${dir})
+  endforeach()
+  return()
+endif()
+
+foreach(dir emulator render loader fortran toolchain model listings web app)
   add_subdirectory(${dir})
 endforeach()
 
@@ -69,8 +94,9 @@ endforeach()
 # check (tools/layer_check): a file may include only headers of its own target and of the
 # targets it links. The machine layer and below must build without Cairo.
 set(SDS_LAYERS sds_cpu sds_devices sds_machine sds_render sds_pictures sds_loader sds_float39 sds_fortran
-  sds_toolchain sds_model sds_listings sds920)
-set(SDS_NO_CAIRO sds_cpu sds_devices sds_machine sds_loader sds_float39 sds_fortran sds_toolchain)
+  sds_toolchain sds_session sds_web sds_model sds_listings sds920)
+set(SDS_NO_CAIRO sds_cpu sds_devices sds_machine sds_loader sds_float39 sds_fortran sds_toolchain sds_session
+  sds_web)
 set(manifest "")
 foreach(t ${SDS_LAYERS})
   string(APPEND manifest "target ${t}\ndir $<TARGET_PROPERTY:${t},SOURCE_DIR>\n"

@@ -15,6 +15,6 @@ function(sds_add_test name)
   endif()
 endfunction()
 
-foreach(dir emulator io loader fortran model listings tools install)
+foreach(dir emulator io loader fortran model listings web tools install)
   add_subdirectory(${dir})
 endforeach()
