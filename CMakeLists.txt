@@ -43,27 +43,31 @@ get_filename_component(SDS_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 set(SDS_SHARED_DIR "${SDS_SHARED_DIR}" CACHE PATH "The project's ../shared folder")
 
 if(EMSCRIPTEN)
-  # The web page (docs/WEB.md: emcmake cmake -S . -B build-web): the layers without
-  # Cairo, the memo's session and web/, nothing else. emcc's exceptions cost a call
-  # through JavaScript at every call that might unwind, so only the functions that catch
-  # what bad input throws catch (mangled names, libc++'s std::__2): the console's
-  # command, set and expect, the card reader's attach, the procedure parser, the
-  # FORTRAN parser's statement recovery and the page's build. Elsewhere a throw unwinds
-  # to the nearest of them.
-  set(SDS_WEB_CATCH
-    _ZN3sds7Console7executeERKNSt3__212basic_stringIcNS1_11char_traitsIcEENS1_9allocatorIcEEEE
-    _ZN3sds7Machine10cmd_expectERKNSt3__26vectorINS1_12basic_stringIcNS1_11char_traitsIcEENS1_9allocatorIcEEEENS6_IS8_EEEE
-    _ZN3sds7Machine10set_deviceERKNSt3__26vectorINS1_12basic_stringIcNS1_11char_traitsIcEENS1_9allocatorIcEEEENS6_IS8_EEEE
-    _ZN3sds2io10CardReader6attachERKNSt3__26vectorINS2_12basic_stringIcNS2_11char_traitsIcEENS2_9allocatorIcEEEENS7_IS9_EEEERS9_
-    _ZN3sds8Operator5parseERKNSt3__212basic_stringIcNS1_11char_traitsIcEENS1_9allocatorIcEEEES9_S9_
-    _ZN3sds7fortran10parse_unitERKNS0_9UnitCardsERNS0_11DiagnosticsE
-    _ZN3sds3web10FrontPanel5buildEv)
-  list(JOIN SDS_WEB_CATCH "," SDS_WEB_CATCH)
-  add_compile_options("-sEXCEPTION_CATCHING_ALLOWED=[${SDS_WEB_CATCH}]")
-  add_link_options("-sEXCEPTION_CATCHING_ALLOWED=[${SDS_WEB_CATCH}]")
-  foreach(dir emulator loader fortran toolchain listings web)
+  # The web page (docs/WEB.md; the `web` preset of CMakePresets.json): the layers without
+  # Cairo, the memo's session and web/, nothing else. Emscripten's exceptions make every
+  # call that might unwind through a function with a landing pad a call through
+  # JavaScript, so only the files that catch (what bad input throws: the console, the
+  # operator's parser, the card reader, the FORTRAN parser ...) are compiled to catch;
+  # elsewhere a throw unwinds to the nearest of them. The files are found by their
+  # `catch (`, so a new one cannot be missed.
+  set(SDS_WEB_DIRS emulator loader fortran toolchain listings web)
+  set(SDS_WEB_CATCHING "")
+  foreach(dir ${SDS_WEB_DIRS})
+    file(GLOB_RECURSE files CONFIGURE_DEPENDS ${dir}/*.cpp)
+    foreach(f ${files})
+      file(STRINGS ${f} catches REGEX "catch \\(")
+      if(catches)
+        list(APPEND SDS_WEB_CATCHING ${f})
+      endif()
+    endforeach()
+  endforeach()
+  add_link_options(-fexceptions)
+  foreach(dir ${SDS_WEB_DIRS})
     add_subdirectory(${dir})
   endforeach()
+  set_source_files_properties(${SDS_WEB_CATCHING} TARGET_DIRECTORY sds_cpu sds_loader sds_fortran sds_toolchain
+    sds_session sds_web PROPERTIES COMPILE_OPTIONS -fexceptions)
+  message(STATUS "web: compiled to catch exceptions: ${SDS_WEB_CATCHING}")
   return()
 endif()
 

@@ -22,6 +22,12 @@ target_link_options(sds920_web PRIVATE
   "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/listings@/sds920/listings"
   "SHELL:--preload-file ${PROJECT_SOURCE_DIR}/fortran/runtime@/sds920/fortran/runtime"
   "SHELL:--exclude-file *.cpp" "SHELL:--exclude-file *.h" "SHELL:--exclude-file CMakeLists.txt")
+# The preloaded files are inputs of the link: a changed deck or procedure packs anew.
+file(GLOB_RECURSE SDS_WEB_DATA CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/listings/*.f ${PROJECT_SOURCE_DIR}/listings/*.s
+  ${PROJECT_SOURCE_DIR}/listings/*.dat ${PROJECT_SOURCE_DIR}/listings/*.op ${PROJECT_SOURCE_DIR}/listings/*.txt ${PROJECT_SOURCE_DIR}/listings/*.ptp
+  ${PROJECT_SOURCE_DIR}/fortran/runtime/*)
+list(JOIN SDS_WEB_DATA ";" SDS_WEB_DATA_LIST)
+set_property(TARGET sds920_web PROPERTY LINK_DEPENDS "${SDS_WEB_DATA_LIST}")
 foreach(f index.html panel.js panel.css)
   configure_file(page/${f} ${SDS_WEB_SITE}/${f} COPYONLY)
 endforeach()

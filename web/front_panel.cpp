@@ -64,7 +64,6 @@ void FrontPanel::new_machine() {
   m_ = std::make_unique<Machine>(out_, out_);
   m_->set_echo_typewriter(false);  // the page has the paper
   if (program_) toolchain::load_program(*program_, *m_);
-  m_->console().execute("set dac scope=xy");
   m_->console().set_runner([this](std::uint64_t max_instructions) { return run_sliced(max_instructions); });
   last_stop_ = Stop{};
   standing_ = waiting_key_ = running_ = halt_requested_ = false;

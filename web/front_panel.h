@@ -6,7 +6,7 @@
 //
 //   FrontPanel fp("/sds920", {now_ms, sleep_ms});   // a folder holding listings/, fortran/runtime/
 //   fp.build();                      // "" (fp.build_ms()) or the toolchain's diagnostics
-//   fp.new_machine();                // the program loaded, P at its start, scope in XY
+//   fp.new_machine();                // the program loaded, P at its start
 //   fp.set_speed(0);                 // as fast as possible (1 = 1965 speed, 10, 100)
 //   fp.play("idp-start.op");         // Appendix E: the operator plays it; returns 0
 //   fp.machine().typewriter().printed()   // the transcript `sds920 reproduce idp` types
@@ -83,7 +83,7 @@ class FrontPanel {
   std::string build();
   double build_ms() const { return build_ms_; }
   // A fresh Machine with the built program loaded (P at its start), the typewriter not
-  // echoed to the console, the oscilloscope in XY (`set dac scope=xy`).
+  // echoed to the console (the page has the paper).
   void new_machine();
   Machine& machine() { return *m_; }
 

@@ -1,7 +1,8 @@
 // main.cpp — the page's way into the emulator (WebAssembly only): C functions over one
-// FrontPanel (front_panel.h), called from web/page/panel.js with Module.ccall. Nothing
-// here emulates or answers a halt; each function is a line or two over the panel, the
-// Machine and its devices (docs/WEB.md lists them with what the page does with each).
+// FrontPanel (front_panel.h), called from web/page/panel.js as Module._sds_* (Module.ccall
+// for the two that run the machine). Nothing here emulates or answers a halt; each
+// function is a line or two over the panel, the Machine and its devices (docs/WEB.md
+// lists them with what the page does with each).
 //
 //   sds_build()                         -> 0, or 1 with sds_text() the diagnostics
 //   sds_new_machine()                   a fresh 920 with the memo's program loaded
@@ -15,6 +16,7 @@
 // switches, keys, halt, speed).
 #include <emscripten.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,7 @@ sds::web::FrontPanel& panel() {
 
 std::string g_text;           // the last text handed to the page
 std::vector<double> g_buffer;  // the last numbers handed to the page
+int g_count = 0;               // how many records g_buffer holds
 
 // What sds_state() returns, by index (panel.js reads the same names).
 enum State {
@@ -80,14 +83,24 @@ EMSCRIPTEN_KEEPALIVE void sds_speed(double ratio) { panel().set_speed(ratio); }
 // The storage tube's erase button and its position control (inches, 0 V of the vertical).
 EMSCRIPTEN_KEEPALIVE void sds_erase_scope() { panel().machine().dac().erase_scope(); }
 EMSCRIPTEN_KEEPALIVE void sds_scope_origin(double inches) { panel().machine().dac().scope_origin_y = inches; }
+// The tube's mode, as `set dac scope=xy` / `set dac scope=time`.
+EMSCRIPTEN_KEEPALIVE void sds_scope_xy(int on) {
+  panel().machine().dac().scope_mode = on ? sds::io::ScopeMode::XY : sds::io::ScopeMode::Time;
+}
 
 EMSCRIPTEN_KEEPALIVE void sds_switch(int n, int on) {
   if (n >= 1 && n <= 4) panel().machine().cpu().set_breakpoint_switch(n, on != 0);
 }
 
-// Keys at the typewriter; 1 with sds_text() the reason if one has no key.
-EMSCRIPTEN_KEEPALIVE int sds_type(const char* text) {
-  g_text = panel().type(text);
+// One key at the typewriter (its character code); 1 with sds_text() the reason if it has
+// none. A number, not a string: the page calls this while a run is suspended, when a
+// ccall would take over the run's promise (see panel.js, call()).
+EMSCRIPTEN_KEEPALIVE int sds_key(int code) {
+  if (code <= 0 || code > 127) {
+    g_text = "no typewriter key for U+" + std::to_string(code);
+    return 1;
+  }
+  g_text = panel().type(std::string(1, static_cast<char>(code)));
   return g_text.empty() ? 0 : 1;
 }
 
@@ -103,26 +116,32 @@ EMSCRIPTEN_KEEPALIVE const char* sds_paper(int from) {
   return p.c_str() + std::min<std::size_t>(static_cast<std::size_t>(from), p.size());
 }
 
-// D-A samples [from, from + max) as (channel, volts) pairs; sds_count() says how many.
+// D-A samples [from, from + max) as (920 seconds, channel, volts) triples; sds_count()
+// says how many.
 EMSCRIPTEN_KEEPALIVE const double* sds_samples(int from, int max) {
   const auto& s = panel().machine().dac().samples();
   g_buffer.clear();
+  g_count = 0;
   for (std::size_t i = static_cast<std::size_t>(from); i < s.size() && i < static_cast<std::size_t>(from + max); ++i)
-    g_buffer.push_back(s[i].channel), g_buffer.push_back(s[i].volts);
+    g_buffer.insert(g_buffer.end(), {s[i].seconds, static_cast<double>(s[i].channel), s[i].volts}), ++g_count;
   return g_buffer.data();
 }
 
-// The plotter's stroke n from point `from` as (x, y) pairs, fractions of full scale.
+// The plotter's stroke n from point `from` as (x, y) pairs, fractions of full scale;
+// sds_count() says how many.
 EMSCRIPTEN_KEEPALIVE const double* sds_stroke(int n, int from) {
   const auto& strokes = panel().machine().dac().plotter().strokes();
   g_buffer.clear();
+  g_count = 0;
   if (n >= 0 && static_cast<std::size_t>(n) < strokes.size())
-    for (std::size_t i = static_cast<std::size_t>(from); i < strokes[static_cast<std::size_t>(n)].size(); ++i)
-      g_buffer.push_back(strokes[static_cast<std::size_t>(n)][i].x), g_buffer.push_back(strokes[static_cast<std::size_t>(n)][i].y);
+    for (std::size_t i = static_cast<std::size_t>(from); i < strokes[static_cast<std::size_t>(n)].size(); ++i) {
+      const sds::io::PlotPoint& p = strokes[static_cast<std::size_t>(n)][i];
+      g_buffer.insert(g_buffer.end(), {p.x, p.y}), ++g_count;
+    }
   return g_buffer.data();
 }
 
-EMSCRIPTEN_KEEPALIVE int sds_count() { return static_cast<int>(g_buffer.size() / 2); }
+EMSCRIPTEN_KEEPALIVE int sds_count() { return g_count; }
 
 EMSCRIPTEN_KEEPALIVE const double* sds_state() {
   sds::web::FrontPanel& fp = panel();

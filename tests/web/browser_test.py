@@ -81,26 +81,36 @@ def native(sds920, work):
         with open(os.path.join(out, "timing.json")) as f:
             ref[mode + "_timing"] = json.load(f)
     # Host time of the IDP run alone: the whole command less the same command that
-    # builds the program and stops at once (best of two each; the machine is shared).
+    # builds the program and stops at once (best of three each; the machine is shared).
     trivial = os.path.join(work, "trivial.op")
     with open(trivial, "w") as f:
         f.write("start continue\nlimit instructions 1\non any\n  stop\n")
 
     def best(cmd):
         times = []
-        for _ in range(2):
+        for _ in range(3):
             t0 = time.monotonic()
             subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=work)
             times.append(time.monotonic() - t0)
         return min(times)
     idp = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "listings", "procedures",
                        "idp-start.op")
-    ref["native_idp_s"] = best([sds920, "operate", "--memo", idp]) - best([sds920, "operate", "--memo", trivial])
+    nothing = best([sds920, "operate", "--memo", trivial])
+    ref["native_idp_s"] = best([sds920, "operate", "--memo", idp]) - nothing
     return ref
 
 
 def wait_idle(page, timeout=600):
     page.wait_for("sds920.ready && !sds920.busy", timeout)
+
+
+def eventually(page, expression, timeout=10):
+    """Whether the expression becomes true within the timeout (the page draws at its next frame)."""
+    try:
+        page.wait_for(expression, timeout)
+        return True
+    except CdpError:
+        return False
 
 
 def click(page, element_id):
@@ -159,6 +169,13 @@ def run(args):
                   "the same 920 time, %.6f s" % t["emulated_seconds_total"])
             check(page.evaluate("document.getElementById('paper').textContent.includes('1666 RPM')"),
                   "the paper on the page shows it")
+            figures["idp_first_busy_ms"] = last["busyMs"]
+            # Again, the browser's compiler having optimized the code the first run used
+            # (it starts with a quick baseline compilation).
+            start(page, "idp")
+            wait_idle(page)
+            last = page.evaluate("sds920.last")
+            check(page.evaluate("sds920.paper()") == ref["idp"], "played again: the same transcript")
             figures["idp_page_ms"] = last["ms"]
             figures["idp_busy_ms"] = last["busyMs"]
             figures["idp_instructions"] = last["instructions"]
@@ -189,7 +206,7 @@ def run(args):
             check(state(page)["pause"] == 3, "S SW 4 reset, S SW 1 set, RUN: PAUSE 3 (the inner dead point)")
             click(page, "run")
             page.wait_for("sds920.state().waitingKey === 1", 120)
-            check(page.evaluate("document.getElementById('key-lamp').classList.contains('on')"),
+            check(eventually(page, "document.getElementById('key-lamp').classList.contains('on')"),
                   "after L,C[L] the program waits for a key, and the KEYBOARD lamp says so")
             page.evaluate("(() => { const p = document.getElementById('paper'); for (const k of "
                           "['3', ',', '1', '5', '0', '.', ',', 'Enter']) p.dispatchEvent(new KeyboardEvent("
@@ -252,14 +269,17 @@ def run(args):
         shutil.rmtree(work, ignore_errors=True)
     native_ips = ref["idp_timing"]["instructions"] / ref["native_idp_s"]
     page_ips = figures["idp_instructions"] / (figures["idp_busy_ms"] / 1000)
+    first_ips = figures["idp_instructions"] / (figures["idp_first_busy_ms"] / 1000)
     print("figures: %s" % json.dumps(figures))
     print("sds920.wasm %.2f MB (sds920.data %.0f kB); page ready %.0f ms after navigation (of which the memo's "
           "program built in %.0f ms)" % (figures["wasm_bytes"] / 1e6, figures["data_bytes"] / 1e3,
                                            figures["load_ms"], figures["build_ms"]))
-    print("IDP start: %.1f M instructions/s in the browser (%.0f ms running, %.0f ms with the page's turns); "
-          "native %.1f M/s (%.0f ms); ODP start in the browser %.1f M/s"
-          % (page_ips / 1e6, figures["idp_busy_ms"], figures["idp_page_ms"], native_ips / 1e6,
-             ref["native_idp_s"] * 1e3, figures["odp_instructions_per_s"] / 1e6))
+    print("IDP start: %.1f M instructions/s in the browser (%.0f ms running, %.0f ms with the page's turns; "
+          "the first run %.1f M/s); native %.1f M/s (%.0f ms)"
+          % (page_ips / 1e6, figures["idp_busy_ms"], figures["idp_page_ms"], first_ips / 1e6, native_ips / 1e6,
+             ref["native_idp_s"] * 1e3))
+    print("ODP start: %.1f M instructions/s in the browser" % (figures["odp_instructions_per_s"] / 1e6))
+    print("load: %s" % open("/proc/loadavg").read().strip() if os.path.exists("/proc/loadavg") else "")
 
 
 def main():
@@ -269,6 +289,7 @@ def main():
     ap.add_argument("--chromium")
     ap.add_argument("--screenshot")
     args = ap.parse_args()
+    args.site, args.sds920 = os.path.abspath(args.site), os.path.abspath(args.sds920)
     args.chromium = args.chromium or shutil.which("chromium") or shutil.which("chromium-browser")
     if not args.chromium:
         skip("chromium is not installed (Debian: apt-get install chromium); the web page is not tested")

@@ -75,9 +75,13 @@ function boot() {
   requestAnimationFrame(frame);
 }
 
-// Runs a wasm function that may run the machine; the page stays live meanwhile.
+// Runs a wasm function that may run the machine; the page stays live meanwhile. Only
+// these go through ccall: a ccall made while a run is suspended would take over the
+// run's promise (Emscripten's Asyncify.whenDone), so everything else calls Module._sds_*
+// with numbers.
 async function call(fn, args, what) {
   sds920.busy = true;
+  $('stop-message').textContent = '';
   controls();
   const s0 = state(), t0 = performance.now();
   try {
@@ -174,6 +178,10 @@ function buildPanel() {
   $('start').addEventListener('click', () => start($('procedure').value));
   $('speed').addEventListener('change', setSpeed);
   $('erase').addEventListener('click', () => Module._sds_erase_scope());
+  $('scope-mode').addEventListener('change', () => {
+    Module._sds_scope_xy($('scope-mode').value === 'xy' ? 1 : 0);
+    scope.redraw = true;
+  });
   $('origin').addEventListener('input', () => {
     Module._sds_scope_origin(Number($('origin').value));
     scope.redraw = true;
@@ -246,50 +254,80 @@ function keyAtTypewriter(e) {
   const key = e.key === 'Enter' ? '\r' : e.key === 'Tab' ? '\t' : e.key.length === 1 ? e.key : null;
   if (key === null) return;
   e.preventDefault();
-  if (Module.ccall('sds_type', 'number', ['string'], [key]))
+  if (Module._sds_key(key.codePointAt(0)))
     log('[' + Module.UTF8ToString(Module._sds_text()) + ']\n');
 }
 
-// ---- the oscilloscope: a storage tube in XY ---------------------------------------------
+// ---- the oscilloscope: a storage tube, a sweep or XY -----------------------------------
+//
+// It shows the D-A converter's samples from the last ERASE as the Machine's pictures do
+// (docs/DA-CONVERTER.md): the sweep channels 4-6 (and 1-2 dimmer) against 920 time, ±10 V
+// up, the sweep's span doubling as the run outgrows it; XY a dot at every update of
+// channel 6 (across) for channel 4 and one for channel 5 (up), 1 V an inch, 0 V of the
+// vertical at the position control (io::scope_xy_dots).
 
-const scope = { done: 0, base: -1, v: [0, 0, 0, 0, 0, 0, 0], redraw: true };
-const PX = 40;  // pixels an inch on both faces (10 x 10 in, 400 px)
+const scope = { done: 0, base: -1, xy: -1, t0: 0, span: 0, v: [0, 0, 0, 0, 0, 0, 0], redraw: true };
+const PX = 40;  // pixels an inch on the 10 x 10 in faces (400 px)
+const SWEEP_S = 60;  // the sweep's first span, 920 seconds
 
-function clearScope(ctx) {
-  ctx.fillStyle = '#041a0c';
+function clearScope(ctx, xy) {
+  ctx.fillStyle = '#020a04';
   ctx.fillRect(0, 0, 400, 400);
-  ctx.strokeStyle = 'rgba(90, 160, 110, 0.25)';
+  ctx.strokeStyle = 'rgba(90, 160, 110, 0.3)';
   ctx.lineWidth = 1;
   for (let i = 1; i < 10; ++i) {
     ctx.beginPath(); ctx.moveTo(i * PX + 0.5, 0); ctx.lineTo(i * PX + 0.5, 400); ctx.stroke();
-    ctx.beginPath(); ctx.moveTo(0, i * PX + 0.5); ctx.lineTo(400, i * PX + 0.5); ctx.stroke();
+    if (xy || i % 2 === 0) { ctx.beginPath(); ctx.moveTo(0, i * PX + 0.5); ctx.lineTo(400, i * PX + 0.5); ctx.stroke(); }
   }
 }
 
-// Every update of channel 6 (across) writes a dot for channel 4 and one for channel 5
-// (up), 1 V an inch, 0 V of the vertical at the position control: as io::scope_xy_dots.
+// Samples [from, to) as records of (seconds, channel, volts), in chunks.
+function forSamples(from, to, f) {
+  while (from < to) {
+    const p = Module._sds_samples(from, Math.min(to - from, 50000)) >> 3, n = Module._sds_count(), h = Module.HEAPF64;
+    if (n === 0) break;
+    for (let i = 0; i < n; ++i) f(h[p + 3 * i], h[p + 3 * i + 1], h[p + 3 * i + 2]);
+    from += n;
+  }
+}
+
 function drawScope(s) {
   const ctx = $('scope-canvas').getContext('2d');
-  if (scope.redraw || s.scopeErased !== scope.base || s.samples < scope.done) {
-    clearScope(ctx);
-    scope.base = s.scopeErased, scope.done = s.scopeErased, scope.v.fill(0), scope.redraw = false;
+  if (scope.redraw || s.scopeErased !== scope.base || s.samples < scope.done || s.scopeXY !== scope.xy) {
+    scope.base = s.scopeErased, scope.done = s.scopeErased, scope.xy = s.scopeXY;
+    scope.v.fill(0), scope.span = SWEEP_S, scope.t0 = -1, scope.redraw = false;
+    $('scope-mode').value = s.scopeXY === 1 ? 'xy' : 'time';
+    clearScope(ctx, s.scopeXY === 1);
   }
-  const origin = s.scopeOrigin, v = scope.v;
-  ctx.fillStyle = '#7dff9a';
-  while (scope.done < s.samples) {
-    const p = Module._sds_samples(scope.done, 50000) >> 3, n = Module._sds_count(), h = Module.HEAPF64;
-    if (n === 0) break;
-    for (let i = 0; i < n; ++i) {
-      const ch = h[p + 2 * i];
-      v[ch] = h[p + 2 * i + 1];
-      if (ch !== 6) continue;
+  if (scope.done >= s.samples) return;
+  const v = scope.v, origin = s.scopeOrigin;
+  if (s.scopeXY === 1) {
+    ctx.fillStyle = '#7dff9a';
+    forSamples(scope.done, s.samples, (t, ch, volts) => {
+      v[ch] = volts;
+      if (ch !== 6) return;
       for (const c of [4, 5]) {
         const x = v[6], y = origin + v[c];
-        if (x >= 0 && x <= 10 && y >= 0 && y <= 10) ctx.fillRect(x * PX - 0.75, 400 - y * PX - 0.75, 1.5, 1.5);
+        if (x >= 0 && x <= 10 && y >= 0 && y <= 10) ctx.fillRect(Math.round(x * PX) - 1, Math.round(400 - y * PX) - 1, 2, 2);
       }
+    });
+  } else {
+    if (scope.t0 < 0) forSamples(scope.done, scope.done + 1, (t) => { scope.t0 = t; });
+    // The last sample's time: a longer run than the span redraws everything at twice the span.
+    let last = scope.t0;
+    forSamples(s.samples - 1, s.samples, (t) => { last = t; });
+    if (last - scope.t0 > scope.span) {
+      while (last - scope.t0 > scope.span) scope.span *= 2;
+      clearScope(ctx, false);
+      scope.done = scope.base;
     }
-    scope.done += n;
+    const bright = '#33ff4d', dim = 'rgba(40, 150, 60, 0.8)', t0 = scope.t0, k = 400 / scope.span;
+    forSamples(scope.done, s.samples, (t, ch, volts) => {
+      ctx.fillStyle = ch >= 4 ? bright : dim;
+      ctx.fillRect(Math.round((t - t0) * k) - 1, Math.round(200 - volts * 20) - 1, 2, 2);
+    });
   }
+  scope.done = s.samples;
 }
 
 // ---- the plotter ---------------------------------------------------------------------
