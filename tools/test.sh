@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The whole test suite: a Release build and an ASan+UBSan build, each running every test.
+# The whole test suite: a Release build running every test, and an ASan+UBSan build running
+# all but the slow ones and the web page's (its WebAssembly build has no sanitizers).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -10,4 +11,4 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSDS_SANITIZE=ON -DS
   -DCMAKE_CXX_FLAGS="-O1" >/dev/null
 cmake --build build-asan -j "$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$PWD/tools/lsan.supp \
-  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE slow
+  ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE "slow|web"

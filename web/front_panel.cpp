@@ -20,10 +20,21 @@ void Pacer::turn(double ms) {
   if (ms == 0) turn_ms_ += 0.2 * (last_turn_ - t0 - turn_ms_);
 }
 
+void Pacer::restart() {
+  anchored_ = false;
+  last_turn_ = host_.now_ms();
+}
+
+void Pacer::stop() {
+  const double now = host_.now_ms();
+  busy_ms_ += now - last_turn_;
+  last_turn_ = now;
+}
+
 void Pacer::pace(double seconds) {
   const double now = host_.now_ms();
   if (!anchored_) {
-    wall0_ = now, emu0_ = seconds, last_turn_ = now;
+    wall0_ = now, emu0_ = seconds;
     anchored_ = true;
     return;
   }
@@ -88,6 +99,7 @@ int FrontPanel::play(const std::string& name, unsigned halts) {
   running_ = true, standing_ = false;
   pace_.restart();
   const int status = op.run();
+  pace_.stop();
   running_ = false;
   ending_ = op.ending();
   last_stop_ = op.last_stop();
@@ -163,6 +175,7 @@ Stop FrontPanel::run_sliced(std::uint64_t max_instructions) {
     }
     break;
   }
+  pace_.stop();
   running_ = waiting_key_ = false;
   last_stop_ = s;
   return s;

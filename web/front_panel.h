@@ -54,14 +54,16 @@ class Pacer {
   void set_ratio(double r) { ratio_ = r, anchored_ = false; }
   double ratio() const { return ratio_; }
   // A run starts (after the machine stood): the ratio counts from here.
-  void restart() { anchored_ = false; }
+  void restart();
+  // The run ended: its time since the host's last turn counts as busy.
+  void stop();
   // Between slices, at 920 time `seconds`: sleeps while the 920 is ahead of the ratio,
   // and gives the host a turn every kTurnMs of work, or four times as long as the
   // host's turns take (a slow host drawing the page), at most kMaxWorkMs.
   void pace(double seconds);
   // The host's turn of `ms` while the 920 stands (waiting for a key).
   void idle(double ms) { turn(ms); }
-  // Host milliseconds spent running slices (not sleeping), since the construction.
+  // Host milliseconds spent running (not in the host's turns), since the construction.
   double busy_ms() const { return busy_ms_; }
   static constexpr double kTurnMs = 30, kMaxWorkMs = 250;
 

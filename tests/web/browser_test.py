@@ -14,9 +14,10 @@ through its own controls over the DevTools protocol (cdp.py), against the native
   * at 1965 speed the 920's clock keeps to the wall clock; the free console runs `go`
     until HALT is pressed;
 and prints the figures: .wasm size, load time, instructions per second in the browser
-and natively.
+and natively (bench/bench_web.cpp: the same front panel, run after the page).
 
-    browser_test.py --site build/web-site/web/site --sds920 build/app/sds920 [--screenshot out.png]
+    browser_test.py --site build/web-site/web/site --sds920 build/app/sds920 \
+        [--bench build/bench/bench_web] [--screenshot out.png]
 
 Exit status 77 (CTest: skipped) when Chromium or the built site is not there because
 emscripten or chromium is not installed; any failed check is status 1.
@@ -80,24 +81,28 @@ def native(sds920, work):
             ref[mode] = f.read()
         with open(os.path.join(out, "timing.json")) as f:
             ref[mode + "_timing"] = json.load(f)
-    # Host time of the IDP run alone: the whole command less the same command that
-    # builds the program and stops at once (best of three each; the machine is shared).
-    trivial = os.path.join(work, "trivial.op")
-    with open(trivial, "w") as f:
-        f.write("start continue\nlimit instructions 1\non any\n  stop\n")
-
-    def best(cmd):
-        times = []
-        for _ in range(3):
-            t0 = time.monotonic()
-            subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, cwd=work)
-            times.append(time.monotonic() - t0)
-        return min(times)
-    idp = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "listings", "procedures",
-                       "idp-start.op")
-    nothing = best([sds920, "operate", "--memo", trivial])
-    ref["native_idp_s"] = best([sds920, "operate", "--memo", idp]) - nothing
     return ref
+
+
+def native_speed(bench):
+    """bench_web's median instructions per second (wall and CPU) for the IDP and ODP starts:
+    the same FrontPanel, natively."""
+    out = subprocess.run([bench, "--benchmark_format=json", "--benchmark_repetitions=3",
+                          "--benchmark_report_aggregates_only=true"], check=True, capture_output=True, text=True)
+    speed = {}
+    for b in json.loads(out.stdout)["benchmarks"]:
+        if b.get("aggregate_name") != "median":
+            continue
+        mode = "idp" if "/idp" in b["name"] else "odp"
+        speed[mode] = b["instructions_per_s"]
+        # The CPU's share: the same instructions over the benchmark's CPU time.
+        speed[mode + "_cpu"] = b["instructions"] / (b["cpu_time"] / 1e3)
+    return speed
+
+
+def thread_time(page):
+    """CPU seconds of the page's main thread (the wasm runs there, and the drawing)."""
+    return next(m["value"] for m in page.send("Performance.getMetrics")["metrics"] if m["name"] == "ThreadTime")
 
 
 def wait_idle(page, timeout=600):
@@ -144,6 +149,7 @@ def run(args):
         ref = native(args.sds920, work)
         with Browser(args.chromium) as b:
             page = b.new_page()
+            page.send("Performance.enable")
             t0 = time.monotonic()
             page.navigate(page_url)
             page.wait_for("window.sds920 && (sds920.ready || sds920.error)", 180)
@@ -172,8 +178,10 @@ def run(args):
             figures["idp_first_busy_ms"] = last["busyMs"]
             # Again, the browser's compiler having optimized the code the first run used
             # (it starts with a quick baseline compilation).
+            cpu0 = thread_time(page)
             start(page, "idp")
             wait_idle(page)
+            figures["idp_thread_cpu_ms"] = (thread_time(page) - cpu0) * 1e3
             last = page.evaluate("sds920.last")
             check(page.evaluate("sds920.paper()") == ref["idp"], "played again: the same transcript")
             figures["idp_page_ms"] = last["ms"]
@@ -267,7 +275,7 @@ def run(args):
     finally:
         server.shutdown()
         shutil.rmtree(work, ignore_errors=True)
-    native_ips = ref["idp_timing"]["instructions"] / ref["native_idp_s"]
+    speed = native_speed(args.bench) if args.bench else None
     page_ips = figures["idp_instructions"] / (figures["idp_busy_ms"] / 1000)
     first_ips = figures["idp_instructions"] / (figures["idp_first_busy_ms"] / 1000)
     print("figures: %s" % json.dumps(figures))
@@ -275,10 +283,13 @@ def run(args):
           "program built in %.0f ms)" % (figures["wasm_bytes"] / 1e6, figures["data_bytes"] / 1e3,
                                            figures["load_ms"], figures["build_ms"]))
     print("IDP start: %.1f M instructions/s in the browser (%.0f ms running, %.0f ms with the page's turns; "
-          "the first run %.1f M/s); native %.1f M/s (%.0f ms)"
-          % (page_ips / 1e6, figures["idp_busy_ms"], figures["idp_page_ms"], first_ips / 1e6, native_ips / 1e6,
-             ref["native_idp_s"] * 1e3))
+          "the first run %.1f M/s); over the page thread's CPU time (with the drawing) %.1f M/s"
+          % (page_ips / 1e6, figures["idp_busy_ms"], figures["idp_page_ms"], first_ips / 1e6,
+             figures["idp_instructions"] / (figures["idp_thread_cpu_ms"] / 1e3) / 1e6))
     print("ODP start: %.1f M instructions/s in the browser" % (figures["odp_instructions_per_s"] / 1e6))
+    if speed:
+        print("native (bench_web, medians of 3): IDP %.1f M/s (CPU time: %.1f M/s), ODP %.1f M/s (CPU time: %.1f M/s)"
+              % (speed["idp"] / 1e6, speed["idp_cpu"] / 1e6, speed["odp"] / 1e6, speed["odp_cpu"] / 1e6))
     print("load: %s" % open("/proc/loadavg").read().strip() if os.path.exists("/proc/loadavg") else "")
 
 
@@ -288,8 +299,11 @@ def main():
     ap.add_argument("--sds920", required=True)
     ap.add_argument("--chromium")
     ap.add_argument("--screenshot")
+    ap.add_argument("--bench", help="bench_web, for the native figures beside the browser's")
     args = ap.parse_args()
     args.site, args.sds920 = os.path.abspath(args.site), os.path.abspath(args.sds920)
+    if args.bench and not os.path.exists(args.bench):
+        args.bench = None
     args.chromium = args.chromium or shutil.which("chromium") or shutil.which("chromium-browser")
     if not args.chromium:
         skip("chromium is not installed (Debian: apt-get install chromium); the web page is not tested")

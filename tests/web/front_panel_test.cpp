@@ -141,6 +141,26 @@ TEST(Pacer, KeepsTheRatioAgainstTheHostClock) {
   EXPECT_NEAR(h.turns, 300 / sds::web::Pacer::kTurnMs, 1);
 }
 
+// The busy time is the host's time less its turns, also for a run that ended before
+// its first turn (the page's instructions per second).
+TEST(Pacer, CountsTheRunsTimeWithoutTheHostsTurns) {
+  FakeHost h;
+  sds::web::Pacer p(h.host());
+  p.set_ratio(10);
+  p.restart();
+  p.pace(0);
+  p.pace(1.0);  // sleeps about 100 ms
+  p.stop();
+  EXPECT_GT(h.slept, 90);
+  EXPECT_NEAR(p.busy_ms(), h.now - h.slept, 3);
+  const double busy = p.busy_ms();
+  p.set_ratio(0);
+  p.restart();
+  for (int i = 0; i < 10; ++i) p.pace(i);  // 10 ms of work: no turn
+  p.stop();
+  EXPECT_NEAR(p.busy_ms() - busy, 11, 2);
+}
+
 // A host whose turns take 50 ms (a slow machine drawing the page) gets them after
 // about 200 ms of work, not 30: the page's drawing takes a fifth of the time.
 TEST(Pacer, GivesASlowHostItsTurnsLessOften) {
