@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace sds::io {
 namespace {
@@ -14,7 +16,16 @@ namespace {
 // seconds and volts, for anyone comparing runs).
 std::string shortest(double v) {
   char b[32];
+#if defined(__cpp_lib_to_chars)
   return std::string(b, std::to_chars(b, b + sizeof b, v).ptr);
+#else
+  // A library without floating-point std::to_chars (Emscripten's libc++, the web page):
+  // the fewest of 15 to 17 significant digits that read back as v.
+  for (int digits = 15;; ++digits) {
+    std::snprintf(b, sizeof b, "%.*g", digits, v);
+    if (digits == 17 || std::strtod(b, nullptr) == v) return b;
+  }
+#endif
 }
 
 }  // namespace
