@@ -3,11 +3,11 @@
 
     python3 tests/tools/user_clone.py BUILD_DIR
 
-Runs every other test of BUILD_DIR (not the `slow` ones) with SDS920_SHARED pointing at
-a folder that does not exist, which is where every test and every sds920 they run look
-for ../shared first (tests/common/shared.h, app/data_paths.h). Passes when no test
-fails, at least one test skipped (so the folder really was hidden), and every skipped
-test says why: a GTEST_SKIP naming what is missing.
+Runs every other test of BUILD_DIR (not the `slow` ones, nor the web page's) with
+SDS920_SHARED pointing at a folder that does not exist, which is where every test and
+every sds920 they run look for ../shared first (tests/common/shared.h, app/data_paths.h).
+Passes when no test fails, at least one test skipped (so the folder really was hidden),
+and every skipped test says why: a GTEST_SKIP naming what is missing.
 """
 import os
 import subprocess
@@ -18,7 +18,9 @@ build = os.path.abspath(sys.argv[1])
 junit = os.path.join(build, "user_clone.xml")
 nowhere = os.path.join(build, "no-shared-here")
 env = dict(os.environ, SDS920_SHARED=nowhere, SDS920_DOCS_WITHOUT_SHARED="1")
-r = subprocess.run(["ctest", "--test-dir", build, "-j", str(os.cpu_count() or 2), "-LE", "slow",
+# Not the web page's tests either: they need no ../shared, and their build folder is the
+# one the outer run's web_site may be building at the same time.
+r = subprocess.run(["ctest", "--test-dir", build, "-j", str(os.cpu_count() or 2), "-LE", "slow|web",
                     "-E", "^user_clone$", "--output-junit", junit, "--output-on-failure"],
                    env=env, capture_output=True, text=True)
 cases = ET.parse(junit).getroot().iter("testcase")
