@@ -49,6 +49,17 @@ const fs::path& data_root() {
   return *found;
 }
 
+fs::path source_tree() {
+  std::error_code ec;
+  fs::path src;
+  try {
+    src = fs::canonical(data_root() / "listings", ec).parent_path();
+  } catch (const DataError&) {
+    return {};
+  }
+  return !ec && fs::exists(src / "CMakeLists.txt") ? src : fs::path();
+}
+
 fs::path shared_root(const std::string& what, const std::string& needs, const std::string& about) {
   fs::path dir;
   std::string how;
@@ -56,9 +67,7 @@ fs::path shared_root(const std::string& what, const std::string& needs, const st
   else if (const std::string e = env("SDS920_SHARED"); !e.empty()) dir = e, how = "SDS920_SHARED";
   else {
     // A build tree's data root links into the source tree: ../shared beside it.
-    std::error_code ec;
-    const fs::path src = fs::canonical(data_root() / "listings", ec).parent_path();
-    if (!ec && fs::exists(src / "CMakeLists.txt")) dir = src.parent_path() / "shared", how = "beside the source tree";
+    if (const fs::path src = source_tree(); !src.empty()) dir = src.parent_path() / "shared", how = "beside the source tree";
   }
   std::error_code ec;
   if (!dir.empty() && fs::exists(dir / needs, ec)) return dir;

@@ -33,6 +33,9 @@ const std::filesystem::path& data_root();
 // ../shared for the command `what`, which needs its folder `needs` (`about` says what
 // that is); throws DataError saying what is missing and where it comes from.
 std::filesystem::path shared_root(const std::string& what, const std::string& needs, const std::string& about);
+// The source tree the data root links into (a build tree's), or empty (an installed
+// tree): ../shared beside it holds the original decks.
+std::filesystem::path source_tree();
 // The folder this executable is in.
 std::filesystem::path executable_dir();
 

@@ -36,6 +36,7 @@ struct Expr {
   std::string text;               // constant text or name as written
   std::string name;               // Ref: name, 8 significant characters
   bool has_args = false;          // Ref: written with (...)
+  bool paren = false;             // written in parentheses
   std::vector<ExprPtr> args;      // Ref: subscripts or actual arguments
   char op = 0;                    // Bin: + - * / and '^' for **
   ExprPtr lhs, rhs;               // Bin; Neg uses lhs
@@ -81,8 +82,10 @@ struct Stmt {
   std::vector<ArrayDecl> arrays;
   std::vector<std::pair<std::string, SourcePos>> names;
   std::vector<std::vector<ExprPtr>> groups;
-  // FORMAT: the text from '(' to the matching ')', blanks kept
+  // FORMAT: the text from '(' to the matching ')', blanks kept (a continued card's up to
+  // column 72), and the number of cards it took
   std::string format_text;
+  int format_cards = 1;
   // I/O
   IoKind io = IoKind::Read;
   int format_label = 0;

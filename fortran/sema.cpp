@@ -9,6 +9,7 @@
 #include <functional>
 #include <set>
 
+#include "emulator/word.h"
 #include "fortran/runtime_abi.h"
 
 namespace sds::fortran {
@@ -79,6 +80,17 @@ class Analyzer {
     s_->order.erase(std::remove(s_->order.begin(), s_->order.end(), s), s_->order.end());
   }
 
+  std::vector<std::pair<int, const Stmt*>> do_stack_;  // open DOs: end label, the DO
+
+  void unit_header();
+  void declarations();
+  void labels();
+  void check_target(int label, SourcePos p, bool format);
+  void statements();
+  void statement_function(Stmt& st);
+  void statement(Stmt& st);
+  void close_do_ranges(const Stmt& st);
+  void function_value();
   void expr(Expr& e, bool allow_whole_array = false);
   void int_operand(Expr& e, const char* what, bool allow_const = true);
   void io_items(std::vector<IoItem>& items, bool input);
@@ -93,21 +105,24 @@ int Analyzer::const_offset(const Expr& e, const Symbol* s) {
     err(e.pos, e.name + " is not an array");
     return 0;
   }
-  if (e.args.size() != s->dims.size()) {
-    err(e.pos, e.name + " has " + std::to_string(s->dims.size()) + " subscripts");
+  // one subscript, the element's place in storage order, whatever the array's
+  // dimensions: the original compiler marks a second one SYNTAX
+  if (e.args.size() > 1) {
+    err(e.args[1]->pos, "SYNTAX: an EQUIVALENCE subscript is one number, the element's place in the array");
     return 0;
   }
-  int lin = 0, mul = 1;
-  for (std::size_t i = 0; i < e.args.size(); ++i) {
-    const Expr& a = *e.args[i];
-    if (a.kind != Expr::Kind::Int) {
-      err(a.pos, "EQUIVALENCE subscripts are integer constants");
-      return 0;
-    }
-    lin += (a.ival - 1) * mul;
-    mul *= s->dims[i];
+  const Expr& a = *e.args[0];
+  if (a.kind != Expr::Kind::Int || a.ival < 1) {
+    err(a.pos, "an EQUIVALENCE subscript is an integer constant of at least 1");
+    return 0;
   }
-  return lin * s->elem_words();
+  int n = 1;
+  for (int d : s->dims) n *= d;
+  if (a.ival > n) {
+    err(a.pos, e.name + " has " + std::to_string(n) + " elements");
+    return 0;
+  }
+  return (a.ival - 1) * s->elem_words();
 }
 
 void Analyzer::expr(Expr& e, bool allow_whole_array) {
@@ -315,12 +330,27 @@ void Analyzer::equivalence() {
       s_->common_low = std::min(s_->common_low, s->common_addr);
     }
   }
-  for (Symbol* s : listing_extra)
-    if (s->in_common) s_->common_listing.push_back(s);
+  // listed after COMMON's own names by the COMMON name they share storage with, in
+  // COMMON's order, then in EQUIVALENCE's (the original's: (X,C(1)),(Y,A(1)) lists Y, X)
+  for (Symbol* c : s_->common)
+    for (Symbol* s : listing_extra)
+      if (s->in_common && find(s).first == c) s_->common_listing.push_back(s);
 }
 
+// The phases in order: the unit's header, declarations and COMMON, labels, the
+// executable statements and statement functions, a FUNCTION's value.
 std::unique_ptr<Sema> Analyzer::run() {
-  // unit header
+  unit_header();
+  declarations();
+  labels();
+  statements();
+  cur_ = nullptr;
+  function_value();
+  return std::move(s_);
+}
+
+// SUBROUTINE/FUNCTION name (args): the unit's name and its dummy arguments.
+void Analyzer::unit_header() {
   for (const Stmt& st : ast_.stmts) {
     if (st.kind != K::Subroutine && st.kind != K::Function) continue;
     cur_ = &st;
@@ -335,7 +365,11 @@ std::unique_ptr<Sema> Analyzer::run() {
       s_->dummies.push_back(p);
     }
   }
-  // declarations, then COMMON addresses (needed by EQUIVALENCE)
+}
+
+// DIMENSION, COMMON, EQUIVALENCE: declarations, then COMMON addresses (needed by
+// EQUIVALENCE), then the equivalence classes.
+void Analyzer::declarations() {
   for (const Stmt& st : ast_.stmts) {
     cur_ = &st;
     declare(st);
@@ -349,8 +383,10 @@ std::unique_ptr<Sema> Analyzer::run() {
   s_->common_low = top;
   equivalence();
   if (s_->common.empty() && s_->common_low == abi::kCommonTop + 1) s_->common_low = 0100000;
+}
 
-  // labels
+// Statement numbers: each defined once.
+void Analyzer::labels() {
   for (const Stmt& st : ast_.stmts) {
     if (!st.label) continue;
     if (s_->labels.count(st.label)) {
@@ -359,20 +395,23 @@ std::unique_ptr<Sema> Analyzer::run() {
     }
     s_->labels[st.label] = &st;
   }
-  auto check_target = [&](int label, SourcePos p, bool format) {
-    auto it = s_->labels.find(label);
-    if (it == s_->labels.end()) {
-      err(p, "statement number " + std::to_string(label) + " is not defined");
-      return;
-    }
-    bool is_format = it->second->kind == K::Format;
-    if (format && !is_format) err(p, "statement " + std::to_string(label) + " is not a FORMAT");
-    if (!format && is_format) err(p, "cannot jump to FORMAT statement " + std::to_string(label));
-    if (!format && !it->second->executable()) err(p, "statement " + std::to_string(label) + " is not executable");
-  };
+}
 
-  // executable statements and statement functions, in order
-  std::vector<std::pair<int, const Stmt*>> do_stack;
+// A jump's or an I/O statement's statement number: defined, and a FORMAT or not.
+void Analyzer::check_target(int label, SourcePos p, bool format) {
+  auto it = s_->labels.find(label);
+  if (it == s_->labels.end()) {
+    err(p, "statement number " + std::to_string(label) + " is not defined");
+    return;
+  }
+  bool is_format = it->second->kind == K::Format;
+  if (format && !is_format) err(p, "statement " + std::to_string(label) + " is not a FORMAT");
+  if (!format && is_format) err(p, "cannot jump to FORMAT statement " + std::to_string(label));
+  if (!format && !it->second->executable()) err(p, "statement " + std::to_string(label) + " is not executable");
+}
+
+// The executable statements and statement functions, in order.
+void Analyzer::statements() {
   for (const Stmt& cst : ast_.stmts) {
     Stmt& st = const_cast<Stmt&>(cst);
     cur_ = &st;
@@ -380,143 +419,155 @@ std::unique_ptr<Sema> Analyzer::run() {
       Symbol* s = s_->find(st.lhs->name);
       bool array = s && s->array();
       if (!array && !(s && (s->kind == Symbol::Kind::External))) {
-        if (executable_seen_) {
-          err(st.pos, "SYNTAX: " + st.lhs->name +
-                          " is not dimensioned, and statement functions must come before the first "
-                          "executable statement");
-          continue;
-        }
-        st.kind = K::StmtFunc;
-        Symbol* f = get(st.lhs->name, st.lhs->pos);
-        if (f->dummy || f->in_common || f->is_unit_name) {
-          err(st.lhs->pos, st.lhs->name + " cannot be a statement function name");
-          continue;
-        }
-        f->kind = Symbol::Kind::StmtFunc;
-        s_->order.erase(std::remove(s_->order.begin(), s_->order.end(), f), s_->order.end());
-        StmtFunc sf;
-        sf.sym = f;
-        sf.stmt = &st;
-        sf.first_slot = s_->dummy_slots();
-        for (auto& a : st.lhs->args) {
-          if (a->kind != Expr::Kind::Ref || a->has_args) {
-            err(a->pos, "a statement function's arguments are simple names");
-            continue;
-          }
-          sf.dummies.push_back(a->name);
-          sf.dummy_types.push_back(implicit_type(a->name));
-        }
-        s_->stmt_funcs.push_back(sf);
-        sf_ = &s_->stmt_funcs.back();
-        expr(*st.rhs);
-        sf_ = nullptr;
+        statement_function(st);
         continue;
       }
     }
     if (st.executable()) executable_seen_ = true;
-    switch (st.kind) {
-      case K::Assign:
-        expr(*st.lhs);
-        expr(*st.rhs);
-        if (st.lhs->ref != RK::Scalar && st.lhs->ref != RK::Element)
-          err(st.lhs->pos, "cannot assign to " + st.lhs->name);
-        break;
-      case K::Goto:
-        check_target(st.labels[0], st.label_pos[0], false);
-        break;
-      case K::ComputedGoto:
-      case K::AssignedGoto:
-        expr(*st.rhs);
-        if (st.kind == K::ComputedGoto && st.rhs->type != Type::Int)
-          err(st.rhs->pos, "the computed GO TO index must be an integer variable");
-        for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
-        break;
-      case K::AssignLabel:
-        expr(*st.rhs);
-        check_target(st.labels[0], st.label_pos[0], false);
-        break;
-      case K::ArithIf:
-        expr(*st.rhs);
-        for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
-        break;
-      case K::IfSenseSwitch:
-      case K::IfSenseLight:
-        for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
-        break;
-      case K::Do: {
-        int_operand(*st.do_var, "the DO variable", false);
-        if (st.do_var->sym && st.do_var->sym->dummy)
-          err(st.do_var->pos, "the DO variable cannot be a dummy argument here; copy it to a local");
-        int_operand(*st.m1, "a DO parameter");
-        int_operand(*st.m2, "a DO parameter");
-        if (st.m3) int_operand(*st.m3, "a DO parameter");
-        auto it = s_->labels.find(st.do_end);
-        if (it == s_->labels.end() || it->second <= &st)
-          err(st.label_pos[0], "DO " + std::to_string(st.do_end) + ": statement " + std::to_string(st.do_end) +
-                                   " does not follow the DO");
-        else if (!it->second->executable() || it->second->kind == K::Do)
-          err(st.label_pos[0], "DO " + std::to_string(st.do_end) + " must end on an executable statement");
-        else
-          do_stack.push_back({st.do_end, &st});
-        break;
-      }
-      case K::Io: {
-        bool input = st.io == IoKind::Read || st.io == IoKind::Accept || st.io == IoKind::AcceptTape ||
-                     st.io == IoKind::ReadInputTape || st.io == IoKind::ReadTape;
-        if (st.rhs) {
-          expr(*st.rhs);
-          if (st.rhs->type != Type::Int) err(st.rhs->pos, "the tape unit must be an integer");
-        }
-        if (st.format_label) check_target(st.format_label, st.format_pos, true);
-        io_items(st.items, input);
-        break;
-      }
-      case K::Rewind:
-      case K::Backspace:
-      case K::EndFile:
+    statement(st);
+    close_do_ranges(st);
+  }
+}
+
+// F(A,B) = expression, before the first executable statement.
+void Analyzer::statement_function(Stmt& st) {
+  if (executable_seen_) {
+    err(st.pos, "SYNTAX: " + st.lhs->name +
+                    " is not dimensioned, and statement functions must come before the first "
+                    "executable statement");
+    return;
+  }
+  st.kind = K::StmtFunc;
+  Symbol* f = get(st.lhs->name, st.lhs->pos);
+  if (f->dummy || f->in_common || f->is_unit_name) {
+    err(st.lhs->pos, st.lhs->name + " cannot be a statement function name");
+    return;
+  }
+  f->kind = Symbol::Kind::StmtFunc;
+  s_->order.erase(std::remove(s_->order.begin(), s_->order.end(), f), s_->order.end());
+  StmtFunc sf;
+  sf.sym = f;
+  sf.stmt = &st;
+  sf.first_slot = s_->dummy_slots();
+  for (auto& a : st.lhs->args) {
+    if (a->kind != Expr::Kind::Ref || a->has_args) {
+      err(a->pos, "a statement function's arguments are simple names");
+      continue;
+    }
+    sf.dummies.push_back(a->name);
+    sf.dummy_types.push_back(implicit_type(a->name));
+  }
+  s_->stmt_funcs.push_back(sf);
+  sf_ = &s_->stmt_funcs.back();
+  expr(*st.rhs);
+  sf_ = nullptr;
+}
+
+// One executable statement: its expressions resolved, its targets checked.
+void Analyzer::statement(Stmt& st) {
+  switch (st.kind) {
+    case K::Assign:
+      expr(*st.lhs);
+      expr(*st.rhs);
+      if (st.lhs->ref != RK::Scalar && st.lhs->ref != RK::Element)
+        err(st.lhs->pos, "cannot assign to " + st.lhs->name);
+      break;
+    case K::Goto:
+      check_target(st.labels[0], st.label_pos[0], false);
+      break;
+    case K::ComputedGoto:
+    case K::AssignedGoto:
+      expr(*st.rhs);
+      if (st.kind == K::ComputedGoto && st.rhs->type != Type::Int)
+        err(st.rhs->pos, "the computed GO TO index must be an integer variable");
+      for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
+      break;
+    case K::AssignLabel:
+      expr(*st.rhs);
+      check_target(st.labels[0], st.label_pos[0], false);
+      break;
+    case K::ArithIf:
+      expr(*st.rhs);
+      for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
+      break;
+    case K::IfSenseSwitch:
+    case K::IfSenseLight:
+      for (std::size_t i = 0; i < st.labels.size(); ++i) check_target(st.labels[i], st.label_pos[i], false);
+      break;
+    case K::Do: {
+      int_operand(*st.do_var, "the DO variable", false);
+      if (st.do_var->sym && st.do_var->sym->dummy)
+        err(st.do_var->pos, "the DO variable cannot be a dummy argument here; copy it to a local");
+      int_operand(*st.m1, "a DO parameter");
+      int_operand(*st.m2, "a DO parameter");
+      if (st.m3) int_operand(*st.m3, "a DO parameter");
+      auto it = s_->labels.find(st.do_end);
+      if (it == s_->labels.end() || it->second <= &st)
+        err(st.label_pos[0], "DO " + std::to_string(st.do_end) + ": statement " + std::to_string(st.do_end) +
+                                 " does not follow the DO");
+      else if (!it->second->executable() || it->second->kind == K::Do)
+        err(st.label_pos[0], "DO " + std::to_string(st.do_end) + " must end on an executable statement");
+      else
+        do_stack_.push_back({st.do_end, &st});
+      break;
+    }
+    case K::Io: {
+      bool input = st.io == IoKind::Read || st.io == IoKind::Accept || st.io == IoKind::AcceptTape ||
+                   st.io == IoKind::ReadInputTape || st.io == IoKind::ReadTape;
+      if (st.rhs) {
         expr(*st.rhs);
         if (st.rhs->type != Type::Int) err(st.rhs->pos, "the tape unit must be an integer");
-        break;
-      case K::Call: {
-        Symbol* s = get(st.name, st.name_pos);
-        if (s->kind == Symbol::Kind::Variable && (s->array() || s->in_common || s->dummy || s->is_unit_name ||
-                                                   s->first_use != uses_))
-          err(st.name_pos, st.name + " is a variable, not a subroutine");
-        else if (s->kind == Symbol::Kind::StmtFunc)
-          err(st.name_pos, st.name + " is a statement function; use it in an expression");
-        else {
-          make_external(s, st.name_pos);
-          s->called = true;
-        }
-        for (auto& a : st.args) expr(*a, true);
-        break;
       }
-      case K::Return:
-        if (ast_.kind == UnitAst::Kind::Main) err(st.pos, "RETURN in a main program");
-        break;
-      default: break;
+      if (st.format_label) check_target(st.format_label, st.format_pos, true);
+      io_items(st.items, input);
+      break;
     }
-    // DO ranges closing on this statement (innermost first)
-    if (st.label) {
-      while (!do_stack.empty() && do_stack.back().first == st.label) do_stack.pop_back();
-      for (const auto& [end, dost] : do_stack)
-        if (end == st.label)
-          err(dost->label_pos[0], "DO ranges overlap: the DO ending at " + std::to_string(end) +
-                                      " contains an unfinished inner DO");
+    case K::Rewind:
+    case K::Backspace:
+    case K::EndFile:
+      expr(*st.rhs);
+      if (st.rhs->type != Type::Int) err(st.rhs->pos, "the tape unit must be an integer");
+      break;
+    case K::Call: {
+      Symbol* s = get(st.name, st.name_pos);
+      if (s->kind == Symbol::Kind::Variable && (s->array() || s->in_common || s->dummy || s->is_unit_name ||
+                                                 s->first_use != uses_))
+        err(st.name_pos, st.name + " is a variable, not a subroutine");
+      else if (s->kind == Symbol::Kind::StmtFunc)
+        err(st.name_pos, st.name + " is a statement function; use it in an expression");
+      else {
+        make_external(s, st.name_pos);
+        s->called = true;
+      }
+      for (auto& a : st.args) expr(*a, true);
+      break;
     }
+    case K::Return:
+      if (ast_.kind == UnitAst::Kind::Main) err(st.pos, "RETURN in a main program");
+      break;
+    default: break;
   }
-  cur_ = nullptr;
-  if (ast_.kind == UnitAst::Kind::Function) {
-    Symbol* self = s_->find(ast_.name);
-    bool assigned = false;
-    std::function<void(const Stmt&)> chk = [&](const Stmt& st) {
-      if (st.kind == K::Assign && st.lhs->sym == self) assigned = true;
-    };
-    for (const Stmt& st : ast_.stmts) chk(st);
-    if (!assigned && !ast_.stmts.empty())
-      d_.error(ast_.stmts[0].name_pos, "FUNCTION " + ast_.name + " never assigns its value", ast_.stmts[0].card);
-  }
-  return std::move(s_);
+}
+
+// DO ranges closing on this statement (innermost first); one left open inside overlaps.
+void Analyzer::close_do_ranges(const Stmt& st) {
+  if (!st.label) return;
+  while (!do_stack_.empty() && do_stack_.back().first == st.label) do_stack_.pop_back();
+  for (const auto& [end, dost] : do_stack_)
+    if (end == st.label)
+      err(dost->label_pos[0], "DO ranges overlap: the DO ending at " + std::to_string(end) +
+                                  " contains an unfinished inner DO");
+}
+
+// FUNCTION F: F is assigned somewhere.
+void Analyzer::function_value() {
+  if (ast_.kind != UnitAst::Kind::Function) return;
+  Symbol* self = s_->find(ast_.name);
+  bool assigned = false;
+  for (const Stmt& st : ast_.stmts)
+    if (st.kind == K::Assign && st.lhs->sym == self) assigned = true;
+  if (!assigned && !ast_.stmts.empty())
+    d_.error(ast_.stmts[0].name_pos, "FUNCTION " + ast_.name + " never assigns its value", ast_.stmts[0].card);
 }
 
 }  // namespace
@@ -526,17 +577,17 @@ std::unique_ptr<Sema> analyze(const UnitAst& ast, Diagnostics& diags) {
   return a.run();
 }
 
-Layout layout(const Sema& sema, int temp_words) {
+Layout layout(const Sema& sema, int scratch_words, const std::vector<const Symbol*>* scalar_order) {
   Layout l;
   l.tv = static_cast<int>(sema.externals.size());
-  l.temps = temp_words;
-  int at = l.tv + temp_words;
+  l.slots = l.tv;
+  int at = l.tv;
   for (const Symbol* d : sema.dummies) {
     l.addr[d] = at;
     at += 2;
   }
-  at += 2 * (sema.dummy_slots() - static_cast<int>(sema.dummies.size()));
-  l.slots = l.tv + temp_words;
+  l.temps = at;
+  at += scratch_words;
   auto local = [](const Symbol* s) {
     return s->kind == Symbol::Kind::Variable && !s->dummy && !s->in_common;
   };
@@ -560,64 +611,76 @@ Layout layout(const Sema& sema, int temp_words) {
     at += hi - lo;
   };
   l.arrays = at;
+  // what EQUIVALENCE names first, in its order (their classes whole), then the arrays
+  for (const Stmt& st : sema.ast->stmts)
+    if (st.kind == Stmt::Kind::Equivalence)
+      for (const auto& g : st.groups)
+        for (const auto& e : g)
+          if (const Symbol* s = sema.find(e->name); s && local(s)) place(s);
   for (const Symbol* s : sema.order)
     if (local(s) && s->array()) place(s);
+  const std::vector<Symbol*>& first_use = sema.order;
+  std::vector<const Symbol*> order(first_use.begin(), first_use.end());
+  if (scalar_order) order = *scalar_order;
   l.ints = at;
-  for (const Symbol* s : sema.order)
+  for (const Symbol* s : order)
     if (local(s) && !s->array() && s->type == Type::Int) place(s);
   l.reals = at;
-  for (const Symbol* s : sema.order)
+  for (const Symbol* s : order)
     if (local(s) && !s->array() && s->type == Type::Real) place(s);
+  for (const Symbol* s : sema.order)  // names no code mentions
+    if (local(s) && !s->array()) place(s);
   l.size = at;
   return l;
 }
 
 namespace {
-std::string oct5(std::uint32_t v) {
-  char b[16];
-  std::snprintf(b, sizeof b, "%05o", v & 077777);
-  return b;
-}
+std::string oct5(std::uint32_t v) { return octal(v & 077777, 5); }
 std::string pad8(const std::string& s) { return s.size() >= 8 ? s : s + std::string(8 - s.size(), ' '); }
-void table(std::string& out, const std::vector<std::string>& entries) {
-  // four entries a line, two blanks apart, as the original typed them (goldens S1, S4)
-  for (std::size_t i = 0; i < entries.size(); i += 4) {
+void table(std::string& out, const std::vector<std::string>& entries, std::size_t per_line) {
+  // `per_line` entries a line, two blanks apart, as the original typed them (goldens S1, S4)
+  for (std::size_t i = 0; i < entries.size(); i += per_line) {
     std::string line;
-    for (std::size_t j = i; j < entries.size() && j < i + 4; ++j) line += "  " + entries[j];
+    for (std::size_t j = i; j < entries.size() && j < i + per_line; ++j) line += "  " + entries[j];
     out += line + "\n";
   }
 }
 }  // namespace
 
-std::string allocation_listing(const Sema& sema, const Layout& l) {
+std::vector<const Symbol*> program_allocation_order(const Sema& sema) {
+  std::vector<const Symbol*> out;
+  auto listed = [](const Symbol* s) { return s->kind == Symbol::Kind::Variable && !s->in_common; };
+  for (const Symbol* s : sema.order)
+    if (listed(s) && s->array()) out.push_back(s);
+  for (const Symbol* s : sema.order)
+    if (listed(s) && !s->array() && s->type == Type::Int) out.push_back(s);
+  for (const Symbol* s : sema.order)
+    if (listed(s) && !s->array() && s->type == Type::Real) out.push_back(s);
+  return out;
+}
+
+std::string allocation_listing(const Sema& sema, const Layout& l, const std::vector<const Symbol*>& program) {
   std::string out;
   if (!sema.common_listing.empty()) {
     std::vector<std::string> e;
     for (const Symbol* s : sema.common_listing) e.push_back(oct5(s->common_addr) + " " + pad8(s->name));
     out += "COMMON ALLOCATION\n\n";
-    table(out, e);
+    table(out, e, 4);
     out += "\n\n";
   }
   out += "PROGRAM ALLOCATION\n\n";
   std::vector<std::string> e;
-  auto entry = [&](const Symbol* s) {
+  for (const Symbol* s : program) {
     if (s->dummy) e.push_back("DUMMY " + pad8(s->name));
     else e.push_back(oct5(static_cast<std::uint32_t>(l.addr.at(s))) + " " + pad8(s->name));
-  };
-  auto listed = [](const Symbol* s) { return s->kind == Symbol::Kind::Variable && !s->in_common; };
-  for (const Symbol* s : sema.order)
-    if (listed(s) && s->array()) entry(s);
-  for (const Symbol* s : sema.order)
-    if (listed(s) && !s->array() && s->type == Type::Int) entry(s);
-  for (const Symbol* s : sema.order)
-    if (listed(s) && !s->array() && s->type == Type::Real) entry(s);
-  table(out, e);
+  }
+  table(out, e, 4);
   out += "\n";
   if (!sema.externals.empty()) {
     out += "SUBPROGRAMS REQUIRED\n\n";
     std::vector<std::string> x;
     for (const Symbol* s : sema.externals) x.push_back(pad8(s->name));
-    table(out, x);
+    table(out, x, 6);  // six names a line (golden S4, the memo's main program)
     out += "\n";
   }
   out += "THE END\n";

@@ -16,6 +16,6 @@ function(sds_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()
 
-foreach(dir emulator io loader fortran model listings web tools install)
+foreach(dir emulator io loader fortran toolchain model listings web tools install)
   add_subdirectory(${dir})
 endforeach()

@@ -24,3 +24,13 @@ sds_add_test(test_fortran_go
 sds_add_test(test_original
   SOURCES original_test.cpp
   LIBS sds_float39 sds_fortran sds_loader sds_machine)
+
+# Our compiler against the original Digitek compiler and loader on the emulated 920
+# (toolchain/compare.h): decks, tables and loaded words (skipped without ../shared).
+sds_add_test(test_fortran_digitek_diff
+  SOURCES digitek_diff_test.cpp
+  LIBS sds_toolchain)
+# >= 200 random programs a run through both compilers (program_generator.h).
+sds_add_test(test_fortran_digitek_generated
+  SOURCES digitek_generated_test.cpp program_generator.cpp
+  LIBS sds_toolchain)

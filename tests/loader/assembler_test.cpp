@@ -108,6 +108,24 @@ TEST(Assembler, PopdDefinesProgrammedOperators) {
   EXPECT_EQ(disassemble(w[0]), "POP 31,200,2");
 }
 
+TEST(Assembler, RelocatableDataKeepsTheBitsAboveTheAddress) {
+  // a compiled unit's link word: its kind in the top bits, the next unit's origin
+  auto u = must_assemble(
+      "         IDENT  T\n"
+      "         REF    EXT\n"
+      "ORG      DATA   04000000+END,02000000+END,END-1,EXT+1,010000000+EXT\n"
+      "END      EQU    *\n"
+      "         END\n");
+  auto w = rel_words(u);
+  ASSERT_EQ(w.size(), 5u);
+  EXPECT_EQ(w[0], 04000005u);
+  EXPECT_EQ(w[1], 02000005u);
+  EXPECT_EQ(w[2], 4u);  // a negative offset is the field alone
+  EXPECT_EQ(w[3], 1u);
+  EXPECT_EQ(w[4], 010000000u);
+  EXPECT_EQ(u.words[4].reloc, Reloc::External);
+}
+
 TEST(Assembler, CommonDefRefAndExternalOffsets) {
   auto u = must_assemble(
       "         IDENT  MAIN\n"
@@ -235,8 +253,8 @@ TEST_P(AssemblerErrors, AreLocatedAndStopTheObject) {
   EXPECT_FALSE(r.ok());
   ASSERT_FALSE(r.diagnostics.empty()) << c.source;
   const Diagnostic& d = r.diagnostics.front();
-  EXPECT_EQ(d.line, c.line) << r.errors();
-  EXPECT_EQ(d.col, c.col) << r.errors();
+  EXPECT_EQ(d.pos.line, c.line) << r.errors();
+  EXPECT_EQ(d.pos.col, c.col) << r.errors();
   EXPECT_NE(d.message.find(c.message), std::string::npos) << r.errors();
   EXPECT_EQ(d.str().rfind("bad.s:" + std::to_string(c.line) + ":" + std::to_string(c.col) + ": ", 0), 0u);
 }
@@ -289,10 +307,10 @@ TEST(Assembler, ReportsEveryErrorOfAUnitWithCaret) {
   auto r = assemble("A LDA B\n FROB\nA DATA 1\n LDA 5,7\n END\n", "many.s");
   EXPECT_FALSE(r.ok());
   ASSERT_EQ(r.diagnostics.size(), 4u) << r.errors();
-  EXPECT_EQ(r.diagnostics[0].line, 1);
-  EXPECT_EQ(r.diagnostics[1].line, 2);
-  EXPECT_EQ(r.diagnostics[2].line, 3);
-  EXPECT_EQ(r.diagnostics[3].line, 4);
+  EXPECT_EQ(r.diagnostics[0].pos.line, 1);
+  EXPECT_EQ(r.diagnostics[1].pos.line, 2);
+  EXPECT_EQ(r.diagnostics[2].pos.line, 3);
+  EXPECT_EQ(r.diagnostics[3].pos.line, 4);
   EXPECT_EQ(r.diagnostics[0].str(), "many.s:1:7: undefined symbol B\nA LDA B\n      ^\n");
 }
 
