@@ -3,7 +3,7 @@ project(sds920 VERSION 0.1 LANGUAGES CXX)
 
 # One executable (sds920) with subcommands. The CMake targets are the layers
 # (docs/ARCHITECTURE.md); each depends only on the ones below it:
-#   sds_cpu <- sds_devices <- sds_machine;  sds_cpu <- sds_loader, sds_fortran;
+#   sds_cpu <- sds_devices <- sds_machine;  sds_cpu <- sds_loader, sds_float39 <- sds_fortran;
 #   sds_render (Cairo) <- sds_pictures (with sds_devices);
 #   sds_fortran + sds_loader + sds_machine <- sds_toolchain;  sds_float39 + sds_render <- sds_model;
 #   sds_toolchain + sds_model + sds_pictures <- sds_listings <- sds920.

@@ -10,8 +10,10 @@ target_link_libraries(sds_float39 PUBLIC sds_cpu PRIVATE sds_warnings)
 # codegen, compiler driver) and runtime_abi.h, the interface shared with
 # fortran/runtime/*.s. Files are globbed so that a new phase or helper joins without
 # editing this file; it knows the machine through the ISA table (sds_cpu) only, and the
-# object formats it punches (the Digitek deck, the 920's card code) through sds_loader.
+# object formats it punches (the Digitek deck, the 920's card code) through sds_loader,
+# and converts REAL constants as the original compiler does through sds_float39
+# (compiler_real, shared with the native model's constants).
 file(GLOB SDS_FORTRAN_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.h *.cpp)
 list(REMOVE_ITEM SDS_FORTRAN_FILES float39.h float39.cpp)
 add_library(sds_fortran ${SDS_FORTRAN_FILES})
-target_link_libraries(sds_fortran PUBLIC sds_loader PRIVATE sds_warnings)
+target_link_libraries(sds_fortran PUBLIC sds_loader sds_float39 PRIVATE sds_warnings)

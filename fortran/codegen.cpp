@@ -17,6 +17,7 @@
 #include "emulator/arith.h"
 #include "emulator/isa.h"
 #include "emulator/text.h"
+#include "fortran/float39.h"
 #include "fortran/runtime_abi.h"
 #include "loader/charset.h"
 
@@ -37,73 +38,11 @@ bool real_words(long double value, std::uint32_t& low, std::uint32_t& high) {
   return true;
 }
 
-// The original compiler's decimal-to-binary conversion, as its code does it (traced on
-// the emulated 920 in the compiler deck, 03147-03303; every one of 1400 sampled constants
-// gives its bits): the digits into a 48-bit integer M (M = 16M x .625 + digit, the digits
-// that would overflow dropped), normalised with X = 47 - shifts; then per decimal place
-// below the point or of a negative exponent M = M x .8 (31463146 31463160, just above
-// 0.1 x 8), X -= 3, per place above M = M x .625 (24000000 00000010), X += 4, each
-// product the 48-bit one of its double-length multiply (three MULs, the low x low one
-// dropped) normalised again; the 39-bit REAL is the top of M with X as the exponent.
-namespace {
-constexpr std::uint64_t kMask48 = (std::uint64_t{1} << 48) - 1;
-std::uint64_t rsh48(std::uint64_t ab, int n) {
-  const bool neg = (ab >> 47) & 1;
-  ab >>= n;
-  if (neg) ab |= (kMask48 << (48 - n)) & kMask48;
-  return ab;
-}
-std::uint64_t mul48(Word nh, Word nl, std::uint64_t m) {
-  auto ab = [](const AB& r) { return (std::uint64_t{r.a} << 24) | r.b; };
-  const Word mh = static_cast<Word>(m >> 24), ml = static_cast<Word>(m & kWordMask);
-  const std::uint64_t p1 = rsh48(ab(multiply(ml >> 1, nh)), 23);
-  const std::uint64_t p2 = rsh48(ab(multiply(nl >> 1, mh)), 23);
-  return (ab(multiply(mh, nh)) + ((p1 + p2) & kMask48)) & kMask48;
-}
-std::uint64_t nod48(std::uint64_t ab, int n, int& x) {
-  for (int k = 0; k < n && !(((ab >> 47) ^ (ab >> 46)) & 1); ++k, --x) ab = (ab << 1) & kMask48;
-  return ab;
-}
-}  // namespace
-
 bool digitek_real(std::string_view text, std::uint32_t& low, std::uint32_t& high) {
-  std::uint64_t m = 0;
-  int places = 0, exponent = 0;
-  bool point = false;
-  std::size_t i = 0;
-  for (; i < text.size() && text[i] != 'E' && text[i] != 'e'; ++i) {
-    if (text[i] == '.') {
-      point = true;
-      continue;
-    }
-    if (text[i] < '0' || text[i] > '9') return false;
-    if (((m >> 24) & 076000000) != 0) continue;  // no room for another digit: dropped
-    m = mul48(024000000, 0, (m << 4) & kMask48);
-    m = (m + static_cast<std::uint64_t>(text[i] - '0')) & kMask48;
-    if (point) ++places;
-  }
-  if (i < text.size()) {
-    const std::string e(text.substr(i + 1));
-    exponent = e.empty() ? 0 : std::stoi(e);
-  }
-  if (m == 0) {
-    low = high = 0;
-    return true;
-  }
-  int x = 057;  // EAX 57
-  m = nod48(m, 060, x);
-  for (int d = exponent - places; d != 0; d += d < 0 ? 1 : -1) {
-    if (d < 0) {
-      m = nod48(mul48(031463146, 031463160, m), 057, x);
-      x -= 3;
-    } else {
-      m = nod48(mul48(024000000, 000000010, m), 057, x);
-      x += 4;
-    }
-  }
-  if (x > 255 || x < -256) return false;
-  high = static_cast<std::uint32_t>(m >> 24);
-  low = (static_cast<std::uint32_t>(m & kWordMask) & ~0777u) | (static_cast<std::uint32_t>(x) & 0777);
+  const std::optional<Real39> r = compiler_real(text);
+  if (!r) return false;
+  low = r->lo();
+  high = r->hi();
   return true;
 }
 

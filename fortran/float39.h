@@ -191,6 +191,14 @@ std::optional<Real39> parse_real(std::string_view text, int implied_decimals = 0
                                  std::string* error = nullptr);
 std::optional<std::int32_t> parse_int(std::string_view text, std::string* error = nullptr);
 
+// A REAL constant as written in a FORTRAN statement ("1.E-5", ".25E+2", "386.4", "12"),
+// unsigned, as the original Digitek compiler converts it (its own algorithm, not
+// 236SYS's: usually the truncated value, now and then one unit of bit 39 above it, e.g.
+// 0.4 is 031463777 031463146 where parse_real gives one unit less). nullopt when out of
+// range or not a number. The compiler (fortran/codegen.cpp) and the native model's
+// constants (model/number39.h) both use it.
+std::optional<Real39> compiler_real(std::string_view text);
+
 // Output conversion as the run-time's FORMAT F, E and I do it (ASCII characters; the
 // run-time types the same characters in SDS code). `error` receives OEXP.
 std::string format_f(Real39 x, int w, int d);

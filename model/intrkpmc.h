@@ -13,8 +13,12 @@
 // Transcription choices (gasifier-notes): all locals are static (they persist between
 // calls, A6); Q needs no initial value because B(1)=0 clears Gill's q; X=X+L*H/2. is
 // FLOAT(L)*H/2. (A7); the velocity formula divides by 22.5 as listed (A8), and
-// U(5)=U(5)+PC/18. is kept. Expressions keep the listing's order of operations so that a
-// 39-bit number type rounds where the SDS did.
+// U(5)=U(5)+PC/18. is kept. Each expression is evaluated in the order the compiled code
+// evaluates it (the original compiler's order, `sds920 fortran listings/intrkpmc.f`:
+// the terms of a sum from the right, a product's parenthesised factor first, a
+// subtraction from a computed term as the negated reverse difference), so that the
+// 39-bit number type rounds where the SDS did; the comment at each gives the listing's
+// form.
 //
 // Known inaccuracies: none against the listing; note that the listing's velocity at the
 // R-K steps is Gill's, and at PMC steps it is formula (4.5) from four steps back.
@@ -52,11 +56,13 @@ class Intrkpmc {
           Z2 = accel();
         }
         for (int I = 1; I <= 2; ++I) {  // 102..104
-          T t = A[J] * (*Z[I] - B[J] * Q[I]);
-          *Y[I] = *Y[I] + h * t;
-          Q[I] = B[J] * Q[I] + k3 * t - D[J] * *Z[I];
+          // T=A(J)*(Z(I)-B(J)*Q(I)) as -(A(J)*(B(J)*Q(I)-Z(I)))
+          T t = -(A[J] * (B[J] * Q[I] - *Z[I]));
+          *Y[I] = h * t + *Y[I];
+          // Q(I)=B(J)*Q(I)+3.*T-D(J)*Z(I) as B(J)*Q(I)+(3.*T-D(J)*Z(I))
+          Q[I] = B[J] * Q[I] + (k3 * t - D[J] * *Z[I]);
         }
-        X = X + T(Ops::lit(static_cast<double>(L))) * h / k2;  // X=X+L*H/2.
+        X = Ops::from_int(L) * h / k2 + X;  // X=X+L*H/2.: FLOAT(L)*H/2.+X
         L = L - 1 < 0 ? -(L - 1) : L - 1;                       // L=IABS(L-1)
       }
       Z1 = Y2;
@@ -68,25 +74,27 @@ class Intrkpmc {
     } else {
       if (M == 4) {  // 200: first PMC step, error term from the unmodified predictor
         X = X + h;
-        T pn = U[4] + U[2] - U[1] + h * h * k125 * (W[4] + k04 * W[3] + W[2]);
+        T pn = predictor(h);
         Y1 = pn;
         W[5] = accel();
-        U[5] = k2 * U[4] - U[3] + h * h * (W[5] + k10 * W[4] + W[3]) / k12;
+        U[5] = corrector(h);
         PC = pn - U[5];
         M = 5;
       } else {  // 201
         X = X + h;
       }
       // 270: predictor (4.1), modifier (4.2), corrector (4.3), error (4.4)
-      T pn = U[4] + U[2] - U[1] + h * h * k125 * (W[4] + k04 * W[3] + W[2]);
-      Y1 = pn - PC * k17 / k18;
+      T pn = predictor(h);
+      Y1 = -(PC * k17 / k18 - pn);  // Y(1)=PN-PC*17./18.
       W[5] = accel();
-      U[5] = k2 * U[4] - U[3] + h * h * (W[5] + k10 * W[4] + W[3]) / k12;
+      U[5] = corrector(h);
       PC = pn - U[5];
-      U[5] = U[5] + PC / k18;
+      U[5] = PC / k18 + U[5];
       Y1 = U[5];
-      // (4.5) velocity, 7th order, from four steps back
-      V[5] = V[1] + h * (k7 * (W[5] + W[1]) + k32 * (W[4] + W[2]) + k12 * W[3]) / k225;
+      // (4.5) velocity, 7th order, from four steps back:
+      // V(5)=V(1)+H*(7.*(W(5)+W(1))+32.*(W(4)+W(2))+12.*W(3))/22.5 as
+      // (7.*(W(5)+W(1))+(32.*(W(4)+W(2))+12.*W(3)))*H/22.5+V(1)
+      V[5] = (k7 * (W[5] + W[1]) + (k32 * (W[4] + W[2]) + k12 * W[3])) * h / k225 + V[1];
       Y2 = V[5];
       W[5] = accel();
       Z2 = W[5];
@@ -102,6 +110,13 @@ class Intrkpmc {
   const T& error_term() const { return PC; }
 
  private:
+  // (4.1) PN=U(4)+U(2)-U(1)+H*H*1.25*(W(4)+0.4*W(3)+W(2)) as
+  // (0.4*W(3)+W(2)+W(4))*1.25*H*H-U(1)+U(2)+U(4)
+  T predictor(const T& h) const { return (k04 * W[3] + W[2] + W[4]) * k125 * h * h - U[1] + U[2] + U[4]; }
+  // (4.3) U(5)=2.*U(4)-U(3)+H*H*(W(5)+10.*W(4)+W(3))/12. as
+  // 2.*U(4)+((10.*W(4)+W(3)+W(5))*H*H/12.-U(3))
+  T corrector(const T& h) const { return k2 * U[4] + ((k10 * W[4] + W[3] + W[5]) * h * h / k12 - U[3]); }
+
   // Gill's coefficients, set by the main program (memo App. B, A(I), B(I), D(I)).
   T A[5] = {T(0), Ops::lit(0.5), Ops::lit(0.292893219), Ops::lit(1.707106781), Ops::lit(.1666666666667)};
   T B[5] = {T(0), Ops::lit(0.), Ops::lit(1.), Ops::lit(1.), Ops::lit(2.)};

@@ -15,7 +15,8 @@
 // Known inaccuracies: for double, x**y is exp(y*log(x)) as the FORTRAN II library
 // routine 230SYS computes it (fortran2.md §3.4), which can differ from std::pow in the
 // last bit; decimal constants are converted by the C++ compiler (round to nearest),
-// whereas the SDS compiler truncates (fortran2.md §3.2).
+// whereas the SDS compiler truncates (fortran2.md §3.2); NumberOps<Real39>
+// (number39.h) converts them as the original compiler does.
 #pragma once
 
 #include <cmath>
@@ -34,6 +35,8 @@ template <class T>
 struct NumberOps {
   static T lit(double x) { return T(x); }             // a FORTRAN constant such as 1.13
   static T from_double(double x) { return T(x); }     // data read from a card
+  static T keyed(const std::string& s) { return T(std::stod(s)); }  // a value the operator keys
+  static T from_int(int i) { return T(static_cast<double>(i)); }  // FLOAT(I) (LTF)
   static double to_double(const T& x) { return static_cast<double>(x); }
   // A**B for real A, B: FORTRAN II calls 230SYS = EXP(B*ALOG(A)); A must be > 0.
   static T pow(const T& a, const T& b) { return T(std::exp(static_cast<double>(b) * std::log(static_cast<double>(a)))); }
@@ -49,6 +52,8 @@ template <>
 struct NumberOps<double> {
   static double lit(double x) { return x; }
   static double from_double(double x) { return x; }
+  static double keyed(const std::string& s) { return std::stod(s); }
+  static double from_int(int i) { return i; }
   static double to_double(double x) { return x; }
   static double pow(double a, double b) { return std::exp(b * std::log(a)); }
   static double sqrt(double a) { return std::sqrt(a); }

@@ -5,14 +5,15 @@
 // Example:
 //   auto r = run_idp_start<sds::fortran::Real39>(appendix_e_deck(), {.typeouts = true});
 //
-// Constants and card data go through the run-time's decimal conversion (parse_real,
-// truncating as 236SYS and the compiler do) of the shortest decimal form of the value,
-// which for the memo's constants is their source text. ** is 230SYS (pow), SQRT, ABS,
-// FIX, F output are the twin's.
+// Constants go through the original compiler's conversion (compiler_real), card data and
+// keyed values through the run-time's (parse_real, 236SYS), each of the shortest decimal
+// form of the value, which for the memo's constants and the Appendix E deck is their
+// text (keyed values are converted from the characters keyed). ** is 230SYS (pow); SQRT,
+// ABS, FIX, FLOAT and the F output are the twin's, as the run-time's.
 //
-// Known inaccuracies: the compiler's constant conversion is taken to equal the
-// run-time's (fortran2.md §3.2 says both truncate); the typeouts use the twin's F
-// output conversion, whose rounding of the 1965 run-time was never observed.
+// Known inaccuracies: a card field whose text is not its shortest form (".30" on a card,
+// "0.3" here) is converted from the shortest form; 236SYS gives the same words for every
+// field of the Appendix E deck.
 #pragma once
 
 #include <cstdio>
@@ -27,12 +28,26 @@ struct NumberOps<sds::fortran::Real39> {
   using R = sds::fortran::Real39;
   static R decimal(double x) {
     char buf[40];
-    std::snprintf(buf, sizeof buf, "%.15g", x);
+    std::snprintf(buf, sizeof buf, "%.15G", x);
     auto r = sds::fortran::parse_real(buf);
     return r ? *r : R(x);
   }
-  static R lit(double x) { return decimal(x); }
+  // A constant of the listing as the original compiler converts it (compiler_real) from
+  // its shortest decimal form, which for the memo's constants is their source text.
+  static R lit(double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.15G", x < 0 ? -x : x);
+    auto r = sds::fortran::compiler_real(buf);
+    if (!r) return R(x);
+    return x < 0 ? -*r : *r;
+  }
   static R from_double(double x) { return decimal(x); }
+  // What ACCEPT 605 (F12.6) makes of the keyed characters: 236SYS's conversion.
+  static R keyed(const std::string& s) {
+    auto r = sds::fortran::parse_real(s, 6);
+    return r ? *r : decimal(std::stod(s));
+  }
+  static R from_int(int i) { return sds::fortran::float_int(i); }
   static double to_double(const R& x) { return static_cast<double>(x); }
   static R pow(const R& a, const R& b) { return sds::fortran::pow(a, b); }
   static R sqrt(const R& a) { return sds::fortran::sqrt(a); }

@@ -296,7 +296,8 @@ class Program {
         PDM = PDMAX();
         Y00() = Y0() + (F * XK5 / PDM);
       } else {  // 1845
-        F2 = PDMAX() * Y0() * (Ops::lit(1.) - PD1 / PDMAX()) / (G3() * XK5);
+        // F2=PDMAX*Y0*(1.-PD1/PDMAX)/(G3*XK5) as -((PD1/PDMAX-1.)*Y0*PDMAX/(G3*XK5))
+        F2 = -((PD1 / PDMAX() - Ops::lit(1.)) * Y0() * PDMAX() / (G3() * XK5));
         if (F - F2 < T(0)) {  // 186: constant-volume combustion only
           PDM = PD1 + (F * G3() * XK5 / Y0());
         } else if (F - F2 == T(0)) {  // 187
@@ -317,13 +318,16 @@ class Program {
     for (;;) {  // 1891
       if (PMEAN - Ops::lit(30.) < T(0)) {  // 1892: non-choked nozzle polynomial, eq. 3.6
         DP = PMEAN - PATM();
-        WMEAN = (Ops::lit(.000171938) +
-                 DP * (Ops::lit(.917949) - DP * (Ops::lit(.076107) - Ops::lit(.002597) * DP))) /
-                sq(TNEW);
+        // (.000171938+DP*(.917949-DP*(.076107-.002597*DP)))/SQRT(TNEW) as
+        // (((.002597*DP-.076107)*DP+.917949)*DP+.000171938)/SQRT(TNEW), SQRT first
+        const T root = sq(TNEW);
+        WMEAN = (((Ops::lit(.002597) * DP - Ops::lit(.076107)) * DP + Ops::lit(.917949)) * DP +
+                 Ops::lit(.000171938)) /
+                root;
       } else {  // 1893: choked, eq. 3.5
         WMEAN = Ops::lit(.1575) * PMEAN / sq(TNEW);
       }
-      XM = XMNEW - WMEAN * PERIOD;  // 1894
+      XM = -(WMEAN * PERIOD - XMNEW);  // 1894: XM=XMNEW-WMEAN*PERIOD
       P = XM * TNEW * k1152 * k12 / VREC;
       if (Ops::abs(P - PMEAN) - Ops::lit(.1) <= T(0)) break;
       PDIF = PMEAN - P;  // 1895
@@ -337,7 +341,10 @@ class Program {
     XMOLD = XM;
     TOLD = TNEW;
     // 1898 (inside the SW2 branch in 1965, A20): eq. 3.7 and 3.8
-    GHP = XK4 * WMEAN * TNEW * (Ops::lit(1.) - pw(PATM() / PDEL(), Ops::lit(1.) - (Ops::lit(1.) / G3()), "1898 (GHP)"));
+    // GHP=XK4*WMEAN*TNEW*(1.-(PATM/PDEL)**(1.-(1./G3))) as
+    // -(((PATM/PDEL)**(-(1./G3-1.))-1.)*TNEW*WMEAN*XK4)
+    GHP = -((pw(PATM() / PDEL(), -(Ops::lit(1.) / G3() - Ops::lit(1.)), "1898 (GHP)") - Ops::lit(1.)) * TNEW * WMEAN *
+            XK4);
     SFC = Ops::div(F1() * Ops::lit(.0036), PERIOD * GHP);
     if (sw[2] && tw.enabled) {
       tw.type({"2/" + f(PD1, 10, 4) + f(PDM, 10, 4) + f(PB1, 10, 4) + f(Y0(), 10, 4) + f(Y00(), 10, 4) +
@@ -480,16 +487,19 @@ class Program {
       case 2: PD() = D0() * pw(YD(), -G2(), "ACCEL 22"); break;
       case 3: PD() = PDMAX(); break;
       case 4: PD() = D0() * pw(YD(), -G3(), "ACCEL 24"); break;
-      default: PD() = PDO1() - (PDO1() - PDEL()) * (Y1() - YEXH()) * Ops::lit(2.); break;
+      // PD=PD01-(PD01-PDEL)*(Y(1)-YEXH)*2. as -((Y(1)-YEXH)*2.*(PD01-PDEL)-PD01)
+      default: PD() = -((Y1() - YEXH()) * Ops::lit(2.) * (PDO1() - PDEL()) - PDO1()); break;
     }
     return fmath1(PD());
   }
 
   // FMATH1(PD): eq. 4.6 with the arguments DMATH1 was given (PD,AD,PB,AB,PC,AC,PNB,
-  // FRICT,Y(2),WK); friction is SIGN(FRICT,Y(2)) (A2).
+  // FRICT,Y(2),WK); friction is SIGN(FRICT,Y(2)) (A2): listings/dmath1.s subtracts FRICT
+  // when Y(2) >= 0 and adds it when Y(2) < 0, ((((PD*AD-PB*AB)-PC*AC)+PNB*(AC-AD))-F)*WK.
   T fmath1(const T& pd) const {
-    T fr = Y2() >= T(0) ? FRICT() : -FRICT();
-    return WK() * (pd * AD - PB() * AB - PC() * AC + PNB * (AC - AD) - fr);
+    const T pbab = PB() * AB, pcac = PC() * AC, pnbt = (AC - AD) * PNB;
+    const T s = pd * AD - pbab - pcac + pnbt;
+    return (Y2() >= T(0) ? s - FRICT() : s + FRICT()) * WK();
   }
 
   const std::vector<CycleRecord>& records() const { return records_; }

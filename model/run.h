@@ -54,7 +54,7 @@ void key_alteration(Program<T>& p, int L, const std::string& keyed) {
   // 310: TYPE 600 (/$L,C(L)$/), ACCEPT 605 (I3,F12.6) — the operator keys "L,value,".
   p.tw.type({"L,C[L]"});
   p.tw.operator_keys(std::to_string(L) + "," + keyed + ",");
-  p.C[static_cast<size_t>(L)] = NumberOps<T>::from_double(std::stod(keyed));
+  p.C[static_cast<size_t>(L)] = NumberOps<T>::keyed(keyed);
 }
 
 template <class T>

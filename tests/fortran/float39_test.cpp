@@ -264,6 +264,22 @@ TEST(Float39, InputConversion) {
   }
 }
 
+// The original compiler's conversion of a constant (the words of `sds920 fortran
+// listings/main.f`, which the Digitek diff tests hold to the original's) is not 236SYS's.
+TEST(Float39, CompilerConstantsAreTheOriginalCompilers) {
+  EXPECT_EQ(octal_words(*compiler_real("0.4")), "31463777 31463146");
+  EXPECT_EQ(octal_words(*compiler_real(".1666666666667")), "25252776 25252525");
+  EXPECT_EQ(octal_words(*parse_real(".1666666666667")), "25243776 25252525");  // 236SYS: lower
+  EXPECT_EQ(octal_words(*compiler_real("725.1699")), "64420012 26522557");  // keyed: 64417012
+  EXPECT_EQ(octal_words(*parse_real("725.1699")), "64417012 26522557");
+  EXPECT_EQ(*compiler_real("386.4"), *compiler_real("3.864E2"));
+  EXPECT_EQ(*compiler_real("1e-05"), *compiler_real(".00001"));
+  EXPECT_EQ(*compiler_real("12"), Real39(12.0));
+  EXPECT_EQ(*compiler_real("0."), Real39(0.0));
+  EXPECT_FALSE(compiler_real("1.2X"));
+  EXPECT_FALSE(compiler_real("1.E99"));
+}
+
 TEST(Float39, TemplateNumberType) {
   auto poly = [](auto x) { return x * x - 2 * x / 4 + 1.5; };
   const Real39 r = poly(Real39(3.0));

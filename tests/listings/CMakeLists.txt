@@ -25,6 +25,12 @@ sds_add_test(test_listings_transcript
   SOURCES transcript_test.cpp
   LIBS sds_listings
   LABELS slow)
+# The native model in the 39-bit arithmetic against the emulated typewriter, line for
+# line: the IDP start and 40 cycles of the ODP start (issue 14 item 3; about 7 s).
+sds_add_test(test_listings_twin
+  SOURCES twin_test.cpp
+  LIBS sds_listings
+  LABELS slow)
 # Where the 920's time goes (reproduce --profile), on the IDP start (about 1 s).
 sds_add_test(test_listings_profile
   SOURCES profile_test.cpp

@@ -142,9 +142,10 @@ TEST(TranscriptWeight, TheCardsW23point7DoesNotGiveTheTypedAcceleration) {
 namespace sds::model {
 namespace {
 TEST(TranscriptFloat39, TheSds39BitArithmeticTypesTheSameDigits) {
-  // The same procedure in the SDS 920's REAL (fortran/float39.h). Every typed digit is
-  // the memo's, except ODP PB: 143.2962 here (double: 143.2963, memo: 143.2960) — A19
-  // still resists; 39-bit truncation moves it one unit towards the memo.
+  // The same procedure in the SDS 920's REAL (fortran/float39.h), evaluated in the compiled
+  // code's order: every line the emulated program types (tests/listings/twin_test.cpp),
+  // so every digit is the memo's except the ODP line's "-0.1078  143.2962" (memo:
+  // "-0.1079 143.2960", NOTES.md A19; double gives -0.1079 143.2963).
   RunOptions o;
   o.typeouts = true;
   auto r = run_idp_start<sds::fortran::Real39>(appendix_e_deck(), o);
@@ -157,8 +158,8 @@ TEST(TranscriptFloat39, TheSds39BitArithmeticTypesTheSameDigits) {
   auto odp = fields(find_line(r.paper, "ODP"));
   ASSERT_EQ(odp.size(), 4u);
   EXPECT_EQ(odp[1], "3.1312");
-  EXPECT_EQ(odp[2], "-0.1079");
-  EXPECT_NEAR(std::stod(odp[3]), 143.2960, 0.0005);
+  EXPECT_EQ(odp[2], "-0.1078");
+  EXPECT_EQ(odp[3], "143.2962");
   EXPECT_EQ(find_line(r.paper, " 1666 RPM"), " 1666 RPM");
   bool d0 = false;
   for (const auto& l : r.paper) d0 = d0 || l == "  725.16990";
