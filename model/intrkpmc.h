@@ -18,11 +18,13 @@
 // the terms of a sum from the right, a product's parenthesised factor first, a
 // subtraction from a computed term as the negated reverse difference), so that the
 // 39-bit number type rounds where the SDS did; the comment at each gives the listing's
-// form.
+// form. The double instantiation keeps the listing's association (kListingOrder).
 //
 // Known inaccuracies: none against the listing; note that the listing's velocity at the
 // R-K steps is Gill's, and at PMC steps it is formula (4.5) from four steps back.
 #pragma once
+
+#include <type_traits>
 
 #include "model/number.h"
 
@@ -32,6 +34,9 @@ template <class T>
 class Intrkpmc {
  public:
   using Ops = NumberOps<T>;
+  // double keeps the listing's association (its published figures, docs/MODEL.md);
+  // where only the sign form differs, both are the same in IEEE arithmetic.
+  static constexpr bool kListingOrder = std::is_same_v<T, double>;
 
   // One call of INTRKPMC. The variables are the caller's COMMON cells (Y(1)=C(8),
   // Y(2)=C(9), Z(1)=C(10), Z(2)=C(11), X=C(7), H=C(26)); accel() is FUNCTION ACCEL,
@@ -60,7 +65,7 @@ class Intrkpmc {
           T t = -(A[J] * (B[J] * Q[I] - *Z[I]));
           *Y[I] = h * t + *Y[I];
           // Q(I)=B(J)*Q(I)+3.*T-D(J)*Z(I) as B(J)*Q(I)+(3.*T-D(J)*Z(I))
-          Q[I] = B[J] * Q[I] + (k3 * t - D[J] * *Z[I]);
+          Q[I] = kListingOrder ? B[J] * Q[I] + k3 * t - D[J] * *Z[I] : B[J] * Q[I] + (k3 * t - D[J] * *Z[I]);
         }
         X = Ops::from_int(L) * h / k2 + X;  // X=X+L*H/2.: FLOAT(L)*H/2.+X
         L = L - 1 < 0 ? -(L - 1) : L - 1;                       // L=IABS(L-1)
@@ -94,7 +99,8 @@ class Intrkpmc {
       // (4.5) velocity, 7th order, from four steps back:
       // V(5)=V(1)+H*(7.*(W(5)+W(1))+32.*(W(4)+W(2))+12.*W(3))/22.5 as
       // (7.*(W(5)+W(1))+(32.*(W(4)+W(2))+12.*W(3)))*H/22.5+V(1)
-      V[5] = (k7 * (W[5] + W[1]) + (k32 * (W[4] + W[2]) + k12 * W[3])) * h / k225 + V[1];
+      V[5] = kListingOrder ? V[1] + h * (k7 * (W[5] + W[1]) + k32 * (W[4] + W[2]) + k12 * W[3]) / k225
+                           : (k7 * (W[5] + W[1]) + (k32 * (W[4] + W[2]) + k12 * W[3])) * h / k225 + V[1];
       Y2 = V[5];
       W[5] = accel();
       Z2 = W[5];
@@ -112,10 +118,16 @@ class Intrkpmc {
  private:
   // (4.1) PN=U(4)+U(2)-U(1)+H*H*1.25*(W(4)+0.4*W(3)+W(2)) as
   // (0.4*W(3)+W(2)+W(4))*1.25*H*H-U(1)+U(2)+U(4)
-  T predictor(const T& h) const { return (k04 * W[3] + W[2] + W[4]) * k125 * h * h - U[1] + U[2] + U[4]; }
+  T predictor(const T& h) const {
+    if (kListingOrder) return U[4] + U[2] - U[1] + h * h * k125 * (W[4] + k04 * W[3] + W[2]);
+    return (k04 * W[3] + W[2] + W[4]) * k125 * h * h - U[1] + U[2] + U[4];
+  }
   // (4.3) U(5)=2.*U(4)-U(3)+H*H*(W(5)+10.*W(4)+W(3))/12. as
   // 2.*U(4)+((10.*W(4)+W(3)+W(5))*H*H/12.-U(3))
-  T corrector(const T& h) const { return k2 * U[4] + ((k10 * W[4] + W[3] + W[5]) * h * h / k12 - U[3]); }
+  T corrector(const T& h) const {
+    if (kListingOrder) return k2 * U[4] - U[3] + h * h * (W[5] + k10 * W[4] + W[3]) / k12;
+    return k2 * U[4] + ((k10 * W[4] + W[3] + W[5]) * h * h / k12 - U[3]);
+  }
 
   // Gill's coefficients, set by the main program (memo App. B, A(I), B(I), D(I)).
   T A[5] = {T(0), Ops::lit(0.5), Ops::lit(0.292893219), Ops::lit(1.707106781), Ops::lit(.1666666666667)};

@@ -29,6 +29,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "model/deck.h"
@@ -62,6 +63,10 @@ template <class T>
 class Program {
  public:
   using Ops = NumberOps<T>;
+  // Each expression is evaluated in the compiled code's order (`sds920 fortran
+  // listings/main.f`, accel.f, and listings/dmath1.s), so that Real39 rounds where the 920
+  // does; double keeps the listing's association where it differs (its published figures).
+  static constexpr bool kListingOrder = std::is_same_v<T, double>;
 
   explicit Program(const Deck& d) { load(d); }
 
@@ -297,7 +302,8 @@ class Program {
         Y00() = Y0() + (F * XK5 / PDM);
       } else {  // 1845
         // F2=PDMAX*Y0*(1.-PD1/PDMAX)/(G3*XK5) as -((PD1/PDMAX-1.)*Y0*PDMAX/(G3*XK5))
-        F2 = -((PD1 / PDMAX() - Ops::lit(1.)) * Y0() * PDMAX() / (G3() * XK5));
+        F2 = kListingOrder ? PDMAX() * Y0() * (Ops::lit(1.) - PD1 / PDMAX()) / (G3() * XK5)
+                           : -((PD1 / PDMAX() - Ops::lit(1.)) * Y0() * PDMAX() / (G3() * XK5));
         if (F - F2 < T(0)) {  // 186: constant-volume combustion only
           PDM = PD1 + (F * G3() * XK5 / Y0());
         } else if (F - F2 == T(0)) {  // 187
@@ -343,8 +349,11 @@ class Program {
     // 1898 (inside the SW2 branch in 1965, A20): eq. 3.7 and 3.8
     // GHP=XK4*WMEAN*TNEW*(1.-(PATM/PDEL)**(1.-(1./G3))) as
     // -(((PATM/PDEL)**(-(1./G3-1.))-1.)*TNEW*WMEAN*XK4)
-    GHP = -((pw(PATM() / PDEL(), -(Ops::lit(1.) / G3() - Ops::lit(1.)), "1898 (GHP)") - Ops::lit(1.)) * TNEW * WMEAN *
-            XK4);
+    if (kListingOrder)
+      GHP = XK4 * WMEAN * TNEW * (Ops::lit(1.) - pw(PATM() / PDEL(), Ops::lit(1.) - (Ops::lit(1.) / G3()), "1898 (GHP)"));
+    else
+      GHP = -((pw(PATM() / PDEL(), -(Ops::lit(1.) / G3() - Ops::lit(1.)), "1898 (GHP)") - Ops::lit(1.)) * TNEW * WMEAN *
+              XK4);
     SFC = Ops::div(F1() * Ops::lit(.0036), PERIOD * GHP);
     if (sw[2] && tw.enabled) {
       tw.type({"2/" + f(PD1, 10, 4) + f(PDM, 10, 4) + f(PB1, 10, 4) + f(Y0(), 10, 4) + f(Y00(), 10, 4) +
@@ -488,7 +497,10 @@ class Program {
       case 3: PD() = PDMAX(); break;
       case 4: PD() = D0() * pw(YD(), -G3(), "ACCEL 24"); break;
       // PD=PD01-(PD01-PDEL)*(Y(1)-YEXH)*2. as -((Y(1)-YEXH)*2.*(PD01-PDEL)-PD01)
-      default: PD() = -((Y1() - YEXH()) * Ops::lit(2.) * (PDO1() - PDEL()) - PDO1()); break;
+      default:
+        PD() = kListingOrder ? PDO1() - (PDO1() - PDEL()) * (Y1() - YEXH()) * Ops::lit(2.)
+                             : -((Y1() - YEXH()) * Ops::lit(2.) * (PDO1() - PDEL()) - PDO1());
+        break;
     }
     return fmath1(PD());
   }
