@@ -2,9 +2,10 @@
 // and docs/DA-CONVERTER.md.
 #include "emulator/io/dac.h"
 
-
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 
 namespace sds::io {
 
@@ -133,8 +134,10 @@ IoStatus DaConverter::pot(Word value, Cycle now) {
   volts_[static_cast<std::size_t>(channel_)] = 10.0 * fr;
   settled_[static_cast<std::size_t>(channel_)] = now + cycles(settle_seconds);
   samples_.push_back({t, channel_, 10.0 * fr, value & kWordMask});
-  if (csv_.is_open())
+  if (csv_.is_open()) {
     csv_ << t << ',' << channel_ << ',' << 10.0 * fr << ',' << octal(value & kWordMask) << '\n';
+    if (!wrote(csv_, csv_path_)) return IoStatus::error(write_error_);
+  }
   if (channel_ == 1) x_latch_ = fr;
   if (channel_ == 2) plotter_.move_to(t, x_latch_, fr);
   last_now_ = now;
@@ -142,12 +145,13 @@ IoStatus DaConverter::pot(Word value, Cycle now) {
 }
 
 bool DaConverter::attach_csv(const std::string& path, std::string& error) {
-  csv_.close();
+  detach_csv();
   csv_.open(path, std::ios::trunc);
   if (!csv_) {
-    error = path + ": cannot create D-A sample file";
+    error = path + ": cannot create D-A sample file (" + std::strerror(errno) + ")";
     return false;
   }
+  csv_path_ = path;
   csv_.precision(9);
   csv_ << "seconds,channel,volts,word\n";
   return true;
@@ -194,51 +198,65 @@ bool DaConverter::attach_scope(const std::string& path, std::string& error) {
   scope_path_ = path;
   return render(&error);
 }
-void DaConverter::detach_csv() { csv_.close(); }
+void DaConverter::detach_csv() {
+  if (!csv_.is_open()) return;
+  csv_.close();
+  wrote(csv_, csv_path_);
+}
 void DaConverter::detach_plot() {
-  render();
+  if (plot_path_.empty()) return;
+  rendered(render_one(true));
   plot_path_.clear();
 }
 void DaConverter::detach_scope() {
-  render();
+  if (scope_path_.empty()) return;
+  rendered(render_one(false));
   scope_path_.clear();
+}
+
+void DaConverter::rendered(const std::string& e) {
+  if (!e.empty() && write_error_.empty()) write_error_ = "DAC: " + e;
+}
+
+// One picture (the plotter's or the oscilloscope's) into its file; "" or the error.
+std::string DaConverter::render_one(bool plot) const {
+  const std::string& path = plot ? plot_path_ : scope_path_;
+  std::string e;
+  const PictureWriter* w = g_picture_writer;
+  if (!w) {
+    pictures_available(path, e);
+    return e;
+  }
+  bool ok = true;
+  if (plot) {
+    Plotter copy = plotter_;
+    copy.complete();  // the pen finishes its travel on paper
+    ok = w->plot(copy.strokes(), path, e);
+  } else if (scope_mode == ScopeMode::XY) {
+    const std::size_t n = samples_.size();
+    ok = w->scope_xy({scope_xy_dots(samples_, scope_from_, n, 4, scope_origin_y),
+                      scope_xy_dots(samples_, scope_from_, n, 5, scope_origin_y)},
+                     scope_origin_y, path, e);
+  } else {
+    const std::vector<DaSample> shown(samples_.begin() + static_cast<std::ptrdiff_t>(scope_from_), samples_.end());
+    ok = w->scope(shown, path, e);
+  }
+  return ok ? std::string() : (e.empty() ? path + ": cannot write picture" : e);
 }
 
 bool DaConverter::render(std::string* error) {
   std::string e;
-  bool ok = true;
-  const PictureWriter* w = g_picture_writer;
-  if (!w) {
-    if ((!plot_path_.empty() || !scope_path_.empty()) && error)
-      pictures_available(plot_path_.empty() ? scope_path_ : plot_path_, *error);
-    return plot_path_.empty() && scope_path_.empty();
-  }
-  if (!plot_path_.empty()) {
-    Plotter copy = plotter_;
-    copy.complete();  // the pen finishes its travel on paper
-    ok = w->plot(copy.strokes(), plot_path_, e) && ok;
-  }
-  if (!scope_path_.empty()) {
-    if (scope_mode == ScopeMode::XY) {
-      const std::size_t n = samples_.size();
-      ok = w->scope_xy({scope_xy_dots(samples_, scope_from_, n, 4, scope_origin_y),
-                        scope_xy_dots(samples_, scope_from_, n, 5, scope_origin_y)},
-                       scope_origin_y, scope_path_, e) &&
-           ok;
-    } else {
-      const std::vector<DaSample> shown(samples_.begin() + static_cast<std::ptrdiff_t>(scope_from_), samples_.end());
-      ok = w->scope(shown, scope_path_, e) && ok;
-    }
-  }
-  if (!ok && error) *error = e;
-  return ok;
+  if (!plot_path_.empty()) e = render_one(true);
+  if (!scope_path_.empty() && e.empty()) e = render_one(false);
+  if (!e.empty() && error) *error = e;
+  return e.empty();
 }
 
 void DaConverter::flush() {
-  if (csv_.is_open()) csv_.flush();
+  if (csv_.is_open()) wrote(csv_.flush(), csv_path_);
   if (!plot_path_.empty() || !scope_path_.empty()) {
     std::string e;
-    if (!render(&e)) notice("DAC: " + e);
+    if (!render(&e)) rendered(e);
   }
 }
 void DaConverter::finish() { flush(); }

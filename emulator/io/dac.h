@@ -119,8 +119,10 @@ class DaConverter final : public Device {
   double x_latch_ = 0;
   Plotter plotter_;
   std::vector<DaSample> samples_;
+  std::string render_one(bool plot) const;
+  void rendered(const std::string& error);  // a picture that failed: the write error
   std::ofstream csv_;
-  std::string plot_path_, scope_path_;
+  std::string csv_path_, plot_path_, scope_path_;
   std::size_t scope_from_ = 0;
   Cycle last_now_ = 0;
 };

@@ -2,6 +2,8 @@
 #include "emulator/io/devices.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <iterator>
 #include <stdexcept>
 
@@ -119,11 +121,15 @@ void Typewriter::reset() {
 void Typewriter::print(const std::string& s) {
   printed_ += s;
   if (printer_) printer_(s);
-  if (transcript_.is_open()) transcript_ << s;
+  if (transcript_.is_open()) {
+    transcript_ << s;
+    wrote(transcript_, transcript_name_);
+  }
   for (auto& f : listeners_) f(s);
 }
 
 IoStatus Typewriter::output(unsigned ch, Cycle at) {
+  if (!write_error_.empty()) return IoStatus::error(write_error_);
   ready_ = at + cycles(char_seconds);
   switch (ch) {
     case kSdsCarriageReturn: print("\r\n"); break;
@@ -167,14 +173,22 @@ bool Typewriter::attach_transcript(const std::string& path, std::string& error) 
   transcript_.close();
   transcript_.open(path, std::ios::binary | std::ios::trunc);
   if (!transcript_) {
-    error = path + ": cannot create typewriter transcript";
+    error = path + ": cannot create typewriter transcript (" + std::strerror(errno) + ")";
     return false;
   }
+  transcript_name_ = path;
   return true;
 }
-void Typewriter::detach_transcript() { transcript_.close(); }
+void Typewriter::detach_transcript() {
+  if (!transcript_.is_open()) return;
+  transcript_.close();
+  wrote(transcript_, transcript_name_);
+}
 void Typewriter::flush() {
-  if (transcript_.is_open()) transcript_.flush();
+  if (transcript_.is_open()) wrote(transcript_.flush(), transcript_name_);
+}
+void Typewriter::output_failed(const std::string& what) {
+  if (write_error_.empty()) write_error_ = "TTY: " + what;
 }
 
 // ---- paper-tape reader -----------------------------------------------------------------
@@ -285,20 +299,28 @@ bool PaperTapePunch::attach(const std::string& path, std::string& error) {
   out_.close();
   out_.open(path, std::ios::binary | std::ios::trunc);
   if (!out_) {
-    error = path + ": cannot create paper tape";
+    error = path + ": cannot create paper tape (" + std::strerror(errno) + ")";
     return false;
   }
   name_ = path;
   frames_ = 0;
   return true;
 }
-void PaperTapePunch::detach() { out_.close(); }
+void PaperTapePunch::detach() {
+  if (!out_.is_open()) return;
+  out_.close();
+  wrote(out_, name_);
+}
+void PaperTapePunch::flush() {
+  if (out_.is_open()) wrote(out_.flush(), name_);
+}
 
 IoStatus PaperTapePunch::connect(unsigned, Word inst, Cycle now) {
   if (!attached()) return IoStatus::error("PTP: no tape in the punch (not attached)");
   ready_ = std::max(ready_, now);
   if (!(inst & 02000)) {  // leader: 12 blank frames (SIMH ptp_svc)
     for (int i = 0; i < 12; ++i) out_.put(0);
+    if (!wrote(out_, name_)) return IoStatus::error(write_error_);
     frames_ += 12;
     ready_ += 12 * cycles(frame_seconds);
   }
@@ -308,6 +330,7 @@ IoStatus PaperTapePunch::connect(unsigned, Word inst, Cycle now) {
 IoStatus PaperTapePunch::output(unsigned ch, Cycle at) {
   if (!attached()) return IoStatus::error("PTP: no tape in the punch (not attached)");
   out_.put(static_cast<char>(odd_parity(ch)));
+  if (!wrote(out_, name_)) return IoStatus::error(write_error_);
   ++frames_;
   ready_ = at + cycles(frame_seconds);
   return IoStatus::done();
@@ -460,7 +483,7 @@ bool CardPunch::attach(const std::string& path, std::string& error) {
   out_.close();
   out_.open(path, std::ios::binary | std::ios::trunc);
   if (!out_) {
-    error = path + ": cannot create card punch file";
+    error = path + ": cannot create card punch file (" + std::strerror(errno) + ")";
     return false;
   }
   name_ = path;
@@ -474,6 +497,7 @@ void CardPunch::punch() {
   std::vector<std::uint8_t> b = cards_to_cbn({buf_});
   out_.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
   out_.flush();
+  wrote(out_, name_);
   ++cards_;
   in_punch_ = false;
   rows_ = 0;
@@ -485,8 +509,13 @@ void CardPunch::finish() {
 }
 
 void CardPunch::detach() {
+  if (!out_.is_open()) return;
   finish();
   out_.close();
+  wrote(out_, name_);
+}
+void CardPunch::flush() {
+  if (out_.is_open()) wrote(out_.flush(), name_);
 }
 
 std::string CardPunch::describe() const {
@@ -501,6 +530,7 @@ std::string CardPunch::describe() const {
 // each time and the 12th disconnect punches it (SIMH sds_cp.c).
 IoStatus CardPunch::connect(unsigned, Word inst, Cycle now) {
   if (!attached()) return IoStatus::error("CP: no blank cards (punch not attached)");
+  if (!write_error_.empty()) return IoStatus::error(write_error_);
   binary_ = (inst & 01000) != 0;
   if (!in_punch_) buf_ = Card{};
   in_punch_ = true;
@@ -510,6 +540,7 @@ IoStatus CardPunch::connect(unsigned, Word inst, Cycle now) {
 }
 
 void CardPunch::disconnect(Cycle) {
+  if (!write_error_.empty()) return;
   if (!in_punch_) return;
   if (++rows_ >= 12) punch();
 }
@@ -538,20 +569,36 @@ IoStatus CardPunch::output(unsigned ch, Cycle at) {
 // ---- line printer ------------------------------------------------------------------
 
 bool LinePrinter::attach(const std::string& path, std::string& error) {
-  out_.close();
+  detach();
   out_.open(path, std::ios::binary | std::ios::trunc);
   if (!out_) {
-    error = path + ": cannot create printer file";
+    error = path + ": cannot create printer file (" + std::strerror(errno) + ")";
     return false;
   }
+  sink_ = &out_;
   name_ = path;
   lines_ = 0;
   error_ = false;
   return true;
 }
+void LinePrinter::attach_stream(std::ostream& out, const std::string& name) {
+  detach();
+  sink_ = &out;
+  name_ = name;
+  lines_ = 0;
+  error_ = false;
+}
 void LinePrinter::detach() {
+  if (!sink_) return;
   flush();
-  out_.close();
+  if (sink_ == &out_) {
+    out_.close();
+    wrote(out_, name_);
+  }
+  sink_ = nullptr;
+}
+void LinePrinter::flush() {
+  if (sink_) wrote(sink_->flush(), name_);
 }
 
 IoStatus LinePrinter::connect(unsigned, Word, Cycle now) {
@@ -559,6 +606,7 @@ IoStatus LinePrinter::connect(unsigned, Word, Cycle now) {
     error_ = true;
     return IoStatus::error("LPT: printer not attached (no paper)");
   }
+  if (!write_error_.empty()) return IoStatus::error(write_error_);
   line_.clear();
   error_ = false;
   ready_ = std::max(ready_, now);
@@ -572,7 +620,8 @@ void LinePrinter::disconnect(Cycle now) {
   if (line_.empty() || !attached()) return;
   if (line_.size() >= kWidth)
     while (!line_.empty() && line_.back() == ' ') line_.pop_back();
-  out_ << line_;
+  *sink_ << line_;
+  wrote(*sink_, name_);
   line_.clear();
   ++lines_;
   ready_ = now + cycles(line_seconds);
@@ -594,15 +643,18 @@ IoStatus LinePrinter::command(Word inst, Cycle now) {
     error_ = true;
     return IoStatus::error("LPT: printer not attached (no paper)");
   }
+  if (!write_error_.empty()) return IoStatus::error(write_error_);
   const unsigned n = (inst >> 9) & 7;
+  std::ostream& out = *sink_;
   if (inst & 0200) {
-    if (n == 0) out_ << '\r';
-    else out_ << std::string(n, '\n');
+    if (n == 0) out << '\r';
+    else out << std::string(n, '\n');
   } else if (n == 1) {
-    out_ << "\f\n";
+    out << "\f\n";
   } else {
-    out_ << '\n';
+    out << '\n';
   }
+  if (!wrote(out, name_)) return IoStatus::error(write_error_);
   ready_ = std::max(ready_, now) + cycles(line_seconds);
   return IoStatus::done();
 }

@@ -81,6 +81,9 @@ class Typewriter final : public Device {
   void add_listener(std::function<void(const std::string&)> f) { listeners_.push_back(std::move(f)); }
   bool attach_transcript(const std::string& path, std::string& error);
   void detach_transcript();
+  // Where the printed text goes could not take it (the Machine's console stream): the
+  // next character stops the machine with this as the I/O error.
+  void output_failed(const std::string& what);
   // The operator types: characters queue up, one each `key_seconds` of emulated time.
   // Returns false (and a message) for a character that has no key.
   bool type(const std::string& text, Cycle now, std::string& error);
@@ -98,6 +101,7 @@ class Typewriter final : public Device {
   std::function<void(const std::string&)> printer_;
   std::vector<std::function<void(const std::string&)>> listeners_;
   std::ofstream transcript_;
+  std::string transcript_name_;
   std::string printed_;
 };
 
@@ -146,7 +150,7 @@ class PaperTapePunch final : public Device {
   void disconnect(Cycle) override {}
   Cycle output_ready() const override { return ready_; }
   IoStatus output(unsigned ch, Cycle at) override;
-  void flush() override { if (out_.is_open()) out_.flush(); }
+  void flush() override;
   bool attach(const std::string& path, std::string& error);
   void detach();
   bool attached() const { return out_.is_open(); }
@@ -212,7 +216,7 @@ class CardPunch final : public Device {
   IoStatus test(Word inst, unsigned cond, Cycle now, bool& skip) override;
   Cycle output_ready() const override { return ready_; }
   IoStatus output(unsigned ch, Cycle at) override;
-  void flush() override { if (out_.is_open()) out_.flush(); }
+  void flush() override;
   void finish() override;
   void reset() override {}
 
@@ -248,12 +252,15 @@ class LinePrinter final : public Device {
   IoStatus test(Word inst, unsigned cond, Cycle now, bool& skip) override;
   Cycle output_ready() const override { return ready_; }
   IoStatus output(unsigned ch, Cycle at) override;
-  void flush() override { if (out_.is_open()) out_.flush(); }
+  void flush() override;
   void reset() override { line_.clear(); }
 
   bool attach(const std::string& path, std::string& error);
+  // Prints into `out` (not owned) instead of a file: `sds920 go` gives the typewriter's
+  // stream, so that printer and typewriter lines stay in the order they were printed.
+  void attach_stream(std::ostream& out, const std::string& name);
   void detach();
-  bool attached() const { return out_.is_open(); }
+  bool attached() const { return sink_ != nullptr; }
   std::uint64_t lines() const { return lines_; }
 
   static constexpr std::size_t kWidth = 132;
@@ -262,6 +269,7 @@ class LinePrinter final : public Device {
 
  private:
   std::ofstream out_;
+  std::ostream* sink_ = nullptr;  // &out_, or the stream of attach_stream
   std::string name_, line_;
   bool error_ = false;
   Cycle ready_ = 0;

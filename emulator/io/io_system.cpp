@@ -2,7 +2,9 @@
 #include "emulator/io/io_system.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <iostream>
 
 namespace sds::io {
@@ -22,6 +24,13 @@ Cycle Device::cycles(double s) const {
   return static_cast<Cycle>(std::llround(s * 1e6 / us));
 }
 double Device::seconds(Cycle c) const { return static_cast<double>(c) * (io_ ? io_->cycle_us() : 8.0) * 1e-6; }
+bool Device::wrote(const std::ostream& f, const std::string& path) {
+  if (f.good()) return true;
+  if (write_error_.empty())
+    write_error_ = name_ + ": " + path + ": cannot write (" + (errno ? std::strerror(errno) : "write failed") + ")";
+  return false;
+}
+
 void Device::notice(const std::string& text) const {
   if (io_) io_->notice(text);
 }

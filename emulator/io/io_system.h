@@ -31,6 +31,7 @@
 #pragma once
 
 #include <functional>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -84,10 +85,18 @@ class Device {
   virtual void finish() { flush(); }
   // Console `reset` / `boot`: the device's own state back to idle (files stay attached).
   virtual void reset() {}
+  // The first failure to write one of the device's host files ("LPT: out.txt: No space
+  // left on device"), "" while there is none. An output that fails stops the machine
+  // (the device answers an I/O error); Machine::output_error() collects these.
+  const std::string& write_error() const { return write_error_; }
 
  protected:
   friend class IoSystem;
   IoSystem* io_ = nullptr;
+  // Whether `f` is still good after a write; if not, the failure is recorded (the first
+  // one, with errno's text) and false returned.
+  bool wrote(const std::ostream& f, const std::string& path);
+  std::string write_error_;
   // Seconds -> cycles at the CPU's current cycle time.
   Cycle cycles(double seconds) const;
   double seconds(Cycle c) const;

@@ -219,3 +219,34 @@ TEST(PaperTape, TextTapeIsPunchedOnAttaching) {
   EXPECT_FALSE(io::text_to_tape("1\n2{\n", "t.ptp", e).has_value());
   EXPECT_EQ(e, "t.ptp:2: '{' has no SDS tape code");
 }
+
+// A device file that cannot take what is written (/dev/full: a full disk) is a write
+// error naming the device and the file, and the device answers its next output with an
+// I/O error: never a truncated file taken for success.
+TEST(Devices, AFullDiskIsAWriteError) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full on this host";
+  io::Typewriter tty;
+  std::string e;
+  ASSERT_TRUE(tty.attach_transcript("/dev/full", e)) << e;
+  EXPECT_EQ(tty.write_error(), "");
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(tty.output(021, 0).kind, IoStatus::Done);
+  tty.flush();
+  EXPECT_NE(tty.write_error().find("/dev/full: cannot write (No space left on device)"), std::string::npos)
+      << tty.write_error();
+  EXPECT_EQ(tty.output(021, 0).kind, IoStatus::Error);
+
+  io::LinePrinter lpt;
+  ASSERT_TRUE(lpt.attach("/dev/full", e)) << e;
+  lpt.flush();
+  lpt.detach();
+  io::PaperTapePunch ptp;
+  ASSERT_TRUE(ptp.attach("/dev/full", e)) << e;
+  for (int i = 0; i < 10; ++i) ptp.output(1, 0);
+  ptp.detach();
+  EXPECT_NE(ptp.write_error().find("/dev/full: cannot write"), std::string::npos) << ptp.write_error();
+  // A folder or a missing folder cannot even be attached, and says why.
+  EXPECT_FALSE(lpt.attach(fs::temp_directory_path().string(), e));
+  EXPECT_NE(e.find("Is a directory"), std::string::npos) << e;
+  EXPECT_FALSE(lpt.attach("/no/such/folder/p.txt", e));
+  EXPECT_NE(e.find("No such file or directory"), std::string::npos) << e;
+}
