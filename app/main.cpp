@@ -1,8 +1,14 @@
 // main.cpp — `sds920`: one executable, one subcommand per job (commands.h).
+//
+// SIGINT and SIGTERM are the host's stop request (emulator/host_stop.h): the run in
+// progress stops, every output is completed up to that moment, and the command exits
+// with 128 + the signal. A second one of the same signal ends the process at once.
+#include <csignal>
 #include <iostream>
 
 #include "app/commands.h"
 #include "app/data_paths.h"
+#include "emulator/host_stop.h"
 #include "render/pictures.h"
 
 namespace sds::app {
@@ -12,8 +18,29 @@ int& exit_status() {
 }
 }  // namespace sds::app
 
+namespace {
+extern "C" void on_stop_signal(int sig) {
+  if (sds::host_stop_signal() == sig) {  // the second one: the user means it
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  sds::request_host_stop(sig);
+}
+
+void install_stop_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"sds920 — an SDS 920 emulator and FORTRAN II system for the 1965 gasifier run"};
+  app.set_version_flag("--version", "sds920 " SDS920_VERSION);
   app.require_subcommand(1);
   app.fallthrough();  // --data, --shared after the subcommand too
   app.add_option("--data", "where listings/ and fortran/runtime/ are (default: $SDS920_DATA, else "
@@ -37,6 +64,7 @@ int main(int argc, char** argv) {
   sds::app::add_disasm_command(app);
   sds::app::add_run_command(app);
   sds::app::add_fortran_command(app);
+  install_stop_signals();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -44,6 +72,11 @@ int main(int argc, char** argv) {
   } catch (const sds::app::DataError& e) {
     std::cerr << e.what() << '\n';
     return 1;
+  }
+  if (const int sig = sds::host_stop_signal()) {
+    std::cerr << "sds920: stopped by " << (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a stop request")
+              << "; what was produced until then is written\n";
+    return 128 + sig;
   }
   return sds::app::exit_status();
 }

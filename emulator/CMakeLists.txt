@@ -6,7 +6,8 @@
 #   sds_machine  the Machine, its SIMH-style console and the 1965 operator: builds without
 #                Cairo, so a WebAssembly build can carry it.
 # Files are globbed so that a new file of the CPU joins sds_cpu without editing this one.
-set(SDS_MACHINE_FILES machine.h machine.cpp console.h console.cpp operator.h operator.cpp)
+set(SDS_MACHINE_FILES machine.h machine.cpp console.h console.cpp operator.h operator.cpp host_stop.h
+  host_stop.cpp)
 file(GLOB SDS_CPU_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} *.h *.cpp)
 list(REMOVE_ITEM SDS_CPU_FILES ${SDS_MACHINE_FILES})
 list(APPEND SDS_CPU_FILES io/charset.h io/charset.cpp)

@@ -3,8 +3,15 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cmath>
 #include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
 #include <ostream>
+
+#include "emulator/host_stop.h"
 
 namespace sds {
 namespace {
@@ -76,7 +83,7 @@ bool parse_number(const std::string& s, double& v) {
 }  // namespace
 
 Machine::Machine(std::ostream& out, std::ostream& err, CpuConfig cfg)
-    : out_(out), err_(err), cpu_(cfg), io_(cpu_) {
+    : out_(out), err_(err), out_checked_(out.good()), cpu_(cfg), io_(cpu_) {
   for (io::Device* d : std::initializer_list<io::Device*>{&tty_, &ptr_, &ptp_, &cr_, &cp_, &lpt_, &dac_}) io_.add(d);
   console_ = std::make_unique<Console>(cpu_, out_, err_);
   io_.set_notice_sink([this](const std::string& s) {
@@ -84,7 +91,13 @@ Machine::Machine(std::ostream& out, std::ostream& err, CpuConfig cfg)
     err_ << s << '\n';
   });
   tty_.set_printer([this](const std::string& s) {
-    if (echo_) out_ << s;
+    if (!echo_) return;
+    out_ << s;
+    if (out_checked_ && !out_ && out_error_.empty()) {
+      out_error_ = std::string(&out_ == &std::cout ? "standard output" : "the typewriter's output stream") +
+                   ": cannot write (" + (errno ? std::strerror(errno) : "write failed") + ")";
+      tty_.output_failed(out_error_);
+    }
   });
   tty_.add_listener([this](const std::string& s) { expect_check(s); });
 
@@ -123,7 +136,13 @@ Machine::Machine(std::ostream& out, std::ostream& err, CpuConfig cfg)
     io_.reset();
     looked_ = false;
   });
-  c.set_runner([this](std::uint64_t max_instructions) { return run(0, max_instructions); });
+  c.set_runner([this](std::uint64_t max_instructions) {
+    Stop s = run(0, max_instructions);
+    // At the console ^C (SIGINT) stops the machine and the console goes on, as SIMH's;
+    // SIGTERM stays: every later run returns at once, and the command ends.
+    if (s.reason == StopReason::Interrupted && host_stop_signal() == SIGINT) clear_host_stop();
+    return s;
+  });
   c.on_stop([this](const Stop&) {
     const bool quiet = expect_fired_;
     expect_fired_ = false;
@@ -136,7 +155,7 @@ Machine::~Machine() { finish(); }
 void Machine::sync() {
   io_.advance(cpu_.cycles());
   io_.flush_all();
-  out_.flush();
+  flush_out();
 }
 
 void Machine::finish() {
@@ -144,7 +163,36 @@ void Machine::finish() {
   finished_ = true;
   io_.advance(cpu_.cycles());
   io_.finish_all();
+  flush_out();
+}
+
+void Machine::flush_out() {
+  errno = 0;
   out_.flush();
+  if (out_checked_ && !out_ && out_error_.empty())
+    out_error_ = std::string(&out_ == &std::cout ? "standard output" : "the typewriter's output stream") +
+                 ": cannot write (" + (errno ? std::strerror(errno) : "write failed") + ")";
+}
+
+std::string Machine::output_error() const {
+  for (const io::Device* d : io_.devices())
+    if (!d->write_error().empty()) return d->write_error();
+  return out_error_;
+}
+
+std::string Machine::where(Word p) const {
+  std::string w = "P " + octal(p, 5);
+  if (locator_)
+    if (std::string unit = locator_(p); !unit.empty()) w += " (" + unit + ")";
+  return w;
+}
+
+std::string Machine::limit_message() const {
+  if (limit_reached_.empty()) return {};
+  char clock[96];
+  std::snprintf(clock, sizeof clock, "; 920 time %.3f s, %llu instructions", cpu_.seconds(),
+                static_cast<unsigned long long>(cpu_.instructions()));
+  return "limit " + limit_reached_ + " reached at " + where(limit_stop_.p) + clock;
 }
 
 void Machine::expect_check(const std::string& s) {
@@ -272,23 +320,56 @@ std::string Machine::fill(const std::string& device) {
 }
 
 namespace {
-Cpu* g_machine_running = nullptr;
-extern "C" void machine_on_sigint(int) {
-  if (g_machine_running) g_machine_running->interrupt();
+std::string host_stop_text(int why) {
+  if (why == SIGINT) return "SIGINT";
+  if (why == SIGTERM) return "SIGTERM";
+  return "the host asked the run to stop";
 }
 }  // namespace
 
 Stop Machine::run(Cycle cycle_limit, std::uint64_t max_instructions) {
-  io_.release();
-  // While the machine stood halted, the typewriter or printer finished the word in W.
-  if (!looked_) io_.drain_output(cpu_.cycles());
-  g_machine_running = &cpu_;
-  auto old = std::signal(SIGINT, machine_on_sigint);
-  Stop s = cpu_.run(max_instructions, cycle_limit);
-  std::signal(SIGINT, old);
-  g_machine_running = nullptr;
-  looked_ = s.reason == StopReason::CycleLimit;
-  if (!looked_) sync();
+  if (!limit_reached_.empty()) return limit_stop_;
+  if (const int why = host_stop_signal()) {
+    if (looked_) sync();  // the run that was looked at ends here
+    looked_ = false;
+    return Stop{StopReason::Interrupted, cpu_.regs().p, host_stop_text(why)};
+  }
+  // The run's limits: the tighter of the caller's and the machine's.
+  const double us = cpu_.config().cycle_us;
+  const Cycle max_cycle = limits_.seconds > 0 ? static_cast<Cycle>(std::ceil(limits_.seconds * 1e6 / us)) : 0;
+  Cycle until = cycle_limit;
+  if (max_cycle && (!until || max_cycle < until)) until = max_cycle;
+  std::uint64_t budget = max_instructions;
+  if (limits_.instructions)
+    budget = std::min(budget, limits_.instructions > cpu_.instructions() ? limits_.instructions - cpu_.instructions() : 0);
+  Stop s;
+  if (budget == 0) {
+    s = Stop{StopReason::StepDone, cpu_.regs().p, {}};
+  } else if (until && cpu_.cycles() >= until) {
+    s = Stop{StopReason::CycleLimit, cpu_.regs().p, {}};
+  } else {
+    io_.release();
+    // While the machine stood halted, the typewriter or printer finished the word in W.
+    if (!looked_) io_.drain_output(cpu_.cycles());
+    set_running_cpu(&cpu_);
+    s = cpu_.run(budget, until);
+    set_running_cpu(nullptr);
+  }
+  if (s.reason == StopReason::CycleLimit && max_cycle && cpu_.cycles() >= max_cycle) {
+    char v[64];
+    std::snprintf(v, sizeof v, "%g", limits_.seconds);
+    limit_reached_ = std::string("max-seconds (") + v + " s of 920 time)";
+  } else if (s.reason == StopReason::StepDone && limits_.instructions && cpu_.instructions() >= limits_.instructions) {
+    limit_reached_ = "max-instructions (" + std::to_string(limits_.instructions) + " instructions)";
+  }
+  if (!limit_reached_.empty()) s.message = "limit " + limit_reached_;
+  looked_ = s.reason == StopReason::CycleLimit && limit_reached_.empty();
+  if (looked_) return s;
+  sync();
+  if (s.reason == StopReason::Interrupted && host_stop_signal()) s.message = host_stop_text(host_stop_signal());
+  // A file that could not be written ends the run as an I/O error naming it.
+  if (std::string e = output_error(); !e.empty() && s.reason != StopReason::IoError) s = Stop{StopReason::IoError, s.p, e};
+  if (!limit_reached_.empty()) limit_stop_ = s;
   return s;
 }
 

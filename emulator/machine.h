@@ -23,12 +23,25 @@
 // Every run of the machine goes through run() (the console's go/c/step/boot too): at
 // every stop the devices are brought up to the stop's cycle and their files flushed, so
 // transcripts, punch, printer and plot files are complete after a halt, an error or
-// SIGINT. Operator messages (reader empty, end of tape) go to `err`.
+// the host's stop request (emulator/host_stop.h: SIGINT, SIGTERM; the application
+// installs the signal handlers, the machine none). Operator messages (reader empty, end
+// of tape) go to `err`.
+//
+// Limits on the whole run, each with its name (docs/OPERATOR.md, "Limits"):
+//   m.set_limits({.seconds = 3600, .instructions = 1'000'000'000});
+//   Stop s = m.run();       // a runaway program: s.message names the limit, and
+//   m.limit_message()       // "limit max-seconds (3600 s of 920 time) reached at P 00413
+//                           //  (MAIN, statement 1 + 1); 920 time 3600.000 s, 450000001
+//                           //  instructions"
+// A file that cannot be written (a full disk, /dev/full) stops the machine with an I/O
+// error naming it; output_error() keeps the first such failure for the caller's exit.
 //
 // Known inaccuracies: see io_system.h and devices.h; the D-A interface is a
 // definition (docs/DA-CONVERTER.md).
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <string>
@@ -60,7 +73,9 @@ class Machine {
   io::LinePrinter& printer() { return lpt_; }
   io::DaConverter& dac() { return dac_; }
 
-  // Whether the typewriter's output is also written to `out` (the console).
+  // Whether the typewriter's output is also written to `out` (the console). An `out`
+  // that is bad from the start (std::ostream(nullptr)) discards it; one that fails later
+  // is an output error.
   void set_echo_typewriter(bool on) { echo_ = on; }
   // Brings the devices to the CPU's clock and flushes every file (called at stops).
   void sync();
@@ -76,6 +91,29 @@ class Machine {
   // the running machine, not a stop: nothing is drained or flushed, and the next run
   // goes on as if there had been no pause.
   Stop run(Cycle cycle_limit = 0, std::uint64_t max_instructions = UINT64_MAX);
+
+  // The run's limits, counted from the machine's start (its clock and instruction
+  // count); 0 = none. Once one is reached every run() returns at once with the same
+  // stop: CycleLimit for max-seconds, StepDone for max-instructions, its message
+  // naming the limit.
+  struct Limits {
+    double seconds = 0;               // max-seconds: 920 time
+    std::uint64_t instructions = 0;   // max-instructions
+  };
+  void set_limits(const Limits& l) { limits_ = l; }
+  const Limits& limits() const { return limits_; }
+  // "" until a limit is reached, then its name and value ("max-seconds (3600 s of 920 time)").
+  const std::string& limit_reached() const { return limit_reached_; }
+  // The limit, where the program was (where()) and the clock, for the user.
+  std::string limit_message() const;
+  // Where an address is in the program's terms: "P 00413 (MAIN, statement 1 + 1)". The
+  // locator, set by whoever loaded a program with a map (toolchain/locate.h), names the
+  // unit and statement; without one only P is given.
+  void set_locator(std::function<std::string(Word)> f) { locator_ = std::move(f); }
+  std::string where(Word p) const;
+  // The first failure to write an output (a device's file, the typewriter's stream),
+  // "" when everything written so far is in its file.
+  std::string output_error() const;
   // Stop (silently) after the typewriter has printed `text` `count` times.
   void expect(const std::string& text, unsigned count = 1);
   bool expect_fired() const { return expect_fired_; }
@@ -88,9 +126,11 @@ class Machine {
   std::string cmd_type(const std::vector<std::string>& w);
   std::string set_device(const std::vector<std::string>& w);
   void expect_check(const std::string& s);
+  void flush_out();  // out_, noting a failure
 
   std::ostream& out_;
   std::ostream& err_;
+  const bool out_checked_;  // a stream that is bad from the start discards on purpose
   Cpu cpu_;
   io::IoSystem io_;
   io::Typewriter tty_;
@@ -103,6 +143,11 @@ class Machine {
   std::unique_ptr<Console> console_;
   bool echo_ = true;
   bool finished_ = false;
+  std::string out_error_;  // out_ failed
+  Limits limits_;
+  std::string limit_reached_;
+  Stop limit_stop_;
+  std::function<std::string(Word)> locator_;
   bool looked_ = false;  // the last run ended at its cycle limit: the machine still runs
 
   // expect

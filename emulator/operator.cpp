@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "emulator/host_stop.h"
 #include "emulator/pause.h"
 
 namespace sds {
@@ -165,11 +166,12 @@ std::string Operator::parse(const std::string& text, const std::string& name, co
       v = trim(v);
       try {
         if (what == "halts") limits_.halts = static_cast<unsigned>(std::stoul(v));
+        else if (what == "repeats") limits_.repeats = static_cast<unsigned>(std::stoul(v));
         else if (what == "time") limits_.seconds = std::stod(v);
         else if (what == "instructions") limits_.instructions = std::stoull(v);
         else if (what == "typed") {
           if (!quoted(v, limits_.typed)) return bad("limit typed needs a text");
-        } else return bad("unknown limit '" + what + "' (halts, time, instructions, typed)");
+        } else return bad("unknown limit '" + what + "' (halts, repeats, time, instructions, typed)");
       } catch (...) {
         return bad("limit " + what + ": not a number: '" + v + "'");
       }
@@ -360,7 +362,7 @@ void Operator::run_while(const std::function<bool()>& go_on) {
   const Cycle look = static_cast<Cycle>(kLookSeconds * 1e6 / m_.cpu().config().cycle_us);
   while (go_on()) {
     Stop s = m_.run(m_.cpu().cycles() + look);
-    if (s.reason != StopReason::CycleLimit) {
+    if (s.reason != StopReason::CycleLimit || !m_.limit_reached().empty()) {
       pending_.push_back(s);  // answered after the block
       return;
     }
@@ -455,9 +457,18 @@ int Operator::run() {
   const double us = m_.cpu().config().cycle_us;
   const Cycle limit = limits_.seconds > 0 ? start_cycle_ + static_cast<Cycle>(limits_.seconds * 1e6 / us) : 0;
   const Cycle look = has_paper_blocks_ || look_ ? static_cast<Cycle>(kLookSeconds * 1e6 / us) : 0;
-  auto end = [&](Ending e, int status) {
+  // What ended the procedure, logged as "[operator: WHY]" and kept (why_ended()).
+  auto end = [&](Ending e, int status, const std::string& why = {}) {
     ending_ = e;
+    const bool nl = !why.empty() && why[0] == '\n';  // on a line of its own after the paper
+    why_ = why.substr(nl);
+    if (!why_.empty()) log_ << (nl ? "\n" : "") << "[operator: " << why_ << "]\n";
     return status;
+  };
+  auto clock = [&] {
+    std::ostringstream c;
+    c << ", 920 time " << m_.cpu().seconds() << " s";
+    return c.str();
   };
   auto ended = [&] { return ending_ == Ending::Failed ? 1 : 0; };  // a block's stop, or an action failed
   for (;;) {
@@ -476,21 +487,29 @@ int Operator::run() {
       s = m_.run(until, budget);
     }
     last_stop_ = s;
-    if (m_.expect_fired()) {
-      log_ << "\n[operator: typed \"" << limits_.typed << "\" after " << halts_ << " halts, " << m_.cpu().seconds()
-           << " s]\n";
-      return end(Ending::Limit, 0);
-    }
+    // The machine's own limits (max-seconds, max-instructions) and a file that could not
+    // be written end the procedure whatever its blocks say.
+    if (!m_.limit_reached().empty()) return end(Ending::RunLimit, 1, "\n" + m_.limit_message());
+    if (const std::string e = m_.output_error(); !e.empty())
+      return end(Ending::OutputError, 1, "\noutput lost: " + e + "; stopped at " + m_.where(s.p) + clock());
+    if (m_.expect_fired())
+      return end(Ending::Limit, 0, "\nlimit typed \"" + limits_.typed + "\" after " + std::to_string(halts_) + " halts" + clock());
     const bool at_limit = s.reason == StopReason::CycleLimit && limit && m_.cpu().cycles() >= limit;
     // A look at the running machine (or the program waiting for a key): the paper, and
     // the caller's own look.
     if (s.reason == StopReason::CycleLimit && !at_limit) {
       if (has_paper_blocks_ && watch_paper() == Outcome::End) return ended();
-      if (look_ && !look_()) {
-        log_ << "\n[operator: ended by the caller's look at " << m_.cpu().seconds() << " s]\n";
-        return end(Ending::Look, 0);
-      }
+      if (look_ && !look_()) return end(Ending::Look, 0, "\nended by the caller's look" + clock());
       continue;
+    }
+    // The program waits at the keyboard and nothing is typed: the caller's next line.
+    if (s.reason == StopReason::IoStall && keyboard_ && m_.io().w().unit == 001 && m_.typewriter().pending_keys() == 0) {
+      std::string line, err;
+      if (keyboard_(line)) {
+        if (line.empty() || line.back() != '\r') line += '\r';
+        if (!m_.typewriter().type(line, m_.cpu().cycles(), err)) return end(Ending::Failed, 1, "\nkeyboard: " + err);
+        continue;
+      }
     }
     if (s.reason == StopReason::IoStall && has_paper_blocks_) {
       if (watch_paper() == Outcome::End) return ended();
@@ -498,28 +517,36 @@ int Operator::run() {
       if (m_.typewriter().pending_keys() > 0) continue;
     }
     const int pause = s.reason == StopReason::Halt ? pause_number(m_.cpu().memory().read(s.p)) : -1;
-    log_ << '\n' << m_.console().stop_message(s) << (pause >= 0 ? ", PAUSE " + std::to_string(pause) : "") << '\n';
+    // A PAUSE as the memo and the procedures number it (decimal), not as the NOP's octal.
+    if (pause >= 0) log_ << "\nPAUSE " << pause << ", P: " << octal(s.p, 5) << ", 920 time " << m_.cpu().seconds() << " s\n";
+    else log_ << '\n' << m_.console().stop_message(s) << '\n';
+    std::ostringstream v;
     if (s.reason == StopReason::CycleLimit) {
-      log_ << "[operator: time limit " << limits_.seconds << " s]\n";
-      return end(Ending::Limit, 0);
+      v << "limit time " << limits_.seconds << " s";
+      return end(Ending::Limit, 0, v.str());
     }
-    if (s.reason == StopReason::Interrupted) return end(Ending::Interrupted, 1);
+    if (s.reason == StopReason::Interrupted)
+      return end(Ending::Interrupted, 1, "stopped (" + s.message + ") at " + m_.where(s.p) + clock());
     if (s.reason == StopReason::Halt) {
       ++halts_;
       if (pause >= 0) ++pauses_;
     }
-    if (halts_ >= limits_.halts) {
-      log_ << "[operator: " << halts_ << " halts]\n";
-      return end(Ending::Limit, 0);
-    }
-    if (limits_.instructions && m_.cpu().instructions() - start_instructions_ >= limits_.instructions) {
-      log_ << "[operator: " << limits_.instructions << " instructions]\n";
-      return end(Ending::Limit, 0);
-    }
+    if (halts_ >= limits_.halts) return end(Ending::Limit, 0, "limit halts " + std::to_string(halts_) + clock());
+    if (limits_.instructions && m_.cpu().instructions() - start_instructions_ >= limits_.instructions)
+      return end(Ending::Limit, 0,
+                 "limit instructions " + std::to_string(limits_.instructions) + " at " + m_.where(s.p) + clock());
     Block* b = match(s);
-    if (!b) {
-      log_ << "[operator: no procedure for this stop]\n";
-      return end(Ending::Unanswered, 1);
+    if (!b) return end(Ending::Unanswered, 1, "no procedure for this stop");
+    // The same answer to the same stop, again and again (RUN at a PAUSE in a loop): a
+    // runaway, not a procedure.
+    if (b == last_block_ && s.p == last_p_ && s.reason == last_reason_) {
+      if (++repeats_ >= limits_.repeats)
+        return end(Ending::RunLimit, 1,
+                   "limit repeats " + std::to_string(limits_.repeats) + ": " + name_ + ":" + std::to_string(b->line) +
+                       " answered the same stop at " + m_.where(s.p) + " " + std::to_string(repeats_) +
+                       " times in a row" + clock());
+    } else {
+      last_block_ = b, last_p_ = s.p, last_reason_ = s.reason, repeats_ = 1;
     }
     const Outcome o = act(*b, pause);
     if (o == Outcome::End) return ended();
@@ -595,6 +622,18 @@ int Operator::interactive(bool real_time) {
     Stop s = m_.run(m_.cpu().cycles() + slice);
     m_.io().advance(m_.cpu().cycles());  // what the typewriter has typed by now, on the terminal
     std::cout << std::flush;
+    last_stop_ = s;
+    if (!m_.limit_reached().empty() || !m_.output_error().empty()) {
+      log_ << "\r\n[operator: " << (m_.limit_reached().empty() ? "output lost: " + m_.output_error() : m_.limit_message())
+           << "]\r\n" << std::flush;
+      ending_ = m_.limit_reached().empty() ? Ending::OutputError : Ending::RunLimit;
+      return 1;
+    }
+    if (s.reason == StopReason::Interrupted && host_stop_signal()) {
+      log_ << "\r\n[operator: stopped (" << s.message << ") at " << m_.where(s.p) << "]\r\n" << std::flush;
+      ending_ = Ending::Interrupted;
+      return 1;
+    }
     if (s.reason != StopReason::CycleLimit) {
       if (s.reason == StopReason::IoStall && m_.typewriter().pending_keys() == 0 &&
           s.message.find("operator") != std::string::npos) {

@@ -73,6 +73,10 @@ class Operator {
   // The caller's own look at the running machine, at each of the operator's looks
   // (every 0.05 s of emulated time); returning false ends the procedure (status 0).
   void on_look(std::function<bool()> f) { look_ = std::move(f); }
+  // Lines for the typewriter's keyboard (`sds920 go --keyboard FILE`): when the program
+  // waits at the keyboard with nothing typed, the next line is typed (a CR added);
+  // returning false means there are no more, and the wait is a stop like any other.
+  void on_keyboard(std::function<bool(std::string& line)> f) { keyboard_ = std::move(f); }
 
   struct Mark {
     std::string name;
@@ -88,6 +92,7 @@ class Operator {
 
   struct Limits {
     unsigned halts = 1000;          // HLT and PAUSE
+    unsigned repeats = 100;         // one block answering the same stop (same P) in a row
     double seconds = 0;             // of emulated time from the start; 0 = none
     std::uint64_t instructions = 0;  // from the start; 0 = none
     std::string typed;              // end as soon as the typewriter has printed this
@@ -96,9 +101,16 @@ class Operator {
   Limits& limits() { return limits_; }
 
   // What ended the procedure.
-  // Stopped: a block's `stop`; Failed: a `type` or `do` action failed (status 1).
-  enum class Ending { NotRun, Stopped, Limit, Look, Unanswered, Interrupted, BadStart, Failed };
+  // Stopped: a block's `stop`; Limit: one of the procedure's `limit`s (status 0); Failed:
+  // a `type` or `do` action failed; RunLimit: the machine's max-seconds or
+  // max-instructions, or `limit repeats`; OutputError: a file could not be written;
+  // Interrupted: the host's stop request (SIGINT, SIGTERM). All but the first two and
+  // Look end with status 1.
+  enum class Ending { NotRun, Stopped, Limit, Look, Unanswered, Interrupted, BadStart, Failed, RunLimit, OutputError };
   Ending ending() const { return ending_; }
+  // The operator's words for the ending ("limit repeats 100: go.op:10 answered ..."), ""
+  // when a block's `stop` ended it.
+  const std::string& why_ended() const { return why_; }
   unsigned halts() const { return halts_; }
   unsigned pauses() const { return pauses_; }  // of halts(): PAUSEs
   const Stop& last_stop() const { return last_stop_; }
@@ -145,6 +157,7 @@ class Operator {
   std::vector<Block> blocks_;
   bool has_paper_blocks_ = false;
   std::function<bool()> look_;
+  std::function<bool(std::string&)> keyboard_;
   std::map<std::string, std::size_t> paper_at_;  // per block kind and text: the paper read so far
   std::size_t paper_start_ = 0;                  // the paper's length when the procedure started
   Cycle start_cycle_ = 0;
@@ -153,7 +166,12 @@ class Operator {
   std::vector<Mark> marks_;
   unsigned halts_ = 0, pauses_ = 0;
   Stop last_stop_;
+  const Block* last_block_ = nullptr;  // limit repeats: the last answer and its stop
+  Word last_p_ = 0;
+  StopReason last_reason_ = StopReason::None;
+  unsigned repeats_ = 0;
   Ending ending_ = Ending::NotRun;
+  std::string why_;
 };
 
 }  // namespace sds

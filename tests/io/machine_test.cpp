@@ -10,6 +10,7 @@
 #include <sstream>
 #include <thread>
 
+#include "emulator/host_stop.h"
 #include "emulator/machine.h"
 
 using namespace sds;
@@ -44,7 +45,7 @@ TEST(Machine, TranscriptIsCompleteAfterSigint) {
   m.cpu().regs().p = 0100;
   std::thread t([] {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    std::raise(SIGINT);
+    request_host_stop(SIGINT);  // what app/main.cpp's handler does
   });
   Stop s = m.console().run_machine();
   t.join();
@@ -52,7 +53,67 @@ TEST(Machine, TranscriptIsCompleteAfterSigint) {
   EXPECT_GT(m.typewriter().printed().size(), 0u);
   EXPECT_EQ(slurp(d / "t.txt"), m.typewriter().printed());
   EXPECT_NE(out.str().find("Simulation stopped"), std::string::npos);
+  // At the console a ^C is taken back: the next run runs.
+  EXPECT_EQ(host_stop_signal(), 0);
   fs::remove_all(d);
+}
+
+// SIGTERM (or any stop request) stops the machine at an instruction boundary, with every
+// file complete, and stays: a later run returns at once, so a series of runs ends too.
+TEST(Machine, AHostStopRequestStopsEveryLaterRun) {
+  const fs::path d = temp_dir("sds_sigterm_");
+  std::ostringstream out, err;
+  Machine m(out, err);
+  m.set_echo_typewriter(false);
+  ASSERT_TRUE(m.console().execute("att tty " + (d / "t.txt").string()));
+  typing_loop(m);
+  m.cpu().regs().p = 0100;
+  std::thread t([] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    request_host_stop(SIGTERM);
+  });
+  Stop s = m.run();
+  t.join();
+  EXPECT_EQ(s.reason, StopReason::Interrupted);
+  EXPECT_EQ(s.message, "SIGTERM");
+  EXPECT_EQ(slurp(d / "t.txt"), m.typewriter().printed());
+  const std::uint64_t n = m.cpu().instructions();
+  EXPECT_GT(n, 0u);
+  Stop again = m.run();
+  EXPECT_EQ(again.reason, StopReason::Interrupted);
+  EXPECT_EQ(m.cpu().instructions(), n);
+  clear_host_stop();
+  fs::remove_all(d);
+}
+
+// The machine's limits: a message naming the limit, where and when; sticky.
+TEST(Machine, LimitsNameTheLimitAndWhere) {
+  std::ostringstream out, err;
+  Machine m(out, err);
+  m.set_echo_typewriter(false);
+  m.cpu().memory().write(0100, 000100100);  // BRU 100
+  m.cpu().regs().p = 0100;
+  m.set_limits({0, 5000});
+  m.set_locator([](Word p) { return p == 0100 ? std::string("MAIN, statement 1") : std::string(); });
+  Stop s = m.run();
+  EXPECT_EQ(m.cpu().instructions(), 5000u);
+  EXPECT_EQ(m.limit_reached(), "max-instructions (5000 instructions)");
+  EXPECT_EQ(m.limit_message().rfind("limit max-instructions (5000 instructions) reached at P 00100 (MAIN, statement 1); "
+                                    "920 time 0.",
+                                    0),
+            0u)
+      << m.limit_message();
+  EXPECT_EQ(m.run().reason, s.reason);
+  EXPECT_EQ(m.cpu().instructions(), 5000u);
+
+  Machine t(out, err);
+  t.set_echo_typewriter(false);
+  t.cpu().memory().write(0100, 000100100);
+  t.cpu().regs().p = 0100;
+  t.set_limits({0.5, 0});
+  t.run();
+  EXPECT_EQ(t.limit_reached(), "max-seconds (0.5 s of 920 time)");
+  EXPECT_NEAR(t.cpu().seconds(), 0.5, 0.001);
 }
 
 TEST(Machine, PunchAndPrinterFilesAreCompleteAfterAnError) {

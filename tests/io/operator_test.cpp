@@ -48,7 +48,8 @@ TEST(Operator, AnswersPausesWithSwitchesTypingAndRun) {
   EXPECT_TRUE(r.m.cpu().breakpoint_switch(1));
   EXPECT_EQ(r.m.cpu().memory().read(0200), 021222352u);  // A B C CR
   EXPECT_EQ(r.m.cpu().regs().p, 0113u);
-  EXPECT_NE(r.log.str().find("HALT instruction, P: 00101 (NOP 1)"), std::string::npos) << r.log.str();
+  // A PAUSE is logged as the memo numbers it (decimal), with P and the 920 time.
+  EXPECT_NE(r.log.str().find("PAUSE 1, P: 00101, 920 time "), std::string::npos) << r.log.str();
   EXPECT_EQ(r.m.typewriter().printed(), "ABC\r\n");  // the typewriter's own copy
 }
 
@@ -66,7 +67,23 @@ TEST(Operator, TimeLimit) {
   ASSERT_EQ(r.op.parse("start go 100\nlimit time 0.5\n", "t.op"), "");
   EXPECT_EQ(r.op.run(), 0);
   EXPECT_NEAR(r.m.cpu().seconds(), 0.5, 0.001);
-  EXPECT_NE(r.log.str().find("time limit"), std::string::npos);
+  EXPECT_NE(r.log.str().find("[operator: limit time 0.5 s]"), std::string::npos) << r.log.str();
+}
+
+// The same block answering the same stop again and again is a runaway: `limit repeats`
+// (100 unless the procedure says) ends it with status 1, naming the block and the stop.
+TEST(Operator, RepeatedIdenticalAnswersMeetTheRepeatLimit) {
+  Rig r;
+  r.d("100 HLT");  // PAUSE 3
+  r.d("101 NOP 3");
+  r.d("102 BRU 100");
+  ASSERT_EQ(r.op.parse("start go 100\nlimit repeats 5\non pause 3\n  run\n", "t.op"), "");
+  EXPECT_EQ(r.op.run(), 1);
+  EXPECT_EQ(r.op.ending(), Operator::Ending::RunLimit);
+  EXPECT_EQ(r.op.halts(), 5u);
+  EXPECT_NE(r.op.why_ended().find("limit repeats 5: t.op:3 answered the same stop at P 00101 5 times in a row"),
+            std::string::npos)
+      << r.op.why_ended();
 }
 
 TEST(Operator, BadProceduresSayWhereAndWhy) {
@@ -208,7 +225,7 @@ TEST(Operator, PauseRangesAndHaltBlocksThatLeavePausesAlone) {
   EXPECT_EQ(r.op.marks()[1].pause, 2);  // switch 1 off: PAUSE 2
   EXPECT_EQ(r.op.halts(), 2u);
   EXPECT_EQ(r.op.pauses(), 2u);
-  EXPECT_NE(r.log.str().find("(NOP 2), PAUSE 2"), std::string::npos) << r.log.str();
+  EXPECT_NE(r.log.str().find("PAUSE 2, P: "), std::string::npos) << r.log.str();
   Rig bad;
   EXPECT_EQ(bad.op.parse("on pause 4-2\n", "t.op"), "t.op:1: on pause needs a number or a range N-M: '4-2'");
 }
