@@ -11,6 +11,7 @@
 
 #include "app/commands.h"
 #include "app/data_paths.h"
+#include "app/run_limits.h"
 #include "emulator/machine.h"
 #include "emulator/operator.h"
 #include "listings/session.h"
@@ -23,6 +24,8 @@ void add_operate_command(CLI::App& app) {
   static std::vector<std::string> files, params;
   static std::string procedure, model = "920", plot, scope, dac, transcript;
   static bool interactive = false, fast = false, memo = false;
+  static double max_seconds = kDefaultMaxSeconds;
+  static std::uint64_t max_instructions = kDefaultMaxInstructions;
   cmd->add_option("files", files, "SETUP.sim (console script run first) and/or RUN.op (the procedure)");
   cmd->add_option("--procedure,-p", procedure, "operator procedure file (docs/OPERATOR.md)");
   cmd->add_option("--param", params, "a procedure parameter NAME=VALUE (param NAME DEFAULT in the file)");
@@ -34,6 +37,7 @@ void add_operate_command(CLI::App& app) {
   cmd->add_option("--scope", scope, "memory-oscilloscope picture (.png, .svg, .pdf)");
   cmd->add_option("--dac", dac, "D-A samples (CSV)");
   cmd->add_option("--transcript", transcript, "copy of the typewriter's output");
+  add_run_limits(cmd, max_seconds, max_instructions);
   cmd->callback([] {
     std::string setup;
     for (const std::string& f : files) {
@@ -47,6 +51,8 @@ void add_operate_command(CLI::App& app) {
       slot = f;
     }
     Machine m(std::cout, std::cerr, model == "930" ? CpuConfig::sds930() : CpuConfig::sds920());
+    // An interactive operator is the limit himself.
+    if (!interactive) m.set_limits({max_seconds, max_instructions});
     if (memo) {
       try {
         toolchain::load_program(listings::build_memo_program(data_root()), m);

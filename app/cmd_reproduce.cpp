@@ -20,12 +20,17 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--cycles", o.cycles, "odp: engine cycles to run")->check(CLI::Range(1, 100000));
   cmd->add_option("--out", o.out, "directory for map.txt, typewriter.txt, timing.json, pictures");
   cmd->add_option("--root", o.root, "the folder holding listings/ and fortran/runtime/ (default: the data root)");
-  cmd->add_flag("--quiet", quiet, "do not echo the typewriter");
+  cmd->add_flag("--quiet", quiet, "do not echo the typewriter or print the map (it is in OUT/map.txt)");
   cmd->add_flag("--profile", o.profile, "charge the 920's time to what it was spent on (profile.txt)");
   static bool fast = false;
   cmd->add_flag("--interactive,-i", o.interactive,
                 "be the operator yourself: typewriter on this terminal; ^B n switch, ^R RUN, ^E HALT, ^Q quit");
   cmd->add_flag("--fast", fast, "interactive: do not slow emulated time to the wall clock");
+  cmd->add_option("--max-seconds", o.max_seconds,
+                  "stop the run at this much 920 time, in seconds (0: no limit; default 600 per engine cycle, "
+                  "idp 3600)");
+  cmd->add_option("--max-instructions", o.max_instructions, "stop the run after this many instructions (0: no limit)")
+      ->capture_default_str();
   cmd->add_flag("--figures", o.figures, "also draw the memo's Figures E1-E12 into OUT/figures (about 20 s)");
   cmd->callback([] {
     if (o.root.empty()) o.root = data_root();
@@ -39,7 +44,7 @@ void add_reproduce_command(CLI::App& app) {
       exit_status() = 1;
       return;
     }
-    std::cout << "\n" << r.map << "\n";
+    if (!quiet) std::cout << "\n" << r.map << "\n";
     if (o.profile) std::cout << r.profile << "\n";
     std::printf("920 time %.1f s (%.2f min)", r.emulated_s, r.emulated_s / 60);
     if (r.cycles.size() >= 2) {

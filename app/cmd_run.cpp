@@ -12,6 +12,7 @@
 #include "app/commands.h"
 #include "app/loader_files.h"
 #include "emulator/console.h"
+#include "app/run_limits.h"
 #include "emulator/machine.h"
 #include "toolchain/console_load.h"
 
@@ -20,10 +21,11 @@ namespace sds::app {
 void add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Run a linked memory image on the emulated CPU until it halts");
   static std::string file, model = "920", start;
-  static std::uint64_t max_instructions = 100000000;
+  static double max_seconds = kDefaultMaxSeconds;
+  static std::uint64_t max_instructions = kDefaultMaxInstructions;
   cmd->add_option("image", file, "memory image (.img) or bootstrap tape (.ptp)")->required();
   cmd->add_option("--cpu", model, "CPU model")->check(CLI::IsMember({"920", "930"}));
-  cmd->add_option("--max-instructions", max_instructions, "stop after this many instructions");
+  add_run_limits(cmd, max_seconds, max_instructions);
   cmd->add_option("--start", start, "octal start address (default: the image's)");
   cmd->callback([] {
     exit_status() = 1;
@@ -47,10 +49,11 @@ void add_run_command(CLI::App& app) {
       std::cerr << file << ": the image has no start address (END without one); give --start\n";
       return;
     }
-    Stop s = machine.run(0, max_instructions);
+    machine.set_limits({max_seconds, max_instructions});
+    Stop s = machine.run();
     machine.finish();
-    if (s.reason == StopReason::None && cpu.instructions() >= max_instructions) s.reason = StopReason::StepDone;
     std::cout << "\n" << machine.console().stop_message(s) << "\n";
+    if (!machine.limit_reached().empty()) std::cerr << "sds920 run: " << machine.limit_message() << "\n";
     const Registers& g = cpu.regs();
     std::cout << "A: " << octal(g.a) << "  B: " << octal(g.b) << "  X: " << octal(g.x) << "  OV: " << g.ov << "\n";
     std::printf("%llu instructions, %llu memory cycles, %.6f s emulated\n",

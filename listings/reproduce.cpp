@@ -5,6 +5,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -22,7 +23,10 @@
 #include "loader/linker.h"
 #include "model/run.h"
 #include "render/pictures.h"
+#include "emulator/host_stop.h"
 #include "toolchain/build_program.h"
+#include "toolchain/files.h"
+#include "toolchain/locate.h"
 
 namespace fs = std::filesystem;
 
@@ -40,9 +44,9 @@ std::vector<double> numbers(const std::string& line) {
   return v;
 }
 
+// A result file, complete or reported: a full disk or an unwritable path is an error.
 void write(const fs::path& p, const std::string& text) {
-  std::ofstream f(p);
-  f << text;
+  if (std::string e = toolchain::write_file(p, text); !e.empty()) throw std::runtime_error(e);
 }
 
 // The inner-dead-point start of memo Appendix E, played by the operator from
@@ -275,30 +279,55 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
     r.map = l.map;
     Session s(root, o.typewriter, o.mode == "idp" ? o.progress : nullptr);
     toolchain::load_program(l, s.m);
+    if (!o.interactive) {
+      const double secs = o.max_seconds >= 0 ? o.max_seconds : o.mode == "odp" ? 600.0 * (o.cycles + 1) : 3600.0;
+      s.m.set_limits({secs, o.max_instructions});
+      s.m.set_locator(toolchain::locator(l));
+    }
     Profiler prof;
     Sections sections;
     if (o.profile) sections = profile_regions(prof, l), s.m.cpu().set_profiler(&prof);
     if (!o.out.empty()) {
       render::install_pictures();
-      fs::create_directories(o.out);
-      s.m.console().execute("att plot " + (o.out / "plotter.png").string());
-      s.m.console().execute("att scope " + (o.out / "oscilloscope.png").string());
+      std::error_code ec;
+      fs::create_directories(o.out, ec);
+      if (ec || !fs::is_directory(o.out)) throw std::runtime_error(o.out.string() + ": cannot make the folder (" +
+                                                                   (ec ? ec.message() : "not a folder") + ")");
+      write(o.out / "map.txt", r.map);  // before the run: it is complete already
+      for (const char* a : {"plot plotter.png", "scope oscilloscope.png"}) {
+        const std::string dev = std::string(a).substr(0, std::string(a).find(' '));
+        const std::string file = (o.out / std::string(a).substr(dev.size() + 1)).string();
+        if (!s.m.console().execute("att " + dev + " " + file))
+          throw std::runtime_error("cannot attach " + file + ": " + s.messages());
+      }
     }
-    if (o.interactive) {
-      // The user is the operator: the same decks, S SW 4 SET for the card read-in (§5.1).
-      const fs::path data = root / "listings" / "data";
-      if (!s.m.console().execute("att cr " + (data / "scale-factors.dat").string() + "," +
-                                 (data / "appendix-e.dat").string()))
-        throw std::runtime_error("cannot attach the data decks: " + s.messages());
-      s.m.cpu().set_breakpoint_switch(4, true);
-      Operator op(s.m, o.progress ? *o.progress : std::cerr);
-      const int status = op.interactive(o.real_time);
-      if (status == 2) throw std::runtime_error("--interactive needs a terminal on standard input");
-    } else if (o.mode == "idp") {
-      run_idp(s, r);
-    } else {
-      run_odp(s, r, o.cycles, o.progress, t0, o.profile ? &prof : nullptr);
+    // The run. The host's stop request (SIGINT, SIGTERM) ends it early: what was done up
+    // to then is written below all the same, and the result says it was stopped.
+    std::string stopped;
+    try {
+      if (o.interactive) {
+        // The user is the operator: the same decks, S SW 4 SET for the card read-in (§5.1).
+        const fs::path data = root / "listings" / "data";
+        if (!s.m.console().execute("att cr " + (data / "scale-factors.dat").string() + "," +
+                                   (data / "appendix-e.dat").string()))
+          throw std::runtime_error("cannot attach the data decks: " + s.messages());
+        s.m.cpu().set_breakpoint_switch(4, true);
+        Operator op(s.m, o.progress ? *o.progress : std::cerr);
+        const int status = op.interactive(o.real_time);
+        if (status == 2) throw std::runtime_error("--interactive needs a terminal on standard input");
+      } else if (o.mode == "idp") {
+        run_idp(s, r);
+      } else {
+        run_odp(s, r, o.cycles, o.progress, t0, o.profile ? &prof : nullptr);
+      }
+    } catch (const std::exception& e) {
+      if (!host_stop_signal()) throw;
+      stopped = e.what();
     }
+    if (const int sig = host_stop_signal())
+      stopped = std::string("stopped by ") + (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "the host") +
+                " at 920 time " + std::to_string(s.m.cpu().seconds()) + " s after " + std::to_string(r.cycles.size()) +
+                " engine cycles; the results up to then are written";
     r.transcript = s.paper();
     r.emulated_s = s.m.cpu().seconds();
     r.instructions = s.m.cpu().instructions();
@@ -307,9 +336,9 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
                                  o.mode == "odp" ? static_cast<int>(r.cycles.size()) - 1 : 0, r.time_by_what_ran);
     r.profiled_s = static_cast<double>(prof.total()) * s.m.cpu().config().cycle_us * 1e-6;
     s.m.console().execute("det all");
+    if (std::string e = s.m.output_error(); !e.empty()) throw std::runtime_error("output lost: " + e);
     r.host_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (!o.out.empty()) {
-      write(o.out / "map.txt", r.map);
       write(o.out / "typewriter.txt", r.transcript);
       if (o.profile) write(o.out / "profile.txt", r.profile);
       // A breakpoint typeout's time at the typewriter: its characters at the
@@ -323,7 +352,8 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
       if (o.mode == "odp") {  // the native model, cycle by cycle
         model::RunOptions mo;
         mo.cycles = static_cast<int>(r.cycles.size());
-        auto native = model::run_odp_start<double>(model::appendix_e_deck(), mo);
+        model::RunResult native;
+        if (mo.cycles > 0) native = model::run_odp_start<double>(model::appendix_e_deck(), mo);
         // Engine speed as typed (I5, rev/min), the ODP stroke Y(1) (in) and the bounce
         // pressure PB (psi) at the ODP; the model's at full precision.
         std::ostringstream csv;
@@ -335,6 +365,10 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
               << exact(r.cycles[i].pb_odp) << ',' << exact(native.cycles[i].pb_odp) << '\n';
         write(o.out / "comparison.csv", csv.str());
       }
+    }
+    if (!stopped.empty()) {
+      r.message = stopped;
+      return r;
     }
     if (o.figures) {  // memo App. E Figures E1-E12, each from its own run (figures.h)
       FiguresOptions fo;

@@ -42,6 +42,11 @@ struct ReproduceOptions {
   // (emulator/operator.h interactive mode: ^B n switch n, ^R RUN, ^E HALT, ^Q quit);
   // `real_time` keeps the emulated clock in step with the wall clock.
   bool interactive = false, real_time = true;
+  // The run's limits (Machine::Limits; 0 = none). max_seconds < 0: 600 s of 920 time
+  // per engine cycle asked for and 600 more (odp; the memo's cycle is about 150 s), an
+  // hour (idp). Not applied with `interactive`: the user is the operator.
+  double max_seconds = -1;
+  std::uint64_t max_instructions = 0;
   bool figures = false;                 // also the memo's Figures E1-E12 (listings/figures.h)
                                         // into out/figures, each from its own run (~20 s)
 };

@@ -28,8 +28,13 @@ Played Session::play(const std::string& name, const std::map<std::string, std::s
   const int status = op.run();
   Played p{op.marks(), op.halts(), op.pauses(), op.ending(), op.last_stop()};
   if (status != 0) {
-    std::string why = name + ": the machine stopped where the procedure has no answer: " +
-                      m.console().stop_message(op.last_stop());
+    using E = Operator::Ending;
+    std::string why;
+    if (!m.limit_reached().empty()) why = name + ": " + m.limit_message();
+    else if (op.ending() == E::RunLimit || op.ending() == E::OutputError || op.ending() == E::Interrupted)
+      why = name + ": " + op.why_ended();
+    else
+      why = name + ": the machine stopped where the procedure has no answer: " + m.console().stop_message(op.last_stop());
     if (!err_.str().empty()) why += "\n" + err_.str();
     throw std::runtime_error(why);
   }

@@ -1,15 +1,23 @@
 // go.h — compile, link with the run-time, and run: `sds920 go PROG.f`.
 //
 //   GoOptions o;  o.sources = {"hello.f"};  o.runtime_dir = "fortran/runtime";
-//   GoResult r = go(o, std::cout, std::cerr);   // the typewriter on std::cout
-//   r.ok; r.typed == "\r\nHELLO => 1\r\n*STOP*\r\n"
+//   GoResult r = go(o, std::cout, std::cerr);   // typewriter and printer on std::cout
+//   r.ok; r.typed == "\r\nHELLO => 1\r\n*STOP*\r\n"; r.emulated_s, r.instructions
 //
 // The program is built by build_program() (toolchain/build_program.h).
 //
+// The typewriter and the line printer go to `out` unless a file is named for them; when
+// both go to `out` they share it, so their lines come in the order the 920 printed them.
+// `keyboard` lines answer ACCEPT: when the program waits at the typewriter's keyboard,
+// the next line is typed ("-": read from standard input, a line when it is asked for).
+//
 // The operator is the procedure given (GoOptions::procedure, docs/OPERATOR.md) or,
 // without one, listings/procedures/go.op (built in): RUN at every PAUSE (the log on
-// `err` says "PAUSE n"), the end when the run-time has typed *STOP* and halted. Any
-// other stop (a run-time error halt) ends the run with status 1.
+// `err` says "PAUSE n"), the end when the run-time has typed *STOP* and halted. The
+// run-time's STOP halt ends a given procedure normally too, when no block answers it.
+// Any other stop (a run-time error halt) ends the run with status 1, and so do the
+// limits: max_seconds of 920 time and max_instructions (docs/OPERATOR.md, "Limits"),
+// whose message names the limit, P, the unit and statement, and the 920 time.
 #pragma once
 
 #include <cstdint>
@@ -24,9 +32,14 @@ struct GoOptions {
   std::vector<std::filesystem::path> sources;  // .f (FORTRAN) and .s (SYMBOL) files
   std::filesystem::path runtime_dir;           // fortran/runtime
   std::string cards, printer, typewriter, procedure, tape_in, tape_out, punch;  // files
+  std::string keyboard;                        // lines for ACCEPT; "-" = standard input
   std::string model = "920";
   std::size_t memory_words = 8192;
-  std::uint64_t max_instructions = 2'000'000'000;  // without a procedure
+  // The run's limits (Machine::Limits); 0 = none. Four hours of 920 time are at most
+  // 1.8 billion instructions (one 8 us cycle each); the instruction limit, a few host
+  // seconds, comes first for a runaway.
+  double max_seconds = 4 * 3600;
+  std::uint64_t max_instructions = 1'000'000'000;
 };
 
 struct GoResult {
@@ -35,9 +48,11 @@ struct GoResult {
   std::string error;  // what went wrong
   std::string map;
   std::string typed;  // everything the typewriter typed
+  std::string ended;  // how the run ended: "STOP", "limit max-seconds ...", a stop message
   double emulated_s = 0;
+  std::uint64_t instructions = 0;
 };
 
-GoResult go(const GoOptions& o, std::ostream& typewriter, std::ostream& err);
+GoResult go(const GoOptions& o, std::ostream& out, std::ostream& err);
 
 }  // namespace sds::toolchain

@@ -3,3 +3,8 @@ sds_add_test(test_layer_check
   SOURCES layer_check_test.cpp
   LIBS sds_layer_check_lib)
 add_test(NAME layers COMMAND sds_layer_check ${PROJECT_BINARY_DIR}/layers.txt ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+
+# The sds920 executable as a user runs it: limits, nothing lost (SIGTERM, /dev/full, a
+# directory as output path), go's streams and options.
+sds_add_test(test_runs_cli SOURCES runs_cli_test.cpp)
+add_dependencies(test_runs_cli sds920)
