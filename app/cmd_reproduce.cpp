@@ -20,6 +20,7 @@ void add_reproduce_command(CLI::App& app) {
   cmd->add_option("--cycles", o.cycles, "odp: engine cycles to run")->check(CLI::Range(1, 100000));
   cmd->add_option("--out", o.out, "directory for map.txt, typewriter.txt, timing.json, pictures");
   cmd->add_option("--root", o.root, "the folder holding listings/ and fortran/runtime/ (default: the data root)");
+  cmd->add_option("--deck", o.deck, "parameter cards for statement 105 (default listings/data/appendix-e.dat)");
   cmd->add_flag("--quiet", quiet, "do not echo the typewriter or print the map (it is in OUT/map.txt)");
   cmd->add_flag("--profile", o.profile, "charge the 920's time to what it was spent on (profile.txt)");
   static bool fast = false;
@@ -49,8 +50,10 @@ void add_reproduce_command(CLI::App& app) {
     std::printf("920 time %.1f s (%.2f min)", r.emulated_s, r.emulated_s / 60);
     if (r.cycles.size() >= 2) {
       const double per = (r.cycles.back().emulated_s - r.cycles.front().emulated_s) / (r.cycles.size() - 1);
-      std::printf(", %.1f s = %.2f min per engine cycle (memo: about 2.5 min)", per, per / 60);
+      std::printf(", %.1f s = %.2f min per engine cycle (memo: about 2.5 min with type-outs)", per, per / 60);
     }
+    if (r.breakpoint_typeout_s > 0)
+      std::printf(", %.1f s per breakpoint typeout (memo: 3 to 4 s)", r.breakpoint_typeout_s);
     std::printf("; host %.2f s", r.host_s);
     if (r.cycles.size() >= 2) {
       const double per = (r.cycles.back().host_s - r.cycles.front().host_s) / (r.cycles.size() - 1);

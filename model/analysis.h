@@ -2,7 +2,8 @@
 //
 // Example:
 //   write_cycles_csv(std::cout, run_odp_start<double>(deck, {.cycles = 3}).cycles);
-//   // cycle,y_idp,y_odp,rpm,pdel,tdel,tnew,ghp,sfc,pb_odp,...
+//   // cycle,y_idp,y_odp,rpm,pdel,tdel,tnew,ghp,sfc,pb_odp,...  (doubles in round-trip
+//   // precision, csv.h; the columns' units are in docs/MODEL.md)
 //   auto e = pmc_error_per_cycle(deck, 400);   // e[k].d_y_odp: PMC minus DP45, one cycle
 //
 // The error per cycle is local: at the start of every cycle the PMC program's whole
@@ -35,8 +36,7 @@ struct CycleError {
 std::vector<CycleError> pmc_error_per_cycle(const Deck& deck, int cycles, double rtol = 1e-11);
 
 // The same ODP start in the SDS 39-bit arithmetic (Real39) and in double, cycle by
-// cycle: the fields d_* are Real39 − double (accumulated, not local). Throws ModelError
-// when the build has no fortran/float39.h.
+// cycle: the fields d_* are Real39 − double (accumulated, not local).
 std::vector<CycleError> float39_difference_per_cycle(const Deck& deck, int cycles);
 void write_errors_csv(std::ostream& out, const std::vector<CycleError>& e);
 

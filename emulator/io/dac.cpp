@@ -4,10 +4,21 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 
 namespace sds::io {
+namespace {
+
+// A double as the shortest text that reads back as the same double (the sample file's
+// seconds and volts, for anyone comparing runs).
+std::string shortest(double v) {
+  char b[32];
+  return std::string(b, std::to_chars(b, b + sizeof b, v).ptr);
+}
+
+}  // namespace
 
 // ---- plotter -------------------------------------------------------------------------
 
@@ -135,7 +146,7 @@ IoStatus DaConverter::pot(Word value, Cycle now) {
   settled_[static_cast<std::size_t>(channel_)] = now + cycles(settle_seconds);
   samples_.push_back({t, channel_, 10.0 * fr, value & kWordMask});
   if (csv_.is_open()) {
-    csv_ << t << ',' << channel_ << ',' << 10.0 * fr << ',' << octal(value & kWordMask) << '\n';
+    csv_ << shortest(t) << ',' << channel_ << ',' << shortest(10.0 * fr) << ',' << octal(value & kWordMask) << '\n';
     if (!wrote(csv_, csv_path_)) return IoStatus::error(write_error_);
   }
   if (channel_ == 1) x_latch_ = fr;
@@ -152,7 +163,6 @@ bool DaConverter::attach_csv(const std::string& path, std::string& error) {
     return false;
   }
   csv_path_ = path;
-  csv_.precision(9);
   csv_ << "seconds,channel,volts,word\n";
   return true;
 }
