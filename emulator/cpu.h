@@ -149,6 +149,10 @@ class Cpu {
   std::uint64_t instructions() const { return instructions_; }
   double seconds() const { return static_cast<double>(cycles_) * cfg_.cycle_us * 1e-6; }
   void reset_clock() { cycles_ = 0, instructions_ = 0, waited_ = 0; }
+  // The clock of a saved machine (console `restore`, emulator/snapshot.h).
+  void set_clock(Cycle cycles, std::uint64_t instructions, Cycle waited) {
+    cycles_ = cycles, instructions_ = instructions, waited_ = waited;
+  }
   // Power-on reset: registers cleared, OV off, interrupts off; memory and clock kept.
   void reset();
 

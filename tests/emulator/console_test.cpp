@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "emulator/console.h"
+#include "emulator/snapshot.h"
 
 using namespace sds;
 
@@ -73,4 +74,41 @@ TEST_F(ConsoleFixture, History) {
             "\nHALT instruction, P: 00103 (HLT)\nPC    OV A        B        X        EA    IR\n\n"
             "00101 0  00000003 00000000 00000000 00200 ADD 200\n"
             "00102 0  00000006 00000000 00000000 00200 HLT\n");
+}
+
+// save_state/restore_state (the console's save and restore): the configuration,
+// registers, switches, clock and core come back; a bad file changes nothing and says
+// where it is bad.
+TEST(Snapshot, RestoresWhatWasSaved) {
+  Cpu a(CpuConfig::sds930());
+  a.memory().resize(8192);
+  a.memory().write(0100, 012345670);
+  a.memory().write(0101, 1);
+  a.memory().write(017777, 077777777);
+  a.regs().a = 5, a.regs().x = 077, a.regs().p = 0123, a.regs().ov = true;
+  a.set_breakpoint_switch(2, true);
+  a.set_clock(1234, 567, 89);
+  const std::string text = save_state(a);
+  Cpu b;
+  ASSERT_EQ(restore_state(text, "s.sav", b), "");
+  EXPECT_EQ(b.config().model, k930);
+  EXPECT_EQ(b.memory().size(), 8192u);
+  EXPECT_EQ(b.memory().read(0100), 012345670u);
+  EXPECT_EQ(b.memory().read(017777), 077777777u);
+  EXPECT_EQ(b.regs().a, 5u);
+  EXPECT_EQ(b.regs().x, 077u);
+  EXPECT_EQ(b.regs().p, 0123u);
+  EXPECT_TRUE(b.regs().ov);
+  EXPECT_TRUE(b.breakpoint_switch(2));
+  EXPECT_EQ(b.cycles(), 1234u);
+  EXPECT_EQ(b.instructions(), 567u);
+  EXPECT_EQ(save_state(b), text);
+
+  Cpu c;
+  std::string bad = text;
+  bad.replace(bad.find("REGISTERS"), 9, "REGISTRES");
+  const std::string e = restore_state(bad, "s.sav", c);
+  EXPECT_EQ(e.rfind("s.sav:", 0), 0u) << e;
+  EXPECT_EQ(c.regs().a, 0u);
+  EXPECT_EQ(c.memory().read(0100), 0u);
 }
