@@ -1,7 +1,11 @@
-// cmd_sim.cpp — `sds920 sim [SCRIPT]`: the operator's console (emulator/console.h).
+// cmd_sim.cpp — `sds920 sim [SCRIPT [ARGS...]] [--strict]`: the operator's console
+// (emulator/console.h), with the host's terminal as its keyboard (app/terminal.h).
+// As SIMH, a bad command does not change the exit status (0) unless --strict; a
+// script that cannot be read exits 2.
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/terminal.h"
 #include "emulator/machine.h"
 #include "toolchain/console_load.h"
 
@@ -10,16 +14,30 @@ namespace sds::app {
 void add_sim_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("sim", "Run a SIMH-style console script, or the console interactively");
   static std::string script;
+  static std::vector<std::string> args;
   static std::string model = "920";
-  cmd->add_option("script", script, "SIMH command script (.sim)");
+  static bool strict = false;
+  cmd->add_option("script", script, "SIMH command script (.sim), run as `do SCRIPT ARGS...`");
+  cmd->add_option("args", args, "the script's %1..%9");
   cmd->add_option("--cpu", model, "CPU model before the script runs")->check(CLI::IsMember({"920", "930"}));
+  cmd->add_flag("--strict", strict, "exit 1 if any command failed (SIMH exits 0)");
   cmd->callback([] {
     // The whole machine: CPU, W buffer and peripherals (emulator/machine.h).
     Machine machine(std::cout, std::cerr, model == "930" ? CpuConfig::sds930() : CpuConfig::sds920());
     Console& console = machine.console();
-    loader::add_load_command(console);  // `load FILE`: a linked image or bootstrap tape
-    exit_status() = script.empty() ? console.run_interactive(std::cin) : console.run_script(script);
+    loader::add_load_command(console);  // `load FILE`: a linked image, tape or deck
+    HostKeyboard keyboard(script.empty());
+    if (keyboard.usable()) console.set_keyboard(&keyboard);
+    console.set_shell(host_shell);
+    int status = 0;
+    if (script.empty()) {
+      console.execute("show version");
+      status = console.run_interactive(std::cin);
+    } else {
+      status = console.run_script(script, args);
+    }
     machine.finish();
+    exit_status() = status == 2 || (strict && status != 0) ? status : 0;
   });
 }
 

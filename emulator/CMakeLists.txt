@@ -22,3 +22,5 @@ target_link_libraries(sds_devices PUBLIC sds_cpu PRIVATE sds_warnings)
 
 add_library(sds_machine ${SDS_MACHINE_FILES})
 target_link_libraries(sds_machine PUBLIC sds_devices PRIVATE sds_warnings)
+# `show version` in the console.
+target_compile_definitions(sds_machine PRIVATE SDS920_VERSION="${PROJECT_VERSION}")

@@ -221,7 +221,6 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
   constexpr std::uint64_t kChunk = 4096;
   stop_ = Stop{};
   if (!cycle_limit) cycle_limit = ~Cycle{0};
-  bool first = true;  // a run that starts on a breakpoint executes it (as SIMH does)
 
   // The configuration cannot change during a run; locals are not reloaded after stores.
   const int indirect_limit = cfg_.indirect_limit;
@@ -330,14 +329,18 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
     std::uint64_t left = chunk;
     while (left) {
       loc = p;
-      if constexpr (kDebug) {  // a breakpoint before the time limit, as before
-        if (!first && breakpoints_[loc]) {
+      if constexpr (kDebug) {  // a breakpoint before the time limit
+        if (!breakpoints_[loc]) {
+          break_pending_ = kNoBreak;
+        } else if (loc != break_pending_) {
+          // The breakpoint the last run stopped at is executed (SIMH's continue), and
+          // stays passed as long as P stays on it (as SIMH).
+          break_pending_ = loc;
           instructions_ += chunk - left;
           SDS_SAVE();
           stop(StopReason::Breakpoint, loc);
           goto out;
         }
-        first = false;
       }
       if (clock >= cycle_limit) {
         instructions_ += chunk - left;

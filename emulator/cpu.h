@@ -127,11 +127,15 @@ class Cpu {
   // Ask a running run() to stop at the next instruction (safe from a signal handler).
   void interrupt() { interrupt_requested_ = true; }
 
-  // Console breakpoints on addresses (SIMH `br`/`nobr`).
+  // Console breakpoints on addresses (SIMH `br`/`nobr`). A run stops before executing
+  // the word at a breakpoint; a run that starts where the last one stopped at a
+  // breakpoint executes it (SIMH's continue). Counts (SIMH `br addr[n]`) are the console's.
   void set_breakpoint(Word addr, bool on);
   bool breakpoint_at(Word addr) const { return breakpoints_[addr & kAddrMask] != 0; }
   void clear_breakpoints();
   std::vector<Word> breakpoints() const;
+  // P was set by hand (`d p`, `go ADDR`): a breakpoint there stops the next run at once.
+  void forget_breakpoint_stop() { break_pending_ = kNoBreak; }
 
   // Instruction history (SIMH `set cpu history=N`); 0 turns it off.
   void set_history(std::size_t n);
@@ -193,6 +197,8 @@ class Cpu {
 
   std::vector<std::uint8_t> breakpoints_ = std::vector<std::uint8_t>(CoreMemory::kMaxWords);
   std::size_t breakpoint_count_ = 0;
+  static constexpr Word kNoBreak = ~Word{0};
+  Word break_pending_ = kNoBreak;  // the breakpoint the last run stopped at, not yet executed
   std::vector<HistoryEntry> history_;
   std::size_t history_next_ = 0;
   std::size_t history_filled_ = 0;

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <csignal>
 #include <ostream>
+#include <sstream>
 
 namespace sds {
 namespace {
@@ -75,55 +76,86 @@ bool parse_number(const std::string& s, double& v) {
 
 }  // namespace
 
-Machine::Machine(std::ostream& out, std::ostream& err, CpuConfig cfg)
-    : out_(out), err_(err), cpu_(cfg), io_(cpu_) {
+Machine::Machine(std::ostream& out_stream, std::ostream& err_stream, CpuConfig cfg) : cpu_(cfg), io_(cpu_) {
   for (io::Device* d : std::initializer_list<io::Device*>{&tty_, &ptr_, &ptp_, &cr_, &cp_, &lpt_, &dac_}) io_.add(d);
-  console_ = std::make_unique<Console>(cpu_, out_, err_);
+  console_ = std::make_unique<Console>(cpu_, out_stream, err_stream);
   io_.set_notice_sink([this](const std::string& s) {
-    out_.flush();
-    err_ << s << '\n';
+    this->out().flush();
+    this->err() << s << '\n';
   });
   tty_.set_printer([this](const std::string& s) {
-    if (echo_) out_ << s;
+    if (echo_) this->out() << s;
   });
   tty_.add_listener([this](const std::string& s) { expect_check(s); });
 
   Console& c = *console_;
-  auto verbs = [&](std::initializer_list<const char*> names, Console::Handler h) {
-    for (const char* n : names) c.add_command(n, h);
-  };
-  verbs({"at", "att", "atta", "attac", "attach"}, [this](const auto& w) { return cmd_attach(w); });
-  verbs({"det", "deta", "detac", "detach"}, [this](const auto& w) { return cmd_detach(w); });
-  verbs({"bo", "boo", "boot"}, [this](const auto& w) { return cmd_boot(w); });
-  verbs({"exp", "expe", "expec", "expect"}, [this](const auto& w) { return cmd_expect(w); });
-  verbs({"type"}, [this](const auto& w) { return cmd_type(w); });
+  c.add_command("attach", [this](const auto& w) { return cmd_attach(w); });
+  c.add_command("detach", [this](const auto& w) { return cmd_detach(w); });
+  c.add_command("boot", [this](const auto& w) { return cmd_boot(w); });
+  c.add_command("expect", [this](const auto& w) { return cmd_expect(w); });
+  c.add_command("type", [this](const auto& w) { return cmd_type(w); });
+  c.add_help("at{tach} {-n} <dev> <file>", "attach a file: cr (decks A,B,...), ptr (tape), cp ptp lpt tty (output), "
+             "dac plot scope (D-A samples, pictures)");
+  c.add_help("det{ach} <dev>|all", "detach (output files are completed)");
+  c.add_help("b{oot} cr|ptr", "FILL from the card reader or the paper-tape reader and run");
+  c.add_help("exp{ect} {[n]} \"<text>\"", "stop when the typewriter has printed the text (the nth time)");
+  c.add_help("t{ype} \"<text>\"|<text>", "type on the typewriter's keyboard (a carriage return is added)");
+  c.add_help("set tty|cr|ptr|ptp|lpt|dac <param>=<value>", "device speeds (cps, cpm, lpm), the oscilloscope (docs/IO.md)");
+  c.add_help("sh{ow} cr|cp|ptr|ptp|lpt|tty|chan|dac", "a device's state");
   for (const char* dev : {"TTY", "TTO", "TTI", "CR", "CP", "PTR", "PTP", "LPT", "DAC"})
     c.add_set_handler(dev, [this](const auto& w) { return set_device(w); });
-  c.add_show_handler("CR", [this](const auto&) { out_ << cr_.describe() << '\n'; return std::string(); });
-  c.add_show_handler("CP", [this](const auto&) { out_ << cp_.describe() << '\n'; return std::string(); });
-  c.add_show_handler("PTR", [this](const auto&) { out_ << ptr_.describe() << '\n'; return std::string(); });
-  c.add_show_handler("PTP", [this](const auto&) {
-    out_ << "PTP     " << (ptp_.attached() ? "attached, " : "not attached, ") << ptp_.frames() << " frames punched\n";
-    return std::string();
-  });
-  c.add_show_handler("LPT", [this](const auto&) {
-    out_ << "LPT     " << (lpt_.attached() ? "attached, " : "not attached, ") << lpt_.lines() << " lines printed\n";
-    return std::string();
-  });
-  auto show_tty = [this](const auto&) {
-    out_ << "TTY     " << tty_.char_seconds * 1e3 << " ms a character, " << tty_.pending_keys() << " keys waiting\n";
+  c.add_show_handler("CR", [this](const auto&) { out() << cr_.describe() << '\n'; return std::string(); });
+  c.add_show_handler("CP", [this](const auto&) { out() << cp_.describe() << '\n'; return std::string(); });
+  c.add_show_handler("PTR", [this](const auto&) { out() << ptr_.describe() << '\n'; return std::string(); });
+  auto ptp = [this] {
+    return std::string(ptp_.attached() ? "attached, " : "not attached, ") + std::to_string(ptp_.frames()) + " frames punched";
+  };
+  auto lpt = [this] {
+    return std::string(lpt_.attached() ? "attached, " : "not attached, ") + std::to_string(lpt_.lines()) + " lines printed";
+  };
+  auto tty = [this] {
+    std::ostringstream o;
+    o << tty_.char_seconds * 1e3 << " ms a character, " << tty_.pending_keys() << " keys waiting";
+    return o.str();
+  };
+  c.add_show_handler("PTP", [this, ptp](const auto&) { out() << "PTP     " << ptp() << '\n'; return std::string(); });
+  c.add_show_handler("LPT", [this, lpt](const auto&) { out() << "LPT     " << lpt() << '\n'; return std::string(); });
+  auto show_tty = [this, tty](const auto&) {
+    out() << "TTY     " << tty() << '\n';
     return std::string();
   };
   c.add_show_handler("TTY", show_tty);
   c.add_show_handler("TTO", show_tty);
-  c.add_show_handler("CHAN", [this](const auto&) { out_ << io_.describe_w() << '\n'; return std::string(); });
-  c.add_show_handler("DAC", [this](const auto&) { out_ << dac_.describe() << '\n'; return std::string(); });
+  c.add_show_handler("CHAN", [this](const auto&) { out() << io_.describe_w() << '\n'; return std::string(); });
+  c.add_show_handler("DAC", [this](const auto&) { out() << dac_.describe() << '\n'; return std::string(); });
+  // `show config`: one line a device, its state as the device describes it.
+  c.add_device("CHAN", [this] { return io_.describe_w(); });
+  c.add_device("TTY", tty);
+  c.add_device("PTR", [this] { return ptr_.describe(); });
+  c.add_device("PTP", ptp);
+  c.add_device("CR", [this] { return cr_.describe(); });
+  c.add_device("CP", [this] { return cp_.describe(); });
+  c.add_device("LPT", lpt);
+  c.add_device("DAC", [this] { return dac_.describe(); });
   // A reset or boot discards W, as SIMH's reset does.
   c.on_reset([this] {
     io_.reset();
     looked_ = false;
   });
-  c.set_runner([this](std::uint64_t max_instructions) { return run(0, max_instructions); });
+  c.set_runner([this](std::uint64_t max_instructions, Cycle cycle_limit) {
+    Stop s = run(cycle_limit, max_instructions);
+    // A slice of the console's run: what the typewriter has typed by now, on the console.
+    if (s.reason == StopReason::CycleLimit) io_.advance(cpu_.cycles());
+    return s;
+  });
+  // Keys typed while the machine runs go to the typewriter's keyboard, struck now.
+  c.on_key([this](char k) {
+    std::string error;
+    return tty_.type(std::string(1, k == '\n' ? '\r' : k), cpu_.cycles(), error);
+  });
+  c.set_key_wait([this](const Stop& s) {
+    return s.reason == StopReason::IoStall && tty_.keyboard_connected() && tty_.pending_keys() == 0;
+  });
   c.on_stop([this](const Stop&) {
     const bool quiet = expect_fired_;
     expect_fired_ = false;
@@ -136,7 +168,7 @@ Machine::~Machine() { finish(); }
 void Machine::sync() {
   io_.advance(cpu_.cycles());
   io_.flush_all();
-  out_.flush();
+  out().flush();
 }
 
 void Machine::finish() {
@@ -144,7 +176,7 @@ void Machine::finish() {
   finished_ = true;
   io_.advance(cpu_.cycles());
   io_.finish_all();
-  out_.flush();
+  out().flush();
 }
 
 void Machine::expect_check(const std::string& s) {
@@ -259,6 +291,7 @@ std::string Machine::fill(const std::string& device) {
     return "Non-existent device";
   }
   cpu_.reset();
+  cpu_.forget_breakpoint_stop();
   io_.reset();
   looked_ = false;
   CoreMemory& m = cpu_.memory();

@@ -20,6 +20,8 @@
 //   expect [N] "text"            stop (silently) when the typewriter has printed
 //                                `text` N times (SIMH EXPECT, the form the goldens use)
 //   type "text"                  the operator types text (\r = carriage return)
+// While the machine runs, keys typed on the console's keyboard (Console::Keyboard) go to
+// the typewriter's keyboard; a program waiting for one makes the console wait for it.
 // Every run of the machine goes through run() (the console's go/c/step/boot too): at
 // every stop the devices are brought up to the stop's cycle and their files flushed, so
 // transcripts, punch, printer and plot files are complete after a halt, an error or
@@ -88,9 +90,10 @@ class Machine {
   std::string cmd_type(const std::vector<std::string>& w);
   std::string set_device(const std::vector<std::string>& w);
   void expect_check(const std::string& s);
+  // The console's streams (what `set console log=FILE` copies).
+  std::ostream& out() { return console_->out(); }
+  std::ostream& err() { return console_->err(); }
 
-  std::ostream& out_;
-  std::ostream& err_;
   Cpu cpu_;
   io::IoSystem io_;
   io::Typewriter tty_;

@@ -19,9 +19,11 @@ ImageReadResult read_image_file(const std::string& path, std::size_t memory_for_
 }
 
 void add_load_command(Console& console) {
+  console.add_help("l{oad} <file>", "put an image (.img), a bootstrap tape (.ptp) or a self-loading deck (.cbn) "
+                   "into core; P = its start");
   console.add_command("load", [&console](std::vector<std::string> args) -> std::string {
     // The console passes the whole command line; keep only the operands.
-    if (!args.empty() && args[0] == "load") args.erase(args.begin());
+    if (!args.empty()) args.erase(args.begin());
     if (args.size() != 1) return "usage: load FILE (an .img image or a bootstrap .ptp tape)";
     Cpu& cpu = console.cpu();
     auto r = read_image_file(args[0], cpu.memory().size());

@@ -85,6 +85,8 @@ class Typewriter final : public Device {
   // Returns false (and a message) for a character that has no key.
   bool type(const std::string& text, Cycle now, std::string& error);
   std::size_t pending_keys() const { return keys_.size(); }
+  // W is connected to the keyboard (unit 01): the program reads keys.
+  bool keyboard_connected() const { return input_connected_; }
   const std::string& printed() const { return printed_; }  // all output so far
 
   double char_seconds = 0.080;  // 12.5 char/s

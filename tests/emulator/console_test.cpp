@@ -42,7 +42,8 @@ TEST_F(ConsoleFixture, BreakpointStepAndSymbolicExamine) {
 
 TEST_F(ConsoleFixture, RegistersAndSwitches) {
   std::string o = run("d a 12345670\nd x 77777777\nd ov 1\nd bpt1 1\nex a\nex x\nex ov\nex bpt1\nex bpt2\nex -d a\n");
-  EXPECT_EQ(o, "A:\t12345670\nX:\t77777777\nOV:\t1\nBPT1:\t1\nBPT2:\t0\nA:\t2739128\n");
+  // -d pads to the width of the largest value, as SIMH 3.8-1 prints it.
+  EXPECT_EQ(o, "A:\t12345670\nX:\t77777777\nOV:\t1\nBPT1:\t1\nBPT2:\t0\nA:\t02739128\n");
   EXPECT_TRUE(cpu.breakpoint_switch(1));
 }
 
