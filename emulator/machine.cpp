@@ -221,10 +221,18 @@ std::string Machine::cmd_expect(const std::vector<std::string>& w) {
   return {};
 }
 
-std::string Machine::cmd_type(const std::vector<std::string>& w) {
-  if (w.size() < 2) return "Missing argument";
+bool typed_text(const std::string& rest, std::string& keys) {
+  const auto a = rest.find_first_not_of(" \t\r\n");
+  if (a == std::string::npos) return false;
+  const std::string r = rest.substr(a, rest.find_last_not_of(" \t\r\n") - a + 1);
+  if (!unquote(r, keys)) keys = r;
+  if (keys.empty() || keys.back() != '\r') keys += '\r';
+  return true;
+}
+
+std::string Machine::cmd_type(const std::vector<std::string>&) {
   std::string text;
-  if (!unquote(join_from(w, 1), text)) text = join_from(w, 1) + "\r";
+  if (!typed_text(console_->arguments(), text)) return "Too few arguments";
   std::string error;
   if (!tty_.type(text, cpu_.cycles(), error)) return error;
   return {};

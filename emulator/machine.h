@@ -19,7 +19,8 @@
 //   set tty cps=N, set cr cpm=N, set ptr cps=N, set ptp cps=N, set lpt lpm=N
 //   expect [N] "text"            stop (silently) when the typewriter has printed
 //                                `text` N times (SIMH EXPECT, the form the goldens use)
-//   type "text"                  the operator types text (\r = carriage return)
+//   type "text"                  the operator types text (typed_text(): blanks kept, a
+//                                carriage return added unless it ends with one)
 // While the machine runs, keys typed on the console's keyboard (Console::Keyboard) go to
 // the typewriter's keyboard; a program waiting for one makes the console wait for it.
 // Every run of the machine goes through run() (the console's go/c/step/boot too): at
@@ -42,6 +43,11 @@
 #include "emulator/io/io_system.h"
 
 namespace sds {
+
+// The keys of a console `type` or an operator's `type` action: "TEXT" with the escapes
+// \r \n \t \b \\ \" \ooo, or the bare text; blanks are kept, and a carriage return is
+// added unless the text ends with one. False when there is no text at all.
+bool typed_text(const std::string& rest, std::string& keys);
 
 class Machine {
  public:

@@ -250,8 +250,7 @@ std::string Operator::parse(const std::string& text, const std::string& name, co
         else return bad("switch N on|off");
       } else if (kw == "type") {
         a.kind = Action::Type;
-        if (!quoted(rest, a.text)) return bad("type needs a text");
-        if (a.text.empty() || a.text.back() != '\r') a.text += '\r';
+        if (!typed_text(rest, a.text)) return bad("type needs a text");
       } else if (kw == "run") {
         if (cur->watches_paper()) return bad("run in an 'on " + std::string(cur->kind == Block::Typed ? "typed" : "line") +
                                              "' block: the machine is already running");

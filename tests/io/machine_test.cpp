@@ -102,3 +102,20 @@ TEST(Machine, ShowAndDetach) {
   ASSERT_TRUE(m.console().execute("det all"));
   fs::remove_all(d);
 }
+
+// `type` (console and operator alike) keeps the blanks as typed and adds the carriage
+// return a FORMAT read needs, unless the text ends with one.
+TEST(Machine, TypeKeepsBlanksAndAddsACarriageReturn) {
+  std::string k;
+  ASSERT_TRUE(typed_text("\"    2.50    4.00\"", k));
+  EXPECT_EQ(k, "    2.50    4.00\r");
+  ASSERT_TRUE(typed_text("  12   34  ", k));
+  EXPECT_EQ(k, "12   34\r");
+  ASSERT_TRUE(typed_text("\"AB\\r\"", k));
+  EXPECT_EQ(k, "AB\r");
+  EXPECT_FALSE(typed_text("   ", k));
+  std::ostringstream out, err;
+  Machine m(out, err);
+  ASSERT_TRUE(m.console().execute("type \"  1  2\""));
+  EXPECT_EQ(m.typewriter().pending_keys(), 7u);
+}
