@@ -34,6 +34,8 @@ struct ReproduceOptions {
   int cycles = 40;                      // odp: engine cycles to run
   std::filesystem::path out;            // where to write the results (none if empty)
   std::filesystem::path root;           // the source tree (listings/, fortran/runtime/)
+  std::filesystem::path deck;           // the parameter cards read at 105 (9 cards, as
+                                        // listings/data/appendix-e.dat, which is the default)
   std::ostream* progress = nullptr;     // a line per engine cycle / typeout
   std::ostream* typewriter = nullptr;   // the typewriter's paper as it is typed
   bool profile = false;                 // charge the 920's time to what it was spent on
@@ -71,6 +73,10 @@ struct ReproduceResult {
   std::string profile;             // the breakdown of the 920's time (with options.profile)
   std::vector<TimeShare> time_by_what_ran;  // its "by what ran" rows; they add up to profiled_s
   double profiled_s = 0;           // 920 time profiled (odp: from the first RPM typeout on)
+  // A breakpoint typeout (S SW 3, the memo's T2 lines COMP INL, EX CL, PB=PBREF,Y, 3/,
+  // COMP OUTL, EX OP; memo §5.1 "3 to 4 seconds"): its characters, the blank line its
+  // FORMAT starts with and the carriage return, at the typewriter's rate; 0 if none typed.
+  double breakpoint_typeout_s = 0;
   std::vector<std::filesystem::path> figures;  // the pictures written (with options.figures)
 };
 
