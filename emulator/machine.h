@@ -19,7 +19,10 @@
 //   set tty cps=N, set cr cpm=N, set ptr cps=N, set ptp cps=N, set lpt lpm=N
 //   expect [N] "text"            stop (silently) when the typewriter has printed
 //                                `text` N times (SIMH EXPECT, the form the goldens use)
-//   type "text"                  the operator types text (\r = carriage return)
+//   type "text"                  the operator types text (typed_text(): blanks kept, a
+//                                carriage return added unless it ends with one)
+// While the machine runs, keys typed on the console's keyboard (Console::Keyboard) go to
+// the typewriter's keyboard; a program waiting for one makes the console wait for it.
 // Every run of the machine goes through run() (the console's go/c/step/boot too): at
 // every stop the devices are brought up to the stop's cycle and their files flushed, so
 // transcripts, punch, printer and plot files are complete after a halt, an error or
@@ -53,6 +56,11 @@
 #include "emulator/io/io_system.h"
 
 namespace sds {
+
+// The keys of a console `type` or an operator's `type` action: "TEXT" with the escapes
+// \r \n \t \b \\ \" \ooo, or the bare text; blanks are kept, and a carriage return is
+// added unless the text ends with one. False when there is no text at all.
+bool typed_text(const std::string& rest, std::string& keys);
 
 class Machine {
  public:
@@ -126,11 +134,13 @@ class Machine {
   std::string cmd_type(const std::vector<std::string>& w);
   std::string set_device(const std::vector<std::string>& w);
   void expect_check(const std::string& s);
-  void flush_out();  // out_, noting a failure
+  void flush_out();  // out(), noting a failure
+  // The console's streams (what `set console log=FILE` copies).
+  std::ostream& out() { return console_->out(); }
+  std::ostream& err() { return console_->err(); }
 
-  std::ostream& out_;
-  std::ostream& err_;
-  const bool out_checked_;  // a stream that is bad from the start discards on purpose
+  const std::string out_name_;  // for the message when out() fails
+  const bool out_checked_;      // a stream that is bad from the start discards on purpose
   Cpu cpu_;
   io::IoSystem io_;
   io::Typewriter tty_;
@@ -143,7 +153,7 @@ class Machine {
   std::unique_ptr<Console> console_;
   bool echo_ = true;
   bool finished_ = false;
-  std::string out_error_;  // out_ failed
+  std::string out_error_;  // out() failed
   Limits limits_;
   std::string limit_reached_;
   Stop limit_stop_;
