@@ -1,22 +1,93 @@
-// cpu.cpp — fetch, effective address, execute. See cpu.h for the model and its limits.
+// cpu.cpp — dispatch from the ISA table, the run loops, the I/O instructions. See cpu.h for
+// the model and its limits, cpu_ops.h for what each instruction does.
 #include "emulator/cpu.h"
-
-#include "emulator/arith.h"
 
 #include <algorithm>
 #include <cmath>
 
+#include "emulator/cpu_ops.h"
+
 namespace sds {
 namespace {
 
-constexpr Word kShiftCountMask = 0777;  // bits 15-23
-constexpr std::uint64_t kAbMask = (std::uint64_t{1} << 48) - 1;
-constexpr std::uint64_t kAbSign = std::uint64_t{1} << 47;
+// ---- Dispatch, generated from isa::kTable --------------------------------------------------
 
-constexpr bool overflowed(Word s1, Word s2, Word sum) {
-  return ((~(s1 ^ s2) & (s1 ^ sum)) & kSign) != 0;  // same-sign operands, other-sign sum
+// The handlers, numbered in SDS_CPU_OPS order, then the two every loop adds.
+enum Op : std::uint8_t {
+#define SDS_ENUM(M, KIND) k##M,
+  SDS_CPU_OPS(SDS_ENUM)
+#undef SDS_ENUM
+  kPOP,
+  kUnassigned,
+};
+constexpr std::string_view kOpName[] = {
+#define SDS_NAME(M, KIND) #M,
+    SDS_CPU_OPS(SDS_NAME)
+#undef SDS_NAME
+};
+
+// The rows that stand for a whole opcode: the primary rows, and for the shift opcodes (which
+// have none) their sub-operation-0 rows RSH and LSH.
+constexpr bool stands_for_opcode(const Instruction& in) {
+  return in.primary() || (in.form == Form::Shift && (in.word & 034000) == 0);
 }
-constexpr Word sext9(Word w) { return (w & 0400) ? (w | ~Word{0777}) & kWordMask : w & 0777; }
+
+constexpr Op op_named(std::string_view mnemonic) {
+  for (std::size_t i = 0; i < std::size(kOpName); ++i)
+    if (kOpName[i] == mnemonic) return static_cast<Op>(i);
+  throw "a primary row of isa::kTable has no handler in SDS_CPU_OPS (cpu_ops.h)";
+}
+
+// Handler by the P bit and opcode (instruction bits 2-8) on one model: each row that stands
+// for an opcode on that model to the handler of its mnemonic, POP words to POP, the rest
+// unassigned.
+constexpr std::array<Op, 128> dispatch_for(Model model) {
+  std::array<Op, 128> t{};
+  t.fill(kUnassigned);
+  for (const Instruction& in : isa::kTable)
+    if (stands_for_opcode(in) && (in.models & model)) t[in.opcode()] = op_named(in.mnemonic);
+  for (Word op = 0100; op < 0200; ++op) t[op] = kPOP;
+  return t;
+}
+constexpr std::array<Op, 128> kDispatch920 = dispatch_for(k920), kDispatch930 = dispatch_for(k930);
+
+constexpr bool every_handler_has_its_row() {
+  for (std::string_view name : kOpName) {
+    bool found = false;
+    for (const Instruction& in : isa::kTable) found = found || (stands_for_opcode(in) && in.mnemonic == name);
+    if (!found) return false;
+  }
+  return true;
+}
+static_assert(every_handler_has_its_row(), "SDS_CPU_OPS names an opcode that isa::kTable does not have");
+
+// The shift rows (Form::Shift) by opcode bit 8 and sub-operation (address bits 10-12), on one
+// model; kNoShift where the table has none.
+enum Shift : std::uint8_t {
+#define SDS_ENUM(M) kShift##M,
+  SDS_CPU_SHIFTS(SDS_ENUM)
+#undef SDS_ENUM
+  kNoShift,
+};
+constexpr std::string_view kShiftName[] = {
+#define SDS_NAME(M) #M,
+    SDS_CPU_SHIFTS(SDS_NAME)
+#undef SDS_NAME
+};
+constexpr std::array<Shift, 16> shifts_for(Model model) {
+  std::array<Shift, 16> t{};
+  t.fill(kNoShift);
+  for (const Instruction& in : isa::kTable) {
+    if (in.form != Form::Shift || !(in.models & model)) continue;
+    Shift id = kNoShift;
+    for (std::size_t i = 0; i < std::size(kShiftName); ++i)
+      if (kShiftName[i] == in.mnemonic) id = static_cast<Shift>(i);
+    if (id == kNoShift) throw "a shift row of isa::kTable has no handler in SDS_CPU_SHIFTS (cpu_ops.h)";
+    t[(in.opcode() & 1) * 8 + ops::shift_sub(in.word)] = id;
+  }
+  return t;
+}
+constexpr std::array<Shift, 16> kShifts920 = shifts_for(k920), kShifts930 = shifts_for(k930);
 
 }  // namespace
 
@@ -72,13 +143,8 @@ std::vector<HistoryEntry> Cpu::history(std::size_t n) const {
 Stop Cpu::run(std::uint64_t max_instructions, Cycle cycle_limit) {
   interrupt_requested_ = false;
   if (breakpoint_count_ || !history_.empty() || profiler_)
-    return run_loop<true>(max_instructions, cycle_limit);
-  return run_loop<false>(max_instructions, cycle_limit);
-}
-
-Stop Cpu::step(std::uint64_t n) {
-  Stop s = run(n);
-  return s;
+    return run_plain<true>(max_instructions, cycle_limit);
+  return run_plain<false>(max_instructions, cycle_limit);
 }
 
 Cpu::Exec Cpu::stop(StopReason why, Word p, std::string message) {
@@ -114,210 +180,139 @@ void Cpu::store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock) {
   cycles_ = clock;
 }
 
-Cpu::Exec Cpu::buffer_in(Channel ch, Word ea, Word loc) {
-  Word v = 0;
-  IoStatus st = bus_->from_buffer(ch, v, cycles_);
-  if (st.kind == IoStatus::Done) mem_.write(ea, v);
-  return io_wait(st, loc);
-}
-
-Cpu::Exec Cpu::parallel_in(Word ea, Word loc) {
-  Word v = 0;
-  IoStatus st = bus_->pin(v, cycles_);
-  if (st.kind == IoStatus::Done) mem_.write(ea, v);
-  return io_wait(st, loc);
-}
-
-namespace {
-
-// The register-only operations take and return values, so that the run loop's registers
-// stay in host registers (a reference to them passed out of line would pin them to memory).
-struct Regs3 {
-  Word a, b, x;
-  bool ov;
-};
-
-[[gnu::always_inline]] inline void register_change(Word inst, Word& ra, Word& rb, Word& rx) {
-  const Word f = inst & 01777;  // bits 9-13 ignored: SYMBOL's 910-compatible words
-  const Word a = ra, b = rb, x = rx;
-  const bool exponent_only = f & 0100;
-  if (f & (01 | 010 | 0200 | 01000)) {
-    Word n = ((f & 01000) ? negate(a) : 0) | ((f & 0200) ? x : 0) | ((f & 010) ? b : 0);
-    ra = exponent_only ? ((a & ~Word{0777}) | (n & 0777)) : n;
-  }
-  if (f & (02 | 04 | 040)) {
-    Word n = ((f & 040) ? x : 0) | ((f & 04) ? a : 0);
-    rb = exponent_only ? ((b & ~Word{0777}) | (n & 0777)) : n;
-  }
-  if ((inst & kIndexBit) || (f & (0400 | 020))) {
-    Word n = ((f & 0400) ? a : 0) | ((f & 020) ? b : 0);
-    rx = exponent_only ? sext9(n) : n;
-  }
-}
-
-[[gnu::always_inline]] inline Regs3 shift_right(Regs3 r, Word ea) {
-  const Word sub = (ea >> 11) & 7;
-  unsigned n = ea & kShiftCountMask;
-  std::uint64_t ab = (std::uint64_t{r.a} << 24) | r.b;
-  if (sub == 4) {  // RCY: rotate, count mod 48 (sds_diag #16)
-    n %= 48;
-    if (n) ab = ((ab >> n) | (ab << (48 - n))) & kAbMask;
-  } else if (sub == 5) {  // LRSH
-    ab = n >= 48 ? 0 : ab >> n;
-  } else {  // RSH: arithmetic
-    const bool neg = ab & kAbSign;
-    if (n >= 48) ab = neg ? kAbMask : 0;
-    else if (n) ab = ((ab >> n) | (neg ? (kAbMask << (48 - n)) : 0)) & kAbMask;
-  }
-  r.a = static_cast<Word>(ab >> 24);
-  r.b = static_cast<Word>(ab & kWordMask);
-  return r;
-}
-
-[[gnu::always_inline]] inline Regs3 shift_left(Regs3 r, Word ea) {
-  const Word sub = (ea >> 11) & 7;
-  unsigned n = ea & kShiftCountMask;
-  std::uint64_t ab = (std::uint64_t{r.a} << 24) | r.b;
-  if (sub == 4) {  // LCY
-    n %= 48;
-    if (n) ab = ((ab << n) | (ab >> (48 - n))) & kAbMask;
-  } else if (sub == 2 || sub == 6) {  // NOD: normalize, X counts the shifts down
-    // Sub-op 6 (930 diagnostics) rotates: B bit 23 takes the old A bit 0.
-    const std::uint64_t fill = sub == 6 ? 1 : 0;
-    unsigned done = 0;
-    while (done < n && !(((ab >> 47) ^ (ab >> 46)) & 1))
-      ab = ((ab << 1) | (fill & (ab >> 47))) & kAbMask, ++done;
-    r.x = (r.x - done) & kWordMask;
-  } else {  // LSH: OV if bit 0 ever differs from the original sign
-    if (n > 48) n = 48;
-    if (n) {
-      const std::uint64_t lost = n == 48 ? ab : ab >> (47 - n);  // sign + the bits that pass it
-      const std::uint64_t width_mask = n == 48 ? kAbMask : ((std::uint64_t{1} << (n + 1)) - 1);
-      if (n == 48 ? ab != 0 : (lost != 0 && lost != width_mask)) r.ov = true;
-      ab = n == 48 ? 0 : (ab << n) & kAbMask;
-    }
-  }
-  r.a = static_cast<Word>(ab >> 24);
-  r.b = static_cast<Word>(ab & kWordMask);
-  return r;
-}
-
-}  // namespace
-
-// The hot loop: fetch, effective address (sds920.md §2.2, §2.3) and execute, a jump
-// through a table on the P bit and opcode. kDebug adds breakpoints, history and the
-// profile; both check the instruction budget, the cycle limit (one compare per
-// instruction, so that a program can be run in slices of emulated time at full speed)
-// and, once per chunk, the host's stop request. `instructions` counts fetches from P: an
-// EXU and its target count as one.
+// ---- The plain loop ------------------------------------------------------------------------
+// Fetch, effective address (sds920.md §2.2, §2.3), execute: threaded dispatch through the
+// table above, every handler ending in its own copy of the fetch and the jump (SDS_NEXT), so
+// the host predicts each jump from the instruction before it. kDebug adds breakpoints,
+// history and the profile, and goes back through `executed` after every instruction. Both
+// check the instruction budget and the cycle limit per instruction and the host's stop
+// request once per chunk. `instructions` counts fetches from P: an EXU and its target count
+// as one.
 //
-// A, B, X, P, OV and the clock live in locals for the whole run so that the compiler keeps
-// them in host registers: as members they were stored and reloaded around every core
-// write (a Word store may alias them). They go back to r_/cycles_ (SDS_SAVE) before
-// anything that reads or changes the members — bus calls (a device may test or clear OV),
-// stop(), the system EOM/SKS codes — and are reloaded after (SDS_LOAD).
+// A, B, X, OV live in the local `e` and P and the clock in locals for the whole run, so that
+// the compiler keeps them in host registers. They go back to r_/cycles_ (SDS_SAVE) before
+// anything that reads or changes the members (bus calls, stop()) and are reloaded after.
+
+// Out of line: scalar stores here would let the vectorizer pack A, B, X, P into a vector
+// register on every instruction, ready for the rare save.
+#define SDS_SAVE() store_state(e.a, e.b, e.x, p, e.ov, clock)
+#define SDS_LOAD() (e.a = r_.a, e.b = r_.b, e.x = r_.x, p = r_.p, e.ov = r_.ov, clock = cycles_)
+// An instruction that stops ends the run after the debug loop's bookkeeping.
+#define SDS_STOP(...)  \
+  do {                 \
+    SDS_SAVE();        \
+    stop(__VA_ARGS__); \
+    SDS_LOAD();        \
+    goto stopped;      \
+  } while (0)
+// An out-of-line operation on the members.
+#define SDS_SLOW(expr)                     \
+  do {                                     \
+    SDS_SAVE();                            \
+    const Exec e_ = (expr);                \
+    SDS_LOAD();                            \
+    if (e_ == Exec::Stopped) goto stopped; \
+  } while (0)
+// Effective address: index before indirect, at every level; one cycle per level.
+#define SDS_EA()                                                                    \
+  do {                                                                              \
+    ea = inst & kAddrMask;                                                          \
+    if (inst & kIndexBit) ea = (ea + e.x) & kAddrMask;                              \
+    if (inst & kIndirectBit) [[unlikely]] {                                         \
+      Word w_ = inst;                                                               \
+      for (int level_ = 0; w_ & kIndirectBit; ++level_) {                           \
+        if (level_ >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);     \
+        charge(clock, 1);                                                           \
+        w_ = e.read(ea);                                                            \
+        ea = w_ & kAddrMask;                                                        \
+        if (w_ & kIndexBit) ea = (ea + e.x) & kAddrMask;                            \
+      }                                                                             \
+    }                                                                               \
+    if constexpr (kDebug) last_ea = ea;                                             \
+  } while (0)
+// Shift address (sds920.md §2.3): indexing at the indirect levels as above, but the last,
+// direct level indexes only the count.
+#define SDS_SHIFT_EA()                                                                   \
+  do {                                                                                   \
+    Word w_ = inst;                                                                      \
+    ea = w_ & kAddrMask;                                                                 \
+    for (int level_ = 0; w_ & kIndirectBit; ++level_) {                                  \
+      if (level_ >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);            \
+      if (w_ & kIndexBit) ea = (ea + e.x) & kAddrMask;                                   \
+      charge(clock, 1);                                                                  \
+      w_ = e.read(ea);                                                                   \
+      ea = w_ & kAddrMask;                                                               \
+    }                                                                                    \
+    if (w_ & kIndexBit) ea = (ea & ~ops::kShiftCountMask) | ((ea + e.x) & ops::kShiftCountMask); \
+    if constexpr (kDebug) last_ea = ea;                                                  \
+  } while (0)
+// Where an instruction's Go sends control, then the next instruction.
+#define SDS_FOLLOW(go)                                        \
+  do {                                                        \
+    const ops::Go g_ = (go);                                  \
+    charge(clock, g_.extra);                                  \
+    if (g_.kind == ops::Go::Skip) p = (p + 1) & kAddrMask;    \
+    else if (g_.kind == ops::Go::Jump) p = g_.target;         \
+    SDS_NEXT();                                               \
+  } while (0)
+// The next instruction, as at the top of the loop: budget, cycle limit, fetch, charge.
+#define SDS_NEXT()                                  \
+  do {                                              \
+    if constexpr (!kDebug) {                        \
+      if (left && clock < cycle_limit) [[likely]] { \
+        loc = p;                                    \
+        inst = fetched = e.read(loc);               \
+        p = (loc + 1) & kAddrMask;                  \
+        --left;                                     \
+        op7 = (inst >> 15) & 0177;                  \
+        charge(clock, base_cycles_[op7]);           \
+        goto* kLabel[optable[op7]];                \
+      }                                             \
+    }                                               \
+    goto executed;                                  \
+  } while (0)
+// The handler of each kind of SDS_CPU_OPS entry (cpu_ops.h).
+#define SDS_HANDLER(M, KIND) SDS_HANDLER_##KIND(M)
+#define SDS_HANDLER_Memory(M) \
+  M : SDS_EA();               \
+  SDS_FOLLOW(ops::M(e, ea, loc));
+#define SDS_HANDLER_Shift(M)                                                              \
+  M : SDS_SHIFT_EA();                                                                     \
+  switch (shifts[(op7 & 1) * 8 + ops::shift_sub(ea)]) {                                   \
+    SDS_CPU_SHIFTS(SDS_SHIFT_CASE)                                                        \
+    default: goto unassigned;                                                             \
+  }                                                                                       \
+  if (shift_per_position > 0)                                                             \
+    charge(clock, static_cast<unsigned>(std::ceil((ea & ops::kShiftCountMask) * shift_per_position))); \
+  SDS_NEXT();
+#define SDS_SHIFT_CASE(S) \
+  case kShift##S: ops::S(e, ea & ops::kShiftCountMask); break;
+#define SDS_HANDLER_Register(M)         \
+  M : ops::register_change(e, inst);    \
+  SDS_NEXT();
+#define SDS_HANDLER_Io(M)                                                \
+  M : if constexpr (isa::row(#M).form == Form::Memory) SDS_EA();         \
+  SDS_SLOW(io_##M(inst, ea, loc));                                       \
+  SDS_NEXT();
+#define SDS_HANDLER_Special(M)
+#define SDS_LABEL(M, KIND) &&M,
+
 template <bool kDebug>
-Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
+Stop Cpu::run_plain(std::uint64_t budget, Cycle cycle_limit) {
   constexpr std::uint64_t kChunk = 4096;
+  static const void* const kLabel[] = {SDS_CPU_OPS(SDS_LABEL) &&POP, &&unassigned};
+  const Op* const optable = cfg_.model == k920 ? kDispatch920.data() : kDispatch930.data();
+  const Shift* const shifts = cfg_.model == k920 ? kShifts920.data() : kShifts930.data();
+  const int indirect_limit = cfg_.indirect_limit;
+  const double shift_per_position = cfg_.shift_cycles_per_position;
+  ops::Regs e{0, 0, 0, false, mem_, cfg_.carry_into_x0, cfg_.em_bits_in_marks ? isa::kMarkExtension930 : 0,
+              cfg_.brx_no_branch_extra};
+  Word p, loc = 0, fetched = 0, inst = 0, op7 = 0, ea = 0, last_ea = last_ea_;
+  Cycle clock;
+  SDS_LOAD();
   stop_ = Stop{};
   if (!cycle_limit) cycle_limit = ~Cycle{0};
   bool first = true;  // a run that starts on a breakpoint executes it (as SIMH does)
-
-  // The configuration cannot change during a run; locals are not reloaded after stores.
-  const int indirect_limit = cfg_.indirect_limit;
-  const bool carry_into_x0 = cfg_.carry_into_x0;
-  const bool is930 = (cfg_.model & k930) != 0;
-  const unsigned brx_no_branch_extra = cfg_.brx_no_branch_extra;
-  const double shift_per_position = cfg_.shift_cycles_per_position;
-  const bool unassigned_stops = cfg_.unassigned_stops;
-  const Word em_bits = cfg_.em_bits_in_marks ? 03200000 : 0;
-
-  Word a, b, x, p, last_ea = last_ea_;
-  bool ov;
-  Cycle clock;
-  // Out of line: scalar stores here would let the vectorizer pack A, B, X, P into a
-  // vector register on every instruction, ready for the rare save.
-#define SDS_SAVE() store_state(a, b, x, p, ov, clock)
-#define SDS_LOAD() (a = r_.a, b = r_.b, x = r_.x, p = r_.p, ov = r_.ov, clock = cycles_)
-  SDS_LOAD();
-
-#define RD(e) mem_.fetch(e)
-#define WR(e, v) mem_.write((e), (v))
-#define SKIP() (p = (p + 1) & kAddrMask)
-#define MARK(loc) ((ov ? kSign : 0) | em_bits | ((loc) & kAddrMask))
-  // An instruction that stops ends the run after the debug loop's bookkeeping.
-#define SDS_STOP(...)          \
-  do {                         \
-    SDS_SAVE();                \
-    stop(__VA_ARGS__);         \
-    SDS_LOAD();                \
-    goto stopped;              \
-  } while (0)
-  // An out-of-line operation on the members.
-#define SDS_SLOW(expr)                 \
-  do {                                 \
-    SDS_SAVE();                        \
-    const Exec e_ = (expr);            \
-    SDS_LOAD();                        \
-    if (e_ == Exec::Stopped) goto stopped; \
-  } while (0)
-  // Effective address: index before indirect, at every level; one cycle per level.
-#define SDS_EA()                                                        \
-  do {                                                                  \
-    ea = inst & kAddrMask;                                              \
-    if (inst & kIndexBit) ea = (ea + x) & kAddrMask;                    \
-    if (inst & kIndirectBit) [[unlikely]] {                             \
-      Word w_ = inst;                                                   \
-      for (int level_ = 0; w_ & kIndirectBit; ++level_) {               \
-        if (level_ >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc); \
-        charge(clock, 1);                                               \
-        w_ = RD(ea);                                                    \
-        ea = w_ & kAddrMask;                                            \
-        if (w_ & kIndexBit) ea = (ea + x) & kAddrMask;                  \
-      }                                                                 \
-    }                                                                   \
-    last_ea = ea;                                                       \
-  } while (0)
-
-  // Threaded dispatch: every handler ends in its own copy of the fetch and the indirect
-  // jump (SDS_NEXT), so the host predicts each jump from the instruction before it rather
-  // than sharing one jump for all. The debug loop goes back through `executed` instead.
-  static const void* const kOps[128] = {
-      &&op_000, &&op_001, &&op_002, &&unassigned, &&unassigned, &&unassigned, &&op_006, &&unassigned,  // 000
-      &&op_010, &&unassigned, &&op_012, &&op_013, &&op_014, &&unassigned, &&op_016, &&op_017,  // 010
-      &&op_020, &&unassigned, &&unassigned, &&op_023, &&unassigned, &&unassigned, &&unassigned, &&unassigned,  // 020
-      &&op_030, &&unassigned, &&op_032, &&op_033, &&unassigned, &&op_035, &&op_036, &&op_037,  // 030
-      &&op_040, &&op_041, &&unassigned, &&op_043, &&unassigned, &&unassigned, &&op_046, &&unassigned,  // 040
-      &&op_050, &&op_051, &&op_052, &&op_053, &&op_054, &&op_055, &&op_056, &&op_057,  // 050
-      &&op_060, &&op_061, &&op_062, &&op_063, &&op_064, &&op_065, &&op_066, &&op_067,  // 060
-      &&op_070, &&op_071, &&op_072, &&op_073, &&op_074, &&op_075, &&op_076, &&op_077,  // 070
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,  // 100-177
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-  };
-  // The next instruction, as at the top of the loop: budget, cycle limit, fetch, charge.
-#define SDS_NEXT()                                                   \
-  do {                                                               \
-    if constexpr (!kDebug) {                                         \
-      if (left && clock < cycle_limit) [[likely]] {                  \
-        loc = p;                                                     \
-        inst = fetched = RD(loc);                                    \
-        p = (loc + 1) & kAddrMask;                                   \
-        --left;                                                      \
-        op7 = (inst >> 15) & 0177;                                   \
-        charge(clock, base_cycles_[op7]);                            \
-        goto* kOps[op7];                                             \
-      }                                                              \
-    }                                                                \
-    goto executed;                                                   \
-  } while (0)
-
-  Word loc = 0, fetched = 0, inst = 0, op7 = 0, ea = 0;
   [[maybe_unused]] Registers before;  // the debug loop's record
   [[maybe_unused]] Cycle c0 = 0, w0 = 0;
   while (budget) {
@@ -330,7 +325,7 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
     std::uint64_t left = chunk;
     while (left) {
       loc = p;
-      if constexpr (kDebug) {  // a breakpoint before the time limit, as before
+      if constexpr (kDebug) {  // a breakpoint before the time limit
         if (!first && breakpoints_[loc]) {
           instructions_ += chunk - left;
           SDS_SAVE();
@@ -345,219 +340,42 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
         stop(StopReason::CycleLimit, loc);
         goto out;
       }
-      inst = fetched = RD(loc);
+      inst = fetched = e.read(loc);
       p = (loc + 1) & kAddrMask;
       --left;
-      if constexpr (kDebug) before = {a, b, x, p, ov}, c0 = clock, w0 = waited_;
+      if constexpr (kDebug) before = {e.a, e.b, e.x, p, e.ov}, c0 = clock, w0 = waited_;
     dispatch:  // P bit + opcode
       op7 = (inst >> 15) & 0177;
       charge(clock, base_cycles_[op7]);
-      goto* kOps[op7];
-    {
-        op_000:  // HLT: P stays on the next word
-          SDS_STOP(StopReason::Halt, p);
-        op_001: SDS_EA(); p = ea; SDS_NEXT();  // BRU
-        op_002: SDS_SLOW(system_eom(inst, loc)); SDS_NEXT();  // EOM
-        op_006:  // EOD (930)
-          if (!is930) goto unassigned;
-          SDS_SLOW(io_wait(bus_->eom(inst, cycles_), loc));
-          SDS_NEXT();
-        op_010:  // MIY
-        op_012:  // MIW
-          SDS_EA();
-          SDS_SLOW(io_wait(bus_->to_buffer(op7 == 012 ? Channel::W : Channel::Y, RD(ea), cycles_), loc));
-          SDS_NEXT();
-        op_013: SDS_EA(); SDS_SLOW(io_wait(bus_->pot(RD(ea), cycles_), loc)); SDS_NEXT();  // POT
-        op_014: SDS_EA(); a &= RD(ea); SDS_NEXT();  // ETR
-        op_016: SDS_EA(); a |= RD(ea); SDS_NEXT();  // MRG
-        op_017: SDS_EA(); a ^= RD(ea); SDS_NEXT();  // EOR
-        op_020: SDS_NEXT();                          // NOP
-        op_023:  // EXU: execute M[EA] as if it stood here (at loc); a chain of EXUs
-                   // is followed here, so the target's dispatch needs no depth count
-          for (int depth = 0;; ++depth) {
-            SDS_EA();
-            if (depth >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);
-            inst = RD(ea);
-            if (((inst >> 15) & 0177) != 023) break;
-            charge(clock, base_cycles_[023]);
-          }
-          goto dispatch;
-        op_030:  // YIM
-        op_032:  // WIM
-          SDS_EA();
-          SDS_SLOW(buffer_in(op7 == 032 ? Channel::W : Channel::Y, ea, loc));
-          SDS_NEXT();
-        op_033: SDS_EA(); SDS_SLOW(parallel_in(ea, loc)); SDS_NEXT();  // PIN
-        op_035: SDS_EA(); WR(ea, a); SDS_NEXT();  // STA
-        op_036: SDS_EA(); WR(ea, b); SDS_NEXT();  // STB
-        op_037: SDS_EA(); WR(ea, x); SDS_NEXT();  // STX
-        op_040: SDS_SLOW(system_sks(inst, loc)); SDS_NEXT();  // SKS
-        op_041:  // BRX: X+1; branch if bit 9 of the new X is set
-          SDS_EA();
-          x = (x + 1) & kWordMask;
-          if (x & kIndirectBit) p = ea;
-          else charge(clock, brx_no_branch_extra);
-          SDS_NEXT();
-        op_043:  // BRM
-          SDS_EA();
-          WR(ea, MARK(loc));
-          p = (ea + 1) & kAddrMask;
-          SDS_NEXT();
-        op_046: register_change(inst, a, b, x); SDS_NEXT();  // RCH
-        op_050: SDS_EA(); if (a == RD(ea)) SKIP(); SDS_NEXT();  // SKE
-        op_051: {  // BRR
-          SDS_EA();
-          const Word m = RD(ea);
-          p = (m + 1) & kAddrMask;
-          if (m & kSign) ov = true;
-          SDS_NEXT();
-        }
-        op_052: SDS_EA(); if (!(b & RD(ea))) SKIP(); SDS_NEXT();     // SKB
-        op_053: SDS_EA(); if (RD(ea) & kSign) SKIP(); SDS_NEXT();    // SKN
-        op_055: {  // ADD, on its own: the frequent one
-          SDS_EA();
-          const Word m = RD(ea);
-          const std::uint32_t t = a + m;
-          const Word sum = t & kWordMask;
-          if (overflowed(a, m, sum)) ov = true;
-          if (carry_into_x0) x = (t > kWordMask) ? (x | kSign) : (x & ~kSign);
-          a = sum;
-          SDS_NEXT();
-        }
-        op_054:    // SUB
-        op_056:    // SUC
-        op_057: {  // ADC
-          SDS_EA();
-          const Word m = (op7 == 054 || op7 == 056) ? (~RD(ea) & kWordMask) : RD(ea);
-          const bool with_carry = op7 >= 056;
-          Word carry_in = op7 == 054 ? 1 : 0;
-          if (with_carry) carry_in = (x & kSign) ? 1 : 0, ov = false;  // ADC/SUC clear OV
-          const std::uint32_t t = a + m + carry_in;
-          const Word sum = t & kWordMask;
-          if (overflowed(a, m, sum)) ov = true;
-          if (with_carry || carry_into_x0) x = (t > kWordMask) ? (x | kSign) : (x & ~kSign);
-          a = sum;
-          SDS_NEXT();
-        }
-        op_060: {  // SKR: M-1, skip if negative
-          SDS_EA();
-          const Word m = RD(ea), t = (m + kWordMask) & kWordMask;
-          if (overflowed(m, kWordMask, t)) ov = true;
-          WR(ea, t);
-          if (t & kSign) SKIP();
-          SDS_NEXT();
-        }
-        op_061: {  // MIN
-          SDS_EA();
-          const Word m = RD(ea), t = (m + 1) & kWordMask;
-          if (overflowed(m, 1, t)) ov = true;
-          WR(ea, t);
-          SDS_NEXT();
-        }
-        op_062: {  // XMA
-          SDS_EA();
-          const Word m = RD(ea);
-          WR(ea, a);
-          a = m;
-          SDS_NEXT();
-        }
-        op_063: {  // ADM
-          SDS_EA();
-          const Word m = RD(ea), t = (m + a) & kWordMask;
-          if (overflowed(m, a, t)) ov = true;
-          WR(ea, t);
-          SDS_NEXT();
-        }
-        op_064: {  // MUL (arith.h, tested bit for bit)
-          SDS_EA();
-          const AB r = multiply(a, RD(ea));
-          a = r.a, b = r.b;
-          if (r.overflow) ov = true;
-          SDS_NEXT();
-        }
-        op_065: {  // DIV
-          SDS_EA();
-          const AB r = divide(a, b, RD(ea));
-          a = r.a, b = r.b;
-          if (r.overflow) ov = true;
-          SDS_NEXT();
-        }
-        op_066:    // RSH, RCY, LRSH
-        op_067: {  // LSH, LCY, NOD
-          // Shift address, sds920.md §2.3: the last (direct) level indexes only the count.
-          Word w = inst;
-          ea = w & kAddrMask;
-          for (int level = 0; w & kIndirectBit; ++level) {
-            if (level >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);
-            if (w & kIndexBit) ea = (ea + x) & kAddrMask;
-            charge(clock, 1);
-            w = RD(ea);
-            ea = w & kAddrMask;
-          }
-          if (w & kIndexBit) ea = (ea & ~kShiftCountMask) | ((ea + x) & kShiftCountMask);
-          last_ea = ea;
-          const Word sub = (ea >> 11) & 7;
-          const bool valid = op7 == 066 ? (sub == 0 || sub == 4 || sub == 5)
-                                        : (sub == 0 || sub == 2 || sub == 4 || (sub == 6 && is930));
-          if (!valid) goto unassigned;
-          if (shift_per_position > 0)
-            charge(clock, static_cast<unsigned>(std::ceil((ea & kShiftCountMask) * shift_per_position)));
-          const Regs3 r = op7 == 066 ? shift_right({a, b, x, ov}, ea) : shift_left({a, b, x, ov}, ea);
-          a = r.a, b = r.b, x = r.x, ov = r.ov;
-          SDS_NEXT();
-        }
-        op_070: SDS_EA(); if (!((a ^ RD(ea)) & b)) SKIP(); SDS_NEXT();  // SKM
-        op_071: SDS_EA(); x = RD(ea); SDS_NEXT();                       // LDX
-        op_072: SDS_EA(); if (!(a & RD(ea))) SKIP(); SDS_NEXT();        // SKA
-        op_073:  // SKG: signed A > M
-          SDS_EA();
-          if (to_signed(a) > to_signed(RD(ea))) SKIP();
-          SDS_NEXT();
-        op_074: {  // SKD: compare exponents (bits 15-23); X gets the difference of the whole
-                     // words, as SIMH does (sds_diag #37: "SKD sets all 24b of X")
-          SDS_EA();
-          const Word m = RD(ea);
-          if (to_signed(sext9(b)) < to_signed(sext9(m))) {
-            x = (m - b) & kWordMask;
-            SKIP();
-          } else {
-            x = (b - m) & kWordMask;
-          }
-          SDS_NEXT();
-        }
-        op_075: SDS_EA(); b = RD(ea); SDS_NEXT();  // LDB
-        op_076: SDS_EA(); a = RD(ea); SDS_NEXT();  // LDA
-        op_077:  // EAX: X bits 10-23 <- EA, bits 0-9 kept (SIMH; 920 open)
-          SDS_EA();
-          x = (x & ~kAddrMask) | ea;
-          SDS_NEXT();
-        op_pop:  // programmed operator: mark in 0, OV off, go to 0100+op
-          WR(0, MARK(loc) | kIndirectBit);
-          ov = false;
-          p = 0100 | (op7 & 077);
-          SDS_NEXT();
-    }
-    unassigned:  // an unassigned opcode (or an invalid shift/EOD on this model)
-      if (unassigned_stops) SDS_STOP(StopReason::Unassigned, loc);
+      goto* kLabel[optable[op7]];
+      SDS_CPU_OPS(SDS_HANDLER)
+    HLT:  // P stays on the next word
+      SDS_STOP(StopReason::Halt, p);
+    NOP:
       SDS_NEXT();
-#define SDS_RECORD()                                                                       \
-  if constexpr (kDebug) {                                                                  \
-    if (profiler_) profiler_->charge(loc, clock - c0, waited_ - w0);                       \
-    if (!history_.empty()) {                                                               \
-      history_[history_next_] = {loc, fetched, before.a, before.b, before.x, last_ea, before.ov}; \
-      history_next_ = (history_next_ + 1) % history_.size();                               \
-      history_filled_ = std::min(history_filled_ + 1, history_.size());                    \
-    }                                                                                      \
-  }
+    EXU:  // execute M[EA] as if it stood here (at loc); a chain of EXUs is followed here, so
+          // the target's dispatch needs no depth count
+      for (int depth = 0;; ++depth) {
+        SDS_EA();
+        if (depth >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);
+        inst = e.read(ea);
+        if (((inst >> 15) & 0177) != 023) break;
+        charge(clock, base_cycles_[023]);
+      }
+      goto dispatch;
+    POP:
+      SDS_FOLLOW(ops::POP(e, op7, loc));
+    unassigned:  // an unassigned opcode (or an invalid shift on this model)
+      if (cfg_.unassigned_stops) SDS_STOP(StopReason::Unassigned, loc);
+      SDS_NEXT();
     executed:
-      SDS_RECORD();
+      if constexpr (kDebug) record(loc, fetched, before, last_ea, clock - c0, waited_ - w0);
       continue;
     stopped:  // the instruction stopped the machine; stop_ is set
-      SDS_RECORD();
+      if constexpr (kDebug) record(loc, fetched, before, last_ea, clock - c0, waited_ - w0);
       instructions_ += chunk - left;
       SDS_SAVE();
       goto out;
-#undef SDS_RECORD
     }
     instructions_ += chunk;
     budget -= chunk;
@@ -567,20 +385,39 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
 out:
   last_ea_ = last_ea;
   return stop_;
+}
+
+#undef SDS_LABEL
+#undef SDS_HANDLER_Special
+#undef SDS_HANDLER_Io
+#undef SDS_HANDLER_Register
+#undef SDS_SHIFT_CASE
+#undef SDS_HANDLER_Shift
+#undef SDS_HANDLER_Memory
+#undef SDS_HANDLER
 #undef SDS_NEXT
+#undef SDS_FOLLOW
+#undef SDS_SHIFT_EA
 #undef SDS_EA
 #undef SDS_SLOW
 #undef SDS_STOP
-#undef MARK
-#undef SKIP
-#undef WR
-#undef RD
 #undef SDS_LOAD
 #undef SDS_SAVE
+
+// The debug loop's record of one instruction: the profile and the history.
+void Cpu::record(Word loc, Word inst, const Registers& before, Word ea, Cycle cycles, Cycle waited) {
+  if (profiler_) profiler_->charge(loc, cycles, waited);
+  if (!history_.empty()) {
+    history_[history_next_] = {loc, inst, before.a, before.b, before.x, ea, before.ov};
+    history_next_ = (history_next_ + 1) % history_.size();
+    history_filled_ = std::min(history_filled_ + 1, history_.size());
+  }
 }
 
+// ---- I/O instructions ------------------------------------------------------------------
+
 // EOM mode 2 (sds920.md §4.11, §7.2): the CPU's own system codes.
-Cpu::Exec Cpu::system_eom(Word inst, Word loc) {
+Cpu::Exec Cpu::io_EOM(Word inst, Word, Word loc) {
   const Word f = inst & kAddrMask;
   const bool system = ((f >> 12) & 3) == 2 && !(inst & kIndexBit) && !(f & 0100);
   if (!system) return io_wait(bus_->eom(inst, cycles_), loc);
@@ -594,9 +431,11 @@ Cpu::Exec Cpu::system_eom(Word inst, Word loc) {
   return Exec::Next;
 }
 
+Cpu::Exec Cpu::io_EOD(Word inst, Word, Word loc) { return io_wait(bus_->eom(inst, cycles_), loc); }
+
 // SKS mode 2: overflow, interrupt and breakpoint-switch tests; the rest go to the bus.
 // Several tested signals: skip only if every one of them calls for a skip.
-Cpu::Exec Cpu::system_sks(Word inst, Word loc) {
+Cpu::Exec Cpu::io_SKS(Word inst, Word, Word loc) {
   const Word f = inst & kAddrMask;
   const bool system = ((f >> 12) & 3) == 2 && !(inst & kIndexBit) && !(f & 0100) && !(f & 03030);
   if (!system) {
@@ -613,6 +452,31 @@ Cpu::Exec Cpu::system_sks(Word inst, Word loc) {
     if (f & (0400 >> (n - 1))) skip = skip && !breakpoint_switch(n);
   if (skip) r_.p = (r_.p + 1) & kAddrMask;
   return Exec::Next;
+}
+
+Cpu::Exec Cpu::io_MIW(Word, Word ea, Word loc) {
+  return io_wait(bus_->to_buffer(Channel::W, mem_.fetch(ea), cycles_), loc);
+}
+Cpu::Exec Cpu::io_MIY(Word, Word ea, Word loc) {
+  return io_wait(bus_->to_buffer(Channel::Y, mem_.fetch(ea), cycles_), loc);
+}
+Cpu::Exec Cpu::io_POT(Word, Word ea, Word loc) { return io_wait(bus_->pot(mem_.fetch(ea), cycles_), loc); }
+
+Cpu::Exec Cpu::io_WIM(Word, Word ea, Word loc) { return buffer_in(Channel::W, ea, loc); }
+Cpu::Exec Cpu::io_YIM(Word, Word ea, Word loc) { return buffer_in(Channel::Y, ea, loc); }
+
+Cpu::Exec Cpu::buffer_in(Channel ch, Word ea, Word loc) {
+  Word v = 0;
+  IoStatus st = bus_->from_buffer(ch, v, cycles_);
+  if (st.kind == IoStatus::Done) mem_.write(ea, v);
+  return io_wait(st, loc);
+}
+
+Cpu::Exec Cpu::io_PIN(Word, Word ea, Word loc) {
+  Word v = 0;
+  IoStatus st = bus_->pin(v, cycles_);
+  if (st.kind == IoStatus::Done) mem_.write(ea, v);
+  return io_wait(st, loc);
 }
 
 }  // namespace sds

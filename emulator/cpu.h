@@ -101,6 +101,8 @@ struct HistoryEntry {
 class Cpu {
  public:
   explicit Cpu(CpuConfig cfg = CpuConfig::sds920());
+  Cpu(const Cpu&) = delete;  // the bus, the memory's shadow and the profiler point into it
+  Cpu& operator=(const Cpu&) = delete;
 
   const CpuConfig& config() const { return cfg_; }
   void configure(const CpuConfig& cfg);
@@ -120,10 +122,9 @@ class Cpu {
   bool interrupts_enabled() const { return interrupts_enabled_; }
 
   // Run until something stops the machine, at most `max_instructions` instructions and
-  // (if non-zero) until the clock reaches `cycle_limit`.
+  // (if non-zero) until the clock reaches `cycle_limit`: no instruction starts at or after
+  // it. run(1) executes one instruction.
   Stop run(std::uint64_t max_instructions = UINT64_MAX, Cycle cycle_limit = 0);
-  // Execute n instructions (fewer if something stops first).
-  Stop step(std::uint64_t n = 1);
   // Ask a running run() to stop at the next instruction (safe from a signal handler).
   void interrupt() { interrupt_requested_ = true; }
 
@@ -156,14 +157,23 @@ class Cpu {
   enum class Exec : std::uint8_t { Next, Stopped };
 
   template <bool kDebug>
-  Stop run_loop(std::uint64_t max_instructions, Cycle cycle_limit);
+  Stop run_plain(std::uint64_t max_instructions, Cycle cycle_limit);
   Exec io_wait(const IoStatus& st, Word loc);
   [[gnu::noinline]] void store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock);
-  Exec buffer_in(Channel ch, Word ea, Word loc);  // WIM/YIM
-  Exec parallel_in(Word ea, Word loc);            // PIN
   Exec stop(StopReason why, Word p, std::string message = {});
-  Exec system_sks(Word inst, Word loc);
-  Exec system_eom(Word inst, Word loc);
+  // The I/O instructions, out of line on the members (registers stored): `inst` is the
+  // instruction word, `ea` its effective address, `loc` where it stands.
+  Exec io_EOM(Word inst, Word ea, Word loc);
+  Exec io_EOD(Word inst, Word ea, Word loc);
+  Exec io_SKS(Word inst, Word ea, Word loc);
+  Exec io_MIW(Word inst, Word ea, Word loc);
+  Exec io_MIY(Word inst, Word ea, Word loc);
+  Exec io_WIM(Word inst, Word ea, Word loc);
+  Exec io_YIM(Word inst, Word ea, Word loc);
+  Exec io_POT(Word inst, Word ea, Word loc);
+  Exec io_PIN(Word inst, Word ea, Word loc);
+  Exec buffer_in(Channel ch, Word ea, Word loc);  // WIM/YIM
+  void record(Word loc, Word inst, const Registers& before, Word ea, Cycle cycles, Cycle waited);
 
   // The one place where time is charged: n cycles of work (to the run loop's clock, which
   // it keeps in a local and stores to cycles_), or standing still until a device is

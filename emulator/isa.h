@@ -161,6 +161,20 @@ inline constexpr auto kTable = std::to_array<Instruction>({
 });
 // clang-format on
 
+// The row of `mnemonic` (spelled as in the table) at compile time: a name that is not in
+// the table does not compile. isa::row("BPT1").word == 04020400.
+consteval const Instruction& row(std::string_view mnemonic) {
+  for (const Instruction& in : kTable)
+    if (in.mnemonic == mnemonic) return in;
+  throw "isa::row: no such mnemonic in kTable";
+}
+// The address-field bits of a named system word: isa::code("ROV") == 020001.
+consteval Word code(std::string_view mnemonic) { return row(mnemonic).word & kAddrMask; }
+
+// The memory-extension field a 930 (SIMH's normal mode) puts into BRM and POP marks: EM3 = 3
+// in bits 3-5, EM2 = 2 in bits 6-8, the registers' power-on values (sds920.md §10 item 1).
+inline constexpr Word kMarkExtension930 = (Word{3} << 18) | (Word{2} << 15);
+
 // The row that describes `w` best (most mask bits), or nullptr for an unassigned opcode.
 // POP words (bit 2 set) have no row: they are decoded by the CPU as programmed operators.
 const Instruction* decode(Word w, Model model = k930);

@@ -23,7 +23,7 @@ struct CpuFixture : ::testing::Test {
   Stop one(const char* text) {
     put(0100, text);
     r.p = 0100;
-    return cpu.step(1);
+    return cpu.run(1);
   }
 };
 }  // namespace
@@ -112,7 +112,7 @@ TEST_F(CpuFixture, The920CarriesIntoXBit0LikeThe930) {
   c.memory().write(0200, 1);
   c.memory().write(0100, 05500200);
   c.regs().p = 0100;
-  c.step(1);
+  c.run(1);
   EXPECT_EQ(c.regs().a, 0u);
   EXPECT_EQ(c.regs().x, 040000000u);
   CpuConfig keep = CpuConfig::sds920();
@@ -122,7 +122,7 @@ TEST_F(CpuFixture, The920CarriesIntoXBit0LikeThe930) {
   d.memory().write(0200, 1);
   d.memory().write(0100, 05500200);
   d.regs().p = 0100;
-  d.step(1);
+  d.run(1);
   EXPECT_EQ(d.regs().x, 0u);
 }
 
@@ -213,7 +213,7 @@ TEST_F(CpuFixture, BranchesMarkAndReturn) {
   c.regs().ov = true;
   c.memory().write(01517, *assemble_instruction("BRM 522").word);
   c.regs().p = 01517;
-  c.step(1);
+  c.run(1);
   EXPECT_EQ(c.memory().read(0522), 040001517u);
   EXPECT_EQ(c.regs().p, 0523u);
   // The 930 mode stores SIMH's memory-extension bits too.
@@ -248,7 +248,7 @@ TEST_F(CpuFixture, BrxTestsBit9AndCountsPasses) {
     r.x = x;
     put(0100, "BRX 300");
     r.p = 0100;
-    cpu.step(1);
+    cpu.run(1);
     EXPECT_EQ(r.p, branch ? 0300u : 0101u) << std::oct << x;
   }
 }
@@ -418,7 +418,7 @@ TEST_F(CpuFixture, ProgrammedOperatorTrapAndReturn) {  // sds920.md §5, EXP t3
   put(0501, "HLT");
   r.ov = true;
   r.p = 0500;
-  cpu.step(1);
+  cpu.run(1);
   EXPECT_EQ(mem(0), 043240500u);  // OV, EM bits (930), indirect bit, address of the POP
   EXPECT_EQ(r.p, 0153u);
   EXPECT_FALSE(r.ov);  // cleared on entry
@@ -459,19 +459,19 @@ TEST_F(CpuFixture, SystemCodes) {
 TEST_F(CpuFixture, UnassignedOpcodes) {
   put(0100, 00300000);
   r.p = 0100;
-  Stop s = cpu.step(1);
+  Stop s = cpu.run(1);
   EXPECT_EQ(s.reason, StopReason::Unassigned);
   EXPECT_EQ(r.p, 0100u);
   CpuConfig c = cpu.config();
   c.unassigned_stops = false;
   cpu.configure(c);
-  EXPECT_EQ(cpu.step(1).reason, StopReason::StepDone);
+  EXPECT_EQ(cpu.run(1).reason, StopReason::StepDone);
   EXPECT_EQ(r.p, 0101u);
   // EOD exists only on the 930.
   Cpu c920;
   c920.memory().write(0100, 00600000);
   c920.regs().p = 0100;
-  EXPECT_EQ(c920.step(1).reason, StopReason::Unassigned);
+  EXPECT_EQ(c920.run(1).reason, StopReason::Unassigned);
 }
 
 // The run loop's handler table against the one ISA table: every primary opcode (and shift)
@@ -529,7 +529,7 @@ TEST_F(CpuFixture, NotInstalledWordsReadZero) {
   one("LDA* 201");
   EXPECT_EQ(r.a, 3u);
   r.p = 010001;           // fetch beyond 4K: the word reads 0, HLT
-  EXPECT_EQ(cpu.step(1).reason, StopReason::Halt);
+  EXPECT_EQ(cpu.run(1).reason, StopReason::Halt);
   cpu.memory().resize(CoreMemory::kMaxWords);
   EXPECT_EQ(mem(010000), 0u);
   EXPECT_EQ(mem(010001), 0u);
@@ -563,7 +563,7 @@ TEST_F(CpuFixture, ClockChargesTheTableAndTheConfiguration) {
     c.memory().write(0100, *assemble_instruction(text).word);
     c.regs().p = 0100;
     const Cycle t0 = c.cycles();
-    c.step(1);
+    c.run(1);
     return c.cycles() - t0;
   };
   EXPECT_EQ(load("ADD 200"), 2u);
