@@ -6,9 +6,12 @@
 //   MIW 310    -> bus.miw(Channel::W, M[310], now) // Wait{until} stalls the CPU clock
 //
 // The CPU calls these for EOM/EOD, SKS, MIW/WIM (W buffer), MIY/YIM (Y buffer), POT and
-// PIN. System codes that concern only the CPU (ROV, REO, OVT, EIR/DIR, IET/IDT, the
-// breakpoint-switch tests BPT1-4) are decoded by the CPU itself and never reach the bus;
-// everything else does. Devices depend on this header; the CPU never includes a device.
+// PIN. The CPU decodes the system words (EOM/SKS mode 2) itself: ROV, REO, EIR/DIR, OVT,
+// IET/IDT and the breakpoint-switch tests BPT1-4 never reach the bus; of a system SKS the
+// bus is asked each buffer test alone (BETW, BETY, BRTW, BRTY: `SKS 21000`), and the CPU
+// combines the answers (CpuConfig::sks_rule); of a system EOM it gets what is left after
+// the CPU's codes (AIR, the clock). Devices depend on this header; the CPU never includes a
+// device, and the bus never sees the CPU.
 //
 // Time: `now` is the CPU's cycle counter when the instruction executes. A device that is
 // not ready answers Wait with the cycle at which to try again; the CPU advances its clock
@@ -54,6 +57,9 @@ class IoBus {
   // POT / PIN: 24 bits in parallel to / from the alerted device.
   virtual IoStatus pot(Word value, Cycle now) = 0;
   virtual IoStatus pin(Word& value, Cycle now) = 0;
+  // The CPU's memory cycle in microseconds: told when the bus is attached and whenever the
+  // CPU is configured, for devices timed in seconds.
+  virtual void set_cycle_time(double cycle_us) { (void)cycle_us; }
 };
 
 // The bus of a bare CPU: no devices at all. Every operation stops the machine with a

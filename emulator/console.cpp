@@ -229,6 +229,7 @@ std::string Console::cmd_set(const std::vector<std::string>& w) {
       CpuConfig m = opt == "920" ? CpuConfig::sds920() : CpuConfig::sds930();
       m.indirect_limit = cfg.indirect_limit;
       m.unassigned_stops = cfg.unassigned_stops;
+      m.sks_rule = cfg.sks_rule;
       cpu_.configure(m);
     } else if (opt.rfind("HISTORY", 0) == 0 || opt.rfind("HIST", 0) == 0) {
       auto eq = opt.find('=');
@@ -240,6 +241,11 @@ std::string Console::cmd_set(const std::vector<std::string>& w) {
       std::string v = opt.substr(11);
       if (v != "STOP" && v != "NOP") return "Invalid argument";
       cfg.unassigned_stops = v == "STOP";
+      cpu_.configure(cfg);
+    } else if (opt.rfind("SKS=", 0) == 0) {  // several tests in one SKS word (cpu.h SksRule)
+      const std::string v = opt.substr(4);
+      if (v != "ALL" && v != "SIMH") return "Invalid argument";
+      cfg.sks_rule = v == "ALL" ? SksRule::AllClear : SksRule::Simh;
       cpu_.configure(cfg);
     } else if (opt.rfind("INDLIM=", 0) == 0) {
       std::uint64_t n = 0;

@@ -101,6 +101,7 @@ void Cpu::configure(const CpuConfig& cfg) {
   if (cfg_.div_cycles) base_cycles_[065] = cfg_.div_cycles;
   if (cfg_.shift_cycles) base_cycles_[066] = base_cycles_[067] = cfg_.shift_cycles;
   for (Word op = 64; op < 128; ++op) base_cycles_[op] = cfg_.pop_cycles;
+  bus_->set_cycle_time(cfg_.cycle_us);
 }
 
 void Cpu::reset() {
@@ -416,40 +417,63 @@ void Cpu::record(Word loc, Word inst, const Registers& before, Word ea, Cycle cy
 
 // ---- I/O instructions ------------------------------------------------------------------
 
-// EOM mode 2 (sds920.md §4.11, §7.2): the CPU's own system codes.
+// System words: EOM/SKS mode 2 without the 930 channel bit (sds920.md §4.11, §7.2). The
+// CPU decodes them here, with the codes from the ISA table's rows; the bus sees only what
+// belongs to a device or the W buffer channel.
+namespace {
+constexpr Word kModeMask = 030000, kSystemMode = isa::code("ROV") & kModeMask;  // 020000
+constexpr Word kEomCpuCodes = (isa::code("ROV") | isa::code("EIR") | isa::code("DIR") | isa::code("REO")) & ~kModeMask;
+constexpr Word kBpt[5] = {0, isa::code("BPT1") & ~kModeMask, isa::code("BPT2") & ~kModeMask,
+                          isa::code("BPT3") & ~kModeMask, isa::code("BPT4") & ~kModeMask};
+constexpr Word kOvt = isa::code("OVT") & ~kModeMask, kIdt = isa::code("IDT") & ~kModeMask,
+               kIet = isa::code("IET") & ~kModeMask;
+constexpr Word kChannelTests[] = {isa::code("BETW") & ~kModeMask, isa::code("BETY") & ~kModeMask,
+                                  isa::code("BRTW") & ~kModeMask, isa::code("BRTY") & ~kModeMask};
+constexpr bool is_system(Word inst) { return (inst & kModeMask) == kSystemMode && !(inst & kIndexBit); }
+}  // namespace
+
+// EOM: ROV, EIR, DIR, REO act on the CPU; what else a system word asks (AIR, the clock)
+// goes to the bus without them, and every other EOM is the bus's.
 Cpu::Exec Cpu::io_EOM(Word inst, Word, Word loc) {
-  const Word f = inst & kAddrMask;
-  const bool system = ((f >> 12) & 3) == 2 && !(inst & kIndexBit) && !(f & 0100);
-  if (!system) return io_wait(bus_->eom(inst, cycles_), loc);
-  if (f & 01) r_.ov = false;                      // ROV
-  if (f & 02) interrupts_enabled_ = true;         // EIR
-  if (f & 04) interrupts_enabled_ = false;        // DIR
-  if (f & 010) {                                  // REO: X bits 14, 15 differ
-    if (((r_.x >> 9) ^ (r_.x >> 8)) & 1) r_.ov = true;
-  }
-  if (f & ~Word{020017}) return io_wait(bus_->eom(inst, cycles_), loc);  // clock etc.
+  if (!is_system(inst)) return io_wait(bus_->eom(inst, cycles_), loc);
+  const Word f = inst & ~kModeMask & kAddrMask;
+  if (f & isa::code("ROV") & kEomCpuCodes) r_.ov = false;
+  if (f & isa::code("EIR") & kEomCpuCodes) interrupts_enabled_ = true;
+  if (f & isa::code("DIR") & kEomCpuCodes) interrupts_enabled_ = false;
+  if ((f & isa::code("REO") & kEomCpuCodes) && (((r_.x >> 9) ^ (r_.x >> 8)) & 1)) r_.ov = true;  // X bits 14, 15 differ
+  if (const Word rest = f & ~kEomCpuCodes) return io_wait(bus_->eom((inst & ~kAddrMask) | kSystemMode | rest, cycles_), loc);
   return Exec::Next;
 }
 
 Cpu::Exec Cpu::io_EOD(Word inst, Word, Word loc) { return io_wait(bus_->eom(inst, cycles_), loc); }
 
-// SKS mode 2: overflow, interrupt and breakpoint-switch tests; the rest go to the bus.
-// Several tested signals: skip only if every one of them calls for a skip.
+// SKS: a system word tests the CPU's signals (OV, interrupt enable, breakpoint switches)
+// here and asks the bus about each W/Y buffer signal alone; the answers combine by
+// CpuConfig::sks_rule. Every other SKS (device and 930 channel tests) is the bus's.
 Cpu::Exec Cpu::io_SKS(Word inst, Word, Word loc) {
-  const Word f = inst & kAddrMask;
-  const bool system = ((f >> 12) & 3) == 2 && !(inst & kIndexBit) && !(f & 0100) && !(f & 03030);
-  if (!system) {
+  if (!is_system(inst)) {
     bool skip = false;
     IoStatus st = bus_->sks(inst, cycles_, skip);
     if (st.kind == IoStatus::Done && skip) r_.p = (r_.p + 1) & kAddrMask;
     return io_wait(st, loc);
   }
-  bool skip = true;
-  if (f & 01) skip = skip && !r_.ov, r_.ov = false;  // OVT
-  if (f & 02) skip = skip && !interrupts_enabled_;   // IDT
-  if (f & 04) skip = skip && interrupts_enabled_;    // IET
+  const Word f = inst & ~kModeMask & kAddrMask;
+  bool any = false, all = true;  // some / every tested condition calls for a skip
+  auto tested = [&](bool skip) { any = any || skip, all = all && skip; };
+  for (Word t : kChannelTests) {
+    if (!(f & t)) continue;
+    bool skip = false;
+    const IoStatus st = bus_->sks((inst & ~kAddrMask) | kSystemMode | t, cycles_, skip);
+    if (st.kind != IoStatus::Done) return io_wait(st, loc);
+    tested(skip);
+  }
+  const bool ov = r_.ov;
+  if (f & kOvt) tested(!ov), r_.ov = false;  // OVT resets OV in any case
+  if (f & kIdt) tested(!interrupts_enabled_);
+  if (f & kIet) tested(interrupts_enabled_);
   for (int n = 1; n <= 4; ++n)
-    if (f & (0400 >> (n - 1))) skip = skip && !breakpoint_switch(n);
+    if (f & kBpt[n]) tested(!breakpoint_switch(n));
+  const bool skip = cfg_.sks_rule == SksRule::Simh ? ((f & kOvt) ? !ov : any) : all;
   if (skip) r_.p = (r_.p + 1) & kAddrMask;
   return Exec::Next;
 }

@@ -38,6 +38,16 @@
 
 namespace sds {
 
+// How an SKS word that tests several signals at once decides. The SDS manuals describe SKS
+// one test at a time ("skip if signal not set", sds920.md §7.2) and say nothing of a word
+// that selects several; we read the selected test lines as one signal (isa.h, SKS):
+//   AllClear  skip only if none of the tested signals is set, i.e. every tested condition
+//             calls for a skip; a word that tests nothing skips (default);
+//   Simh      as SIMH 3.8-1: with the OV test (bit 01) OV alone decides, otherwise skip if
+//             any tested condition calls for it; a word that tests nothing does not skip.
+// Single tests give the same answer under both.
+enum class SksRule : std::uint8_t { AllClear, Simh };
+
 struct CpuConfig {
   Model model = k920;
   double cycle_us = 8.0;             // 920: 8.0 (derived, sds920-timing.md §2); 930: 1.75
@@ -45,7 +55,7 @@ struct CpuConfig {
   // 920/930 FORTRAN II compiler (sds-software S1-S4) miscompiles without it ("NUMBER"
   // errors on valid FORMATs), and with it every golden run matches in 920 mode.
   bool carry_into_x0 = true;
-  bool em_bits_in_marks = false;     // BRM/POP marks carry EM3/EM2 = 03200000 (930, SIMH)
+  bool em_bits_in_marks = false;     // BRM/POP marks carry isa::kMarkExtension930 (930, SIMH)
   bool unassigned_stops = true;      // false: treat an unassigned opcode as NOP
   int indirect_limit = 32;           // levels before "Nested indirects exceed limit"
   // Timing guesses that users may want to change. 0 = the ISA table's value.
@@ -55,6 +65,7 @@ struct CpuConfig {
   double shift_cycles_per_position = 0.0;
   std::uint8_t brx_no_branch_extra = 1;  // manual: BRX 1 if branch, 2 if not
   std::uint8_t pop_cycles = 2;       // fetch + store of location 0, as BRM (timing C)
+  SksRule sks_rule = SksRule::AllClear;  // `set cpu sks=all|simh`
 
   static CpuConfig sds920() { return {}; }
   static CpuConfig sds930() {
@@ -111,7 +122,10 @@ class Cpu {
   const Registers& regs() const { return r_; }
   CoreMemory& memory() { return mem_; }
   const CoreMemory& memory() const { return mem_; }
-  void attach(IoBus* bus) { bus_ = bus ? bus : &empty_bus_; }
+  void attach(IoBus* bus) {
+    bus_ = bus ? bus : &empty_bus_;
+    bus_->set_cycle_time(cfg_.cycle_us);
+  }
   IoBus& bus() { return *bus_; }
 
   // The console's four breakpoint switches, tested by SKS 20400 (BPT1) .. 20040 (BPT4).

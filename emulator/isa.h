@@ -85,7 +85,7 @@ inline constexpr auto kTable = std::to_array<Instruction>({
   {"STA",  003500000, 017700000, Form::Memory,    2, kBoth, 'B', "fetch + store, as BRM"},
   {"STB",  003600000, 017700000, Form::Memory,    2, kBoth, 'B', "fetch + store"},
   {"STX",  003700000, 017700000, Form::Memory,    2, kBoth, 'B', "fetch + store"},
-  {"SKS",  004000000, 017700000, Form::Io,        1, kBoth, 'C', "no operand access"},
+  {"SKS",  004000000, 017700000, Form::Io,        1, kBoth, 'C', "no operand access; several tests: skip if none set (INF)"},
   {"BRX",  004100000, 017700000, Form::Memory,    1, kBoth, 'A', "manual: 1 if branch, 2 if not (CpuConfig)"},
   {"BRM",  004300000, 017700000, Form::Memory,    2, kBoth, 'A', "manual: Timing 2"},
   {"RCH",  004600000, 017700000, Form::RegChange, 1, kBoth, 'C', "register-only"},
@@ -140,7 +140,12 @@ inline constexpr auto kTable = std::to_array<Instruction>({
   {"CNA",  004601000, 037777777, Form::Fixed, 1, kBoth, 'C', "A = -A"},
   {"CLX",  024600000, 037777777, Form::Fixed, 1, kBoth, 'C', "clear X"},
 
-  // System EOM/SKS codes (mode 2), sds920.md §4.11, §7.2. Channel tests for W.
+  // System EOM/SKS codes (mode 2), sds920.md §4.11, §7.2. Channel tests for W. SKS is
+  // "skip if signal not set" (SDS 910/920/930 manuals, sds920.md §3 and §7.2); they give the
+  // tests one word each and say nothing of a word that selects several. We read the
+  // selected test lines as one signal: such a word skips only if none of the tested signals
+  // is set (inferred; CpuConfig::sks_rule; SIMH 3.8-1 skips if any test would, and lets
+  // OVT alone decide when bit 01 is set).
   {"ROV",  000220001, 037777777, Form::Fixed, 1, kBoth, 'C', "reset overflow"},
   {"EIR",  000220002, 037777777, Form::Fixed, 1, kBoth, 'C', "enable interrupts"},
   {"DIR",  000220004, 037777777, Form::Fixed, 1, kBoth, 'C', "disable interrupts"},

@@ -76,7 +76,8 @@ bool parse_number(const std::string& s, double& v) {
 }  // namespace
 
 Machine::Machine(std::ostream& out, std::ostream& err, CpuConfig cfg)
-    : out_(out), err_(err), cpu_(cfg), io_(cpu_) {
+    : out_(out), err_(err), cpu_(cfg) {
+  cpu_.attach(&io_);
   for (io::Device* d : std::initializer_list<io::Device*>{&tty_, &ptr_, &ptp_, &cr_, &cp_, &lpt_, &dac_}) io_.add(d);
   console_ = std::make_unique<Console>(cpu_, out_, err_);
   io_.set_notice_sink([this](const std::string& s) {

@@ -1,6 +1,8 @@
 // io_system.cpp — the W buffer channel. See io_system.h.
 #include "emulator/io/io_system.h"
 
+#include "emulator/isa.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -27,12 +29,6 @@ void Device::notice(const std::string& text) const {
 }
 
 // ---- IoSystem ----------------------------------------------------------------------
-
-IoSystem::IoSystem(Cpu& cpu) : cpu_(cpu) { cpu_.attach(this); }
-
-IoSystem::~IoSystem() {
-  if (&cpu_.bus() == this) cpu_.attach(nullptr);
-}
 
 void IoSystem::add(Device* d) {
   d->io_ = this;
@@ -224,18 +220,15 @@ IoStatus IoSystem::sks(Word inst, Cycle now, bool& skip) {
   const unsigned unit = f & 077;
   skip = false;
   if (mode == 2) {
-    // The CPU forwards internal tests that involve the buffers; as SIMH, the skip is
-    // taken if any of the tested signals is off (sds920.md §7.2).
-    Registers& r = cpu_.regs();
-    if (f & 01) {
-      skip = !r.ov;
-      r.ov = false;
-      return IoStatus::done();
+    // A buffer test of a system word, one at a time (the CPU decodes the rest and combines
+    // the answers): skip when the signal is not set.
+    switch (f) {
+      case isa::code("BETW"): skip = !w_.error; break;  // no W buffer error
+      case isa::code("BETY"): skip = true; break;       // no Y buffer here: never an error
+      case isa::code("BRTW"): skip = w_.unit == 0; break;  // W not busy
+      case isa::code("BRTY"): skip = true; break;       // nor busy
+      default: return IoStatus::error(inst_text("SKS", inst) + ": not a buffer test");
     }
-    skip = ((f & 02) && !cpu_.interrupts_enabled()) || ((f & 04) && cpu_.interrupts_enabled()) ||
-           ((f & 010) && !w_.error) || (f & 020) || ((f & 040) && !cpu_.breakpoint_switch(4)) ||
-           ((f & 0100) && !cpu_.breakpoint_switch(3)) || ((f & 0200) && !cpu_.breakpoint_switch(2)) ||
-           ((f & 0400) && !cpu_.breakpoint_switch(1)) || ((f & 01000) && w_.unit == 0) || (f & 02000);
     return IoStatus::done();
   }
   if (mode == 1) {

@@ -1,7 +1,7 @@
 // io_system.h — the 920's W buffer and its channel, and the device interface.
 //
 //   Cpu cpu;
-//   IoSystem io(cpu);                  // cpu.attach(&io) is done by the constructor
+//   IoSystem io;  cpu.attach(&io);     // the CPU tells it its cycle time
 //   Typewriter tty;  io.add(&tty);     // units 01 (keyboard) and 041 (printer)
 //   // program: EOM 02641 / MIW 310 / MIW 311 / EOM 14000 (TOP) / SKS 21000 / BRU *-1
 //   // -> the typewriter types "HELLO" + CR at 12.5 char/s, in emulated time: the MIWs
@@ -15,7 +15,9 @@
 // clock jumps there. On input, characters shift in from the right; at end of record
 // the channel left-justifies a partial word (a full zero word when nothing is left) and
 // disconnects. SKS 21000 (BRTW) skips when W is not connected, 20010 (BETW) when there
-// was no error. SIMH 4.x (sds_io.c) is the peer these choices were compared with.
+// was no error: the CPU asks these one at a time (it decodes the system words itself and
+// combines their tests, bus.h). SIMH 4.x (sds_io.c) is the peer these choices were
+// compared with.
 //
 // Time is lazy: the channel and the devices are advanced to the CPU's `now` whenever
 // the CPU touches the bus, and at halts (Machine). Events are processed in time order,
@@ -35,7 +37,6 @@
 #include <vector>
 
 #include "emulator/bus.h"
-#include "emulator/cpu.h"
 
 namespace sds::io {
 
@@ -100,13 +101,9 @@ class Device {
 
 class IoSystem final : public IoBus {
  public:
-  explicit IoSystem(Cpu& cpu);
-  ~IoSystem() override;
-
   void add(Device* d);  // not owned; the unit codes of devices must not overlap
   const std::vector<Device*>& devices() const { return devices_; }
-  Cpu& cpu() { return cpu_; }
-  double cycle_us() const { return cpu_.config().cycle_us; }
+  double cycle_us() const { return cycle_us_; }
 
   // IoBus
   IoStatus eom(Word inst, Cycle now) override;
@@ -115,6 +112,7 @@ class IoSystem final : public IoBus {
   IoStatus from_buffer(Channel ch, Word& value, Cycle now) override;
   IoStatus pot(Word value, Cycle now) override;
   IoStatus pin(Word& value, Cycle now) override;
+  void set_cycle_time(double cycle_us) override { cycle_us_ = cycle_us; }
 
   // Bring the channel and every device up to cycle `now`.
   void advance(Cycle now);
@@ -157,7 +155,7 @@ class IoSystem final : public IoBus {
   Cycle next_transfer(Cycle now, std::string* why);
   static std::string inst_text(const char* what, Word inst);
 
-  Cpu& cpu_;
+  double cycle_us_ = 8.0;  // the CPU's, set when it attaches this bus
   std::vector<Device*> devices_;
   Device* dev_ = nullptr;  // connected to W
   WState w_;

@@ -456,6 +456,119 @@ TEST_F(CpuFixture, SystemCodes) {
   EXPECT_EQ(r.p, 0100u);
 }
 
+namespace {
+// The breakpoint-switch and overflow tests of one SKS word on a CPU: skip or not, by the
+// rule of CpuConfig::sks_rule (cpu.h), as the tested conditions call for.
+bool expected_skip(SksRule rule, Word word, unsigned switches, bool ov) {
+  bool any = false, all = true;
+  for (int n = 1; n <= 4; ++n)
+    if (word & isa::find("BPT" + std::to_string(n))->word & 07777) {
+      const bool skip = !((switches >> (n - 1)) & 1);
+      any = any || skip, all = all && skip;
+    }
+  const bool ovt = word & isa::find("OVT")->word & 07777;
+  if (ovt) any = any || !ov, all = all && !ov;
+  return rule == SksRule::Simh ? (ovt ? !ov : any) : all;
+}
+}  // namespace
+
+// SKS for each breakpoint switch alone, on a bare CPU (no bus): switch off skips, on does
+// not, and none of them reaches the bus (BPT3, 20100, once stopped "no such device").
+TEST(SystemCodes, EachBreakpointSwitchAloneOnABareCpu) {
+  for (SksRule rule : {SksRule::AllClear, SksRule::Simh}) {
+    for (int n = 1; n <= 4; ++n) {
+      for (bool on : {false, true}) {
+        CpuConfig cfg;
+        cfg.sks_rule = rule;
+        Cpu cpu(cfg);
+        cpu.set_breakpoint_switch(n, on);
+        cpu.memory().write(0100, isa::find("BPT" + std::to_string(n))->word);
+        cpu.regs().p = 0100;
+        const Stop s = cpu.run(1);
+        EXPECT_EQ(s.reason, StopReason::StepDone) << "BPT" << n << ": " << s.message;
+        EXPECT_EQ(cpu.regs().p, on ? 0101u : 0102u) << "BPT" << n << (on ? " on" : " off");
+        EXPECT_EQ(cpu.cycles(), isa::find("SKS")->cycles);
+      }
+    }
+  }
+}
+
+// Every combination of the four switch tests, with and without OVT, under every switch
+// setting and OV, by both rules; OVT resets OV in any case.
+TEST(SystemCodes, BreakpointSwitchesCombinedOnABareCpu) {
+  const Word sks = isa::find("SKS")->word | (isa::find("BPT1")->word & 030000);
+  for (SksRule rule : {SksRule::AllClear, SksRule::Simh}) {
+    CpuConfig cfg;
+    cfg.sks_rule = rule;
+    Cpu cpu(cfg);
+    int cases = 0;
+    for (unsigned switches = 0; switches < 16; ++switches)
+      for (unsigned tests = 1; tests < 16; ++tests)
+        for (bool with_ovt : {false, true})
+          for (bool ov : {false, true}) {
+            Word word = sks | (with_ovt ? isa::find("OVT")->word & 07777 : 0);
+            for (int n = 1; n <= 4; ++n)
+              if (tests & (1u << (n - 1))) word |= isa::find("BPT" + std::to_string(n))->word & 07777;
+            for (int n = 1; n <= 4; ++n) cpu.set_breakpoint_switch(n, (switches >> (n - 1)) & 1);
+            cpu.memory().write(0100, word);
+            cpu.regs().p = 0100;
+            cpu.regs().ov = ov;
+            ASSERT_EQ(cpu.run(1).reason, StopReason::StepDone) << octal(word);
+            EXPECT_EQ(cpu.regs().p == 0102u, expected_skip(rule, word, switches, ov))
+                << octal(word) << " switches " << switches << " OV " << ov
+                << (rule == SksRule::Simh ? " (simh)" : " (all clear)");
+            EXPECT_EQ(cpu.regs().ov, ov && !with_ovt) << octal(word);
+            ++cases;
+          }
+    EXPECT_EQ(cases, 16 * 15 * 4);
+  }
+}
+
+// A system word that tests nothing: no signal is set, so it skips; SIMH does not. The W
+// buffer tests are the bus's: a bare CPU has none, also when a switch test rides along.
+TEST(SystemCodes, EmptyWordAndBufferTestsOnABareCpu) {
+  const Word sks20000 = isa::find("SKS")->word | (isa::find("BPT1")->word & 030000);
+  for (SksRule rule : {SksRule::AllClear, SksRule::Simh}) {
+    CpuConfig cfg;
+    cfg.sks_rule = rule;
+    Cpu cpu(cfg);
+    cpu.memory().write(0100, sks20000);
+    cpu.regs().p = 0100;
+    EXPECT_EQ(cpu.run(1).reason, StopReason::StepDone);
+    EXPECT_EQ(cpu.regs().p, rule == SksRule::AllClear ? 0102u : 0101u);
+  }
+  Cpu cpu;
+  for (Word w : {isa::find("BRTW")->word, isa::find("BRTW")->word | isa::find("BPT1")->word}) {
+    cpu.memory().write(0100, w);
+    cpu.regs().p = 0100;
+    const Stop s = cpu.run(1);
+    EXPECT_EQ(s.reason, StopReason::IoError) << octal(w);
+    EXPECT_NE(s.message.find("no such device: SKS 21000"), std::string::npos) << s.message;
+    EXPECT_EQ(cpu.regs().p, 0100u);
+  }
+}
+
+// System EOMs: ROV, EIR, DIR, REO are the CPU's, also combined; the clock's bits go to the bus.
+TEST(SystemCodes, SystemEomCodesCombine) {
+  Cpu cpu;
+  cpu.regs().ov = true;
+  cpu.memory().write(0100, isa::find("ROV")->word | isa::find("EIR")->word);
+  cpu.regs().p = 0100;
+  EXPECT_EQ(cpu.run(1).reason, StopReason::StepDone);
+  EXPECT_FALSE(cpu.regs().ov);
+  EXPECT_TRUE(cpu.interrupts_enabled());
+  cpu.regs().x = 01000;  // X bits 14, 15 differ: REO sets OV
+  cpu.memory().write(0101, isa::find("REO")->word | isa::find("DIR")->word);
+  EXPECT_EQ(cpu.run(1).reason, StopReason::StepDone);
+  EXPECT_TRUE(cpu.regs().ov);
+  EXPECT_FALSE(cpu.interrupts_enabled());
+  cpu.memory().write(0102, isa::find("ROV")->word | 0100);  // + arm clock: a device's
+  const Stop s = cpu.run(1);
+  EXPECT_EQ(s.reason, StopReason::IoError);
+  EXPECT_NE(s.message.find("EOM 20100"), std::string::npos) << s.message;
+  EXPECT_FALSE(cpu.regs().ov);  // the CPU's part was done
+}
+
 TEST_F(CpuFixture, UnassignedOpcodes) {
   put(0100, 00300000);
   r.p = 0100;

@@ -8,7 +8,9 @@
 // Exclusions, and why:
 //  - I/O instructions (EOM, EOD, SKS, MIW, WIM, MIY, YIM, POT, PIN): need devices; SIMH
 //    3.8-1 stops on I/O without a device, our bare CPU reports "no such device". The
-//    system SKS/EOM codes (OVT, ROV, BPTn) are covered by unit tests instead.
+//    system SKS/EOM codes (OVT, ROV, BPTn) are covered by unit tests instead, and every
+//    combination of the switch, OV and W buffer tests against SIMH in
+//    tests/io/system_codes_test.cpp (several tests in one word: cpu.h SksRule).
 //  - Opcode 022 (940 overflow group) and 011 (940 BRI): not 930 instructions; SIMH decodes
 //    022 in every mode and 3.8-1 has its OVT bug (sds920.md §10 item 2).
 //  - RSH by 48 or more of a negative AB: SIMH 3.8-1 leaves B = 0; we fill A and B with the

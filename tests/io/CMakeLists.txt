@@ -1,5 +1,6 @@
 sds_add_test(test_io
   SOURCES charset_test.cpp channel_test.cpp devices_test.cpp plotter_test.cpp machine_test.cpp operator_test.cpp
+    system_codes_test.cpp
   LIBS sds_emulator)
 
 # The SDS software pack's golden runs (real Digitek FORTRAN II decks, SIMH captures):
