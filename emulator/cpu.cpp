@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "emulator/cpu_ops.h"
 
@@ -89,9 +90,162 @@ constexpr std::array<Shift, 16> shifts_for(Model model) {
 }
 constexpr std::array<Shift, 16> kShifts920 = shifts_for(k920), kShifts930 = shifts_for(k930);
 
+
+// The pre-decoded loop's handlers (run_decoded), numbered: Cpu::handler_ holds the address
+// of one of them per word.
+enum Entry : std::uint8_t {
+  kEntryDecode,
+  kEntryWrap,
+#define SDS_E(M, KIND) SDS_E_##KIND(M)
+#define SDS_E_Memory(M) kDirect##M, kGeneral##M,
+#define SDS_E_Io(M) kBus##M,
+#define SDS_E_Special(M) kSpecial##M,
+#define SDS_E_Shift(M)
+#define SDS_E_Register(M)
+#define SDS_E_NAMED(M) kNamed##M,
+  SDS_CPU_OPS(SDS_E)
+  SDS_CPU_SHIFTS(SDS_E_NAMED)
+  kShiftGeneral,
+  SDS_CPU_REGISTER_CHANGES(SDS_E_NAMED)
+  kRchGeneral,
+  SDS_CPU_SYSTEM_EOMS(SDS_E_NAMED)
+  kEntryPop,
+  kEntryUnassigned,
+  kEntryCount
+};
+static_assert(kEntryCount <= 256);
+
+// The entry of each primary handler: a memory-reference instruction's direct one (its
+// general one follows), the others' only one.
+constexpr std::array<Entry, kUnassigned + 1> kEntryOf = [] {
+  std::array<Entry, kUnassigned + 1> t{};
+#define SDS_OF(M, KIND) SDS_OF_##KIND(M)
+#define SDS_OF_Memory(M) t[k##M] = kDirect##M;
+#define SDS_OF_Io(M) t[k##M] = kBus##M;
+#define SDS_OF_Special(M) t[k##M] = kSpecial##M;
+#define SDS_OF_Shift(M) t[k##M] = kShiftGeneral;
+#define SDS_OF_Register(M) t[k##M] = kRchGeneral;
+  SDS_CPU_OPS(SDS_OF)
+  t[kPOP] = kEntryPop;
+  t[kUnassigned] = kEntryUnassigned;
+  return t;
+}();
+constexpr std::array<bool, kUnassigned + 1> kIsMemory = [] {
+  std::array<bool, kUnassigned + 1> t{};
+#define SDS_IS(M, KIND) t[k##M] = std::string_view(#KIND) == "Memory";
+  SDS_CPU_OPS(SDS_IS)
+  return t;
+}();
+
+// The named rows with their own entries, by row of isa::kTable; the table's every shift row
+// and every register-change word must be among them, and each name must be such a row.
+constexpr std::array<Entry, isa::kTable.size()> kNamedEntry = [] {
+  std::array<Entry, isa::kTable.size()> t{};
+  auto name = [&](std::string_view m, Entry id, bool ok_row(const Instruction&)) {
+    for (std::size_t i = 0; i < isa::kTable.size(); ++i)
+      if (isa::kTable[i].mnemonic == m) {
+        if (!ok_row(isa::kTable[i])) throw "a named handler's row is not of its kind";
+        t[i] = id;
+        return;
+      }
+    throw "a named handler (cpu_ops.h) is not a row of isa::kTable";
+  };
+  auto shift_row = [](const Instruction& in) { return in.form == Form::Shift; };
+  auto rch_row = [](const Instruction& in) { return in.form == Form::Fixed && in.opcode() == 046; };
+  auto eom_row = [](const Instruction& in) { return in.form == Form::Fixed && in.opcode() == 002; };
+#define SDS_NAMED_SHIFT(M) name(#M, kNamed##M, shift_row);
+#define SDS_NAMED_RCH(M) name(#M, kNamed##M, rch_row);
+#define SDS_NAMED_EOM(M) name(#M, kNamed##M, eom_row);
+  SDS_CPU_SHIFTS(SDS_NAMED_SHIFT)
+  SDS_CPU_REGISTER_CHANGES(SDS_NAMED_RCH)
+  SDS_CPU_SYSTEM_EOMS(SDS_NAMED_EOM)
+  for (std::size_t i = 0; i < isa::kTable.size(); ++i)
+    if ((shift_row(isa::kTable[i]) || rch_row(isa::kTable[i])) && !t[i])
+      throw "a shift or register-change row of isa::kTable has no named handler (cpu_ops.h)";
+  return t;
+}();
+#undef SDS_NAMED_EOM
+#undef SDS_NAMED_RCH
+#undef SDS_NAMED_SHIFT
+#undef SDS_IS
+#undef SDS_OF_Register
+#undef SDS_OF_Shift
+#undef SDS_OF_Special
+#undef SDS_OF_Io
+#undef SDS_OF_Memory
+#undef SDS_OF
+#undef SDS_E_NAMED
+#undef SDS_E_Register
+#undef SDS_E_Shift
+#undef SDS_E_Special
+#undef SDS_E_Io
+#undef SDS_E_Memory
+#undef SDS_E
+
+// The rows whose cycles CpuConfig may change (mul_cycles, div_cycles, shift_cycles): their
+// handlers charge the entry's cycles, every other one the ISA table's.
+constexpr bool configured_cycles(std::string_view m) { return m == "MUL" || m == "DIV" || m == "RSH" || m == "LSH"; }
+
+// An entry's direct address: 14 bits, which the compiler may rely on (no masking again).
+[[gnu::always_inline]] inline Word address_operand(std::uint32_t operand) {
+  if (operand > kAddrMask) __builtin_unreachable();
+  return operand;
+}
+
+// The pre-decoded loop counts instructions in the low bits of its clock (run_decoded).
+constexpr unsigned kCountBits = 20;
+constexpr Cycle kCountMask = (Cycle{1} << kCountBits) - 1;
+constexpr Cycle kCountedClockLimit = Cycle{1} << (64 - kCountBits - 1);
+
 }  // namespace
 
-Cpu::Cpu(CpuConfig cfg) { configure(cfg); }
+Cpu::Cpu(CpuConfig cfg) {
+  run_decoded(0, 0);  // learns its handlers' addresses (entry_labels_)
+  configure(cfg);
+}
+
+ops::Regs Cpu::run_regs() {
+  return {r_.a, r_.b, r_.x, r_.ov, *this, cfg_.carry_into_x0, cfg_.em_bits_in_marks ? isa::kMarkExtension930 : 0,
+          cfg_.brx_no_branch_extra};
+}
+
+// Every entry to be decoded (the memory's shadow), the two past 37777 wrapping P.
+void Cpu::reset_decoded() {
+  decode_label_ = reinterpret_cast<std::uint64_t>(entry_labels_[kEntryDecode]);
+  mem_.set_shadow(handler_.data(), 1, decode_label_);
+  for (std::size_t a = CoreMemory::kMaxWords; a < handler_.size(); ++a)
+    handler_[a] = reinterpret_cast<std::uint64_t>(entry_labels_[kEntryWrap]);
+}
+
+// What the pre-decoded loop keeps for an instruction word: its handler (the named row's, for
+// shifts, register changes and ROV), what it can know before it runs (the direct address,
+// the count), and its cost (base cycles, a direct shift's per-position cost, and the count).
+Cpu::Decoded Cpu::decode(Word inst) const {
+  const Word op7 = (inst >> 15) & 0177;
+  const Op op = (cfg_.model == k920 ? kDispatch920 : kDispatch930)[op7];
+  const bool direct = !(inst & (kIndexBit | kIndirectBit));
+  unsigned id = kEntryOf[op], cycles = base_cycles_[op7];
+  Word operand = 0;
+  if (kIsMemory[op]) {
+    id += direct ? 0 : 1;  // the general handler follows the direct one
+    operand = inst & kAddrMask;
+  } else if (op == kPOP) {
+    operand = op7 & 077;
+  } else if (op == kRCH || op == kEOM || op == kRSH || op == kLSH) {
+    const Instruction* row = isa::decode(inst, cfg_.model);
+    const Entry named = row ? kNamedEntry[static_cast<std::size_t>(row - isa::kTable.data())] : kEntryDecode;
+    if (op == kRCH || op == kEOM) {
+      if (named) id = named;
+    } else {
+      const unsigned count = inst & ops::kShiftCountMask;
+      const double per = cfg_.shift_cycles_per_position;
+      const unsigned with_count = cycles + (per > 0 ? static_cast<unsigned>(std::ceil(count * per)) : 0);
+      if (direct && named && with_count < 010000) id = named, cycles = with_count, operand = count;
+    }
+  }
+  return {reinterpret_cast<std::uint64_t>(entry_labels_[id]),
+          {operand, static_cast<std::uint32_t>((Cycle{cycles} << kCountBits) | 1)}};
+}
 
 void Cpu::configure(const CpuConfig& cfg) {
   cfg_ = cfg;
@@ -101,6 +255,7 @@ void Cpu::configure(const CpuConfig& cfg) {
   if (cfg_.div_cycles) base_cycles_[065] = cfg_.div_cycles;
   if (cfg_.shift_cycles) base_cycles_[066] = base_cycles_[067] = cfg_.shift_cycles;
   for (Word op = 64; op < 128; ++op) base_cycles_[op] = cfg_.pop_cycles;
+  reset_decoded();  // the entries hold the old configuration's handlers and cycles
   bus_->set_cycle_time(cfg_.cycle_us);
 }
 
@@ -145,7 +300,10 @@ Stop Cpu::run(std::uint64_t max_instructions, Cycle cycle_limit) {
   interrupt_requested_ = false;
   if (breakpoint_count_ || !history_.empty() || profiler_)
     return run_plain<true>(max_instructions, cycle_limit);
-  return run_plain<false>(max_instructions, cycle_limit);
+  // The pre-decoded loop's clock has 43 bits (years of 920 time); beyond, the plain loop.
+  if (loop_ == Loop::Plain || cycles_ >= kCountedClockLimit || cycle_limit >= kCountedClockLimit)
+    return run_plain<false>(max_instructions, cycle_limit);
+  return run_decoded(max_instructions, cycle_limit);
 }
 
 Cpu::Exec Cpu::stop(StopReason why, Word p, std::string message) {
@@ -198,6 +356,7 @@ void Cpu::store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock) {
 // register on every instruction, ready for the rare save.
 #define SDS_SAVE() store_state(e.a, e.b, e.x, p, e.ov, clock)
 #define SDS_LOAD() (e.a = r_.a, e.b = r_.b, e.x = r_.x, p = r_.p, e.ov = r_.ov, clock = cycles_)
+#define SDS_LEVEL() charge(clock, 1)  // an indirect level's cycle
 // An instruction that stops ends the run after the debug loop's bookkeeping.
 #define SDS_STOP(...)  \
   do {                 \
@@ -223,7 +382,7 @@ void Cpu::store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock) {
       Word w_ = inst;                                                               \
       for (int level_ = 0; w_ & kIndirectBit; ++level_) {                           \
         if (level_ >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);     \
-        charge(clock, 1);                                                           \
+        SDS_LEVEL();                                                                \
         w_ = e.read(ea);                                                            \
         ea = w_ & kAddrMask;                                                        \
         if (w_ & kIndexBit) ea = (ea + e.x) & kAddrMask;                            \
@@ -240,7 +399,7 @@ void Cpu::store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock) {
     for (int level_ = 0; w_ & kIndirectBit; ++level_) {                                  \
       if (level_ >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);            \
       if (w_ & kIndexBit) ea = (ea + e.x) & kAddrMask;                                   \
-      charge(clock, 1);                                                                  \
+      SDS_LEVEL();                                                                       \
       w_ = e.read(ea);                                                                   \
       ea = w_ & kAddrMask;                                                               \
     }                                                                                    \
@@ -248,13 +407,13 @@ void Cpu::store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock) {
     if constexpr (kDebug) last_ea = ea;                                                  \
   } while (0)
 // Where an instruction's Go sends control, then the next instruction.
-#define SDS_FOLLOW(go)                                        \
-  do {                                                        \
-    const ops::Go g_ = (go);                                  \
-    charge(clock, g_.extra);                                  \
-    if (g_.kind == ops::Go::Skip) p = (p + 1) & kAddrMask;    \
-    else if (g_.kind == ops::Go::Jump) p = g_.target;         \
-    SDS_NEXT();                                               \
+#define SDS_FOLLOW(go)                                           \
+  do {                                                           \
+    const ops::Go g_ = (go);                                     \
+    charge(clock, ops::extra(g_));                               \
+    if (ops::kind(g_) == ops::kSkip) p = (p + 1) & kAddrMask;    \
+    else if (ops::kind(g_) == ops::kJump) p = ops::target(g_);   \
+    SDS_NEXT();                                                  \
   } while (0)
 // The next instruction, as at the top of the loop: budget, cycle limit, fetch, charge.
 #define SDS_NEXT()                                  \
@@ -306,8 +465,7 @@ Stop Cpu::run_plain(std::uint64_t budget, Cycle cycle_limit) {
   const Shift* const shifts = cfg_.model == k920 ? kShifts920.data() : kShifts930.data();
   const int indirect_limit = cfg_.indirect_limit;
   const double shift_per_position = cfg_.shift_cycles_per_position;
-  ops::Regs e{0, 0, 0, false, mem_, cfg_.carry_into_x0, cfg_.em_bits_in_marks ? isa::kMarkExtension930 : 0,
-              cfg_.brx_no_branch_extra};
+  ops::Regs e = run_regs();
   Word p, loc = 0, fetched = 0, inst = 0, op7 = 0, ea = 0, last_ea = last_ea_;
   Cycle clock;
   SDS_LOAD();
@@ -344,7 +502,7 @@ Stop Cpu::run_plain(std::uint64_t budget, Cycle cycle_limit) {
       inst = fetched = e.read(loc);
       p = (loc + 1) & kAddrMask;
       --left;
-      if constexpr (kDebug) before = {e.a, e.b, e.x, p, e.ov}, c0 = clock, w0 = waited_;
+      if constexpr (kDebug) before = {e.a, e.b, e.x, p, e.ov != 0}, c0 = clock, w0 = waited_;
     dispatch:  // P bit + opcode
       op7 = (inst >> 15) & 0177;
       charge(clock, base_cycles_[op7]);
@@ -388,6 +546,235 @@ out:
   return stop_;
 }
 
+// ---- The pre-decoded loop -------------------------------------------------------------------
+// The same instructions through entries decoded once per core word: handler_[P] is the
+// address of the word's handler, with the addressing resolved where it can be (the direct
+// address in info_[P]), so that every handler ends in one indirect jump through the next
+// P's. A write to a word (by anyone: CoreMemory's shadow) sets its handler back to
+// `decode`, which decodes the word again when it is reached, so a program that changes its
+// next instruction, an EXU target or a subroutine's mark word runs as in the plain loop.
+// EXU goes to the plain loop, one instruction at a time.
+//
+// `tc` is the clock shifted left by kCountBits with the instructions since the last count
+// in the low bits: each handler adds its cycles and one instruction in one addition (a
+// constant from the ISA table where no configuration changes it). One compare per
+// instruction against `limit` stops at the cycle limit, and at a bound that keeps the count
+// within the budget: every instruction costs at least a cycle (an unassigned one taken as
+// NOP lowers the bound instead), so the clock reaches the bound before the count passes it.
+
+#undef SDS_SAVE
+#undef SDS_LOAD
+#undef SDS_NEXT
+#undef SDS_FOLLOW
+#undef SDS_LEVEL
+#define SDS_P() (static_cast<Word>(p) & kAddrMask)
+// The instructions counted in tc go to instructions_ and out of the budget.
+#define SDS_COUNT() (instructions_ += tc & kCountMask, budget -= tc & kCountMask, tc &= ~kCountMask)
+#define SDS_SAVE() (SDS_COUNT(), store_state(e.a, e.b, e.x, SDS_P(), e.ov, tc >> kCountBits))
+#define SDS_LOAD() \
+  (e.a = r_.a, e.b = r_.b, e.x = r_.x, p = r_.p, e.ov = r_.ov, tc = cycles_ << kCountBits)
+#define SDS_LEVEL() (tc += Cycle{1} << kCountBits)  // an indirect level's cycle
+#define SDS_NEXT()                                                \
+  do {                                                            \
+    if (tc < limit) [[likely]]                                    \
+      goto* reinterpret_cast<const void*>(handler_[p]);           \
+    goto boundary;                                                \
+  } while (0)
+#define SDS_FOLLOW(go)                                          \
+  do {                                                          \
+    const ops::Go g_ = (go);                                    \
+    tc += Cycle{ops::extra(g_)} << kCountBits;                  \
+    if (ops::kind(g_) == ops::kNext) ++p;                       \
+    else if (ops::kind(g_) == ops::kSkip) p += 2;               \
+    else p = ops::target(g_);                                   \
+    SDS_NEXT();                                                 \
+  } while (0)
+// One instruction of the row named M: its cycles (the table's, or the entry's where the
+// configuration decides) and its count.
+#define SDS_TICK(M)                                                            \
+  if constexpr (configured_cycles(#M)) tc += info_[p].cost;                         \
+  else tc += (Cycle{isa::row(#M).cycles} << kCountBits) | 1
+// The handlers of each kind of SDS_CPU_OPS entry, and of the named rows.
+#define SDS_DECODED(M, KIND) SDS_DECODED_##KIND(M)
+#define SDS_DECODED_Memory(M)                          \
+  direct_##M : SDS_TICK(M);                            \
+  SDS_FOLLOW(ops::M(e, address_operand(info_[p].operand), SDS_P()));   \
+  general_##M : {                                      \
+    SDS_TICK(M);                                       \
+    const Word loc = SDS_P();                          \
+    inst = e.read(loc);                                \
+    SDS_EA();                                          \
+    SDS_FOLLOW(ops::M(e, ea, loc));                    \
+  }
+#define SDS_DECODED_Io(M)                                                   \
+  bus_##M : {                                                               \
+    SDS_TICK(M);                                                            \
+    const Word loc = SDS_P();                                               \
+    inst = e.read(loc);                                                     \
+    if constexpr (isa::row(#M).form == Form::Memory) SDS_EA();              \
+    ++p;                                                                   \
+    SDS_SLOW(io_##M(inst, ea, loc));                                        \
+    SDS_NEXT();                                                             \
+  }
+#define SDS_DECODED_Special(M)
+#define SDS_DECODED_Shift(M)
+#define SDS_DECODED_Register(M)
+#define SDS_DECODED_SHIFT(S)        \
+  shift_##S : tc += info_[p].cost;       \
+  ops::S(e, info_[p].operand);           \
+  ++p;                             \
+  SDS_NEXT();
+#define SDS_DECODED_RCH(R)                        \
+  rch_##R : SDS_TICK(RCH);                        \
+  ops::register_change(e, isa::row(#R).word);     \
+  ++p;                                           \
+  SDS_NEXT();
+#define SDS_DECODED_EOM(S)                                                          \
+  sys_##S : SDS_TICK(EOM);                                                          \
+  ops::system_eom(e, interrupts_enabled_, isa::code(#S) & ~ops::kModeMask);         \
+  ++p;                                                                             \
+  SDS_NEXT();
+#define SDS_ENTRY(M, KIND) SDS_ENTRY_##KIND(M)
+#define SDS_ENTRY_Memory(M) &&direct_##M, &&general_##M,
+#define SDS_ENTRY_Io(M) &&bus_##M,
+#define SDS_ENTRY_Special(M) &&special_##M,
+#define SDS_ENTRY_Shift(M)
+#define SDS_ENTRY_Register(M)
+#define SDS_ENTRY_SHIFT(S) &&shift_##S,
+#define SDS_ENTRY_RCH(R) &&rch_##R,
+#define SDS_ENTRY_EOM(S) &&sys_##S,
+
+Stop Cpu::run_decoded(std::uint64_t budget, Cycle cycle_limit) {
+  constexpr std::uint64_t kChunk = 4096;  // instructions between looks at the host's stop request
+  constexpr bool kDebug = false;          // for SDS_EA
+  static const void* const kEntry[] = {
+      &&decode, &&wrap, SDS_CPU_OPS(SDS_ENTRY) SDS_CPU_SHIFTS(SDS_ENTRY_SHIFT) &&shift_general,
+      SDS_CPU_REGISTER_CHANGES(SDS_ENTRY_RCH) &&rch_general, SDS_CPU_SYSTEM_EOMS(SDS_ENTRY_EOM) &&pop,
+      &&unassigned};
+  static_assert(std::size(kEntry) == kEntryCount);
+  entry_labels_ = kEntry;
+  const Shift* const shifts = cfg_.model == k920 ? kShifts920.data() : kShifts930.data();
+  const int indirect_limit = cfg_.indirect_limit;
+  const double shift_per_position = cfg_.shift_cycles_per_position;
+  ops::Regs e = run_regs();
+  std::size_t p;  // P (a host-word index); 040000 and 040001 stand for 0 and 1 until `wrap`
+  Cycle tc, limit = 0;  // the first instruction finds the limit at 0 and sets it
+  Word inst = 0, ea = 0, op7 = 0;
+  [[maybe_unused]] Word last_ea = 0;  // the debug loop's
+  SDS_LOAD();
+  stop_ = Stop{};
+  if (!cycle_limit) cycle_limit = ~Cycle{0} >> kCountBits;
+  SDS_NEXT();
+decode: {  // an entry not decoded yet, or written since: decode it, then run it
+  const Word loc = SDS_P();
+  const Decoded decoded = decode(e.read(loc));
+  handler_[loc] = decoded.handler, info_[loc] = decoded.info;
+  goto* reinterpret_cast<const void*>(handler_[loc]);
+}
+wrap:  // past 37777: P continues at 0 (or 1 after a skip)
+  p -= CoreMemory::kMaxWords;
+  SDS_NEXT();
+  SDS_CPU_OPS(SDS_DECODED)
+  SDS_CPU_SHIFTS(SDS_DECODED_SHIFT)
+shift_general: {  // indexed, indirect, invalid, or with a per-position cost too large to keep
+  tc += info_[p].cost;
+  const Word loc = SDS_P();
+  inst = e.read(loc);
+  op7 = (inst >> 15) & 0177;
+  SDS_SHIFT_EA();
+  switch (shifts[(op7 & 1) * 8 + ops::shift_sub(ea)]) {
+    SDS_CPU_SHIFTS(SDS_SHIFT_CASE)
+    default: goto unassigned_counted;
+  }
+  if (shift_per_position > 0)
+    tc += Cycle{static_cast<unsigned>(std::ceil((ea & ops::kShiftCountMask) * shift_per_position))} << kCountBits;
+  ++p;
+  SDS_NEXT();
+}
+  SDS_CPU_REGISTER_CHANGES(SDS_DECODED_RCH)
+rch_general:
+  SDS_TICK(RCH);
+  ops::register_change(e, e.read(SDS_P()));
+  ++p;
+  SDS_NEXT();
+  SDS_CPU_SYSTEM_EOMS(SDS_DECODED_EOM)
+pop:
+  tc += info_[p].cost;
+  SDS_FOLLOW(ops::POP(e, info_[p].operand, SDS_P()));
+special_HLT:  // P stays on the next word
+  SDS_TICK(HLT);
+  ++p;
+  SDS_STOP(StopReason::Halt, SDS_P());
+special_NOP:
+  SDS_TICK(NOP);
+  ++p;
+  SDS_NEXT();
+special_EXU: {  // the plain loop executes it and its target, and counts it
+  SDS_SAVE();
+  const std::uint64_t counted = instructions_;
+  const Stop s = run_plain<false>(1, 0);
+  budget -= instructions_ - counted;
+  if (s.reason != StopReason::StepDone) goto out;  // the registers are in the members
+  SDS_LOAD();
+  SDS_NEXT();
+}
+unassigned:  // the opcode's cycles on another model (EOD), or none: then the bound on the
+             // count comes down by one instead
+  tc += info_[p].cost;
+  if (!(info_[p].cost >> kCountBits)) limit -= Cycle{1} << kCountBits;
+unassigned_counted:  // (an invalid shift is charged as a shift)
+  if (cfg_.unassigned_stops) SDS_STOP(StopReason::Unassigned, SDS_P());
+  ++p;
+  SDS_NEXT();
+stopped:  // stop_ is set
+  SDS_SAVE();
+  goto out;
+boundary:  // tc reached the limit: the budget, the host's stop request, the cycle limit
+  SDS_COUNT();
+  if (!budget) {
+    SDS_SAVE();
+    stop_ = Stop{StopReason::StepDone, SDS_P(), {}};
+    goto out;
+  }
+  if (interrupt_requested_) {
+    SDS_SAVE();
+    stop(StopReason::Interrupted, SDS_P());
+    goto out;
+  }
+  if ((tc >> kCountBits) >= cycle_limit) {
+    SDS_SAVE();
+    stop(StopReason::CycleLimit, SDS_P());
+    goto out;
+  }
+  limit = std::min(cycle_limit, (tc >> kCountBits) + std::min(budget, kChunk)) << kCountBits;
+  SDS_NEXT();
+out:
+  return stop_;
+}
+
+#undef SDS_ENTRY_EOM
+#undef SDS_ENTRY_RCH
+#undef SDS_ENTRY_SHIFT
+#undef SDS_ENTRY_Register
+#undef SDS_ENTRY_Shift
+#undef SDS_ENTRY_Special
+#undef SDS_ENTRY_Io
+#undef SDS_ENTRY_Memory
+#undef SDS_ENTRY
+#undef SDS_DECODED_EOM
+#undef SDS_DECODED_RCH
+#undef SDS_DECODED_SHIFT
+#undef SDS_DECODED_Register
+#undef SDS_DECODED_Shift
+#undef SDS_DECODED_Special
+#undef SDS_DECODED_Io
+#undef SDS_DECODED_Memory
+#undef SDS_DECODED
+#undef SDS_TICK
+#undef SDS_LEVEL
+#undef SDS_COUNT
+#undef SDS_P
+
 #undef SDS_LABEL
 #undef SDS_HANDLER_Special
 #undef SDS_HANDLER_Io
@@ -421,8 +808,7 @@ void Cpu::record(Word loc, Word inst, const Registers& before, Word ea, Cycle cy
 // CPU decodes them here, with the codes from the ISA table's rows; the bus sees only what
 // belongs to a device or the W buffer channel.
 namespace {
-constexpr Word kModeMask = 030000, kSystemMode = isa::code("ROV") & kModeMask;  // 020000
-constexpr Word kEomCpuCodes = (isa::code("ROV") | isa::code("EIR") | isa::code("DIR") | isa::code("REO")) & ~kModeMask;
+using ops::kEomCpuCodes, ops::kModeMask, ops::kSystemMode;
 constexpr Word kBpt[5] = {0, isa::code("BPT1") & ~kModeMask, isa::code("BPT2") & ~kModeMask,
                           isa::code("BPT3") & ~kModeMask, isa::code("BPT4") & ~kModeMask};
 constexpr Word kOvt = isa::code("OVT") & ~kModeMask, kIdt = isa::code("IDT") & ~kModeMask,
@@ -437,10 +823,9 @@ constexpr bool is_system(Word inst) { return (inst & kModeMask) == kSystemMode &
 Cpu::Exec Cpu::io_EOM(Word inst, Word, Word loc) {
   if (!is_system(inst)) return io_wait(bus_->eom(inst, cycles_), loc);
   const Word f = inst & ~kModeMask & kAddrMask;
-  if (f & isa::code("ROV") & kEomCpuCodes) r_.ov = false;
-  if (f & isa::code("EIR") & kEomCpuCodes) interrupts_enabled_ = true;
-  if (f & isa::code("DIR") & kEomCpuCodes) interrupts_enabled_ = false;
-  if ((f & isa::code("REO") & kEomCpuCodes) && (((r_.x >> 9) ^ (r_.x >> 8)) & 1)) r_.ov = true;  // X bits 14, 15 differ
+  ops::Regs e = run_regs();
+  ops::system_eom(e, interrupts_enabled_, f);
+  r_.ov = e.ov;
   if (const Word rest = f & ~kEomCpuCodes) return io_wait(bus_->eom((inst & ~kAddrMask) | kSystemMode | rest, cycles_), loc);
   return Exec::Next;
 }

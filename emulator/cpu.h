@@ -38,6 +38,10 @@
 
 namespace sds {
 
+namespace ops {
+struct Regs;
+}
+
 // How an SKS word that tests several signals at once decides. The SDS manuals describe SKS
 // one test at a time ("skip if signal not set", sds920.md §7.2) and say nothing of a word
 // that selects several; we read the selected test lines as one signal (isa.h, SKS):
@@ -154,6 +158,16 @@ class Cpu {
   // The last `n` entries, oldest first.
   std::vector<HistoryEntry> history(std::size_t n) const;
 
+  // How run() executes; the same instructions, registers and clock either way, and
+  // breakpoints, history and the profiler take the plain loop's debug variant whatever is
+  // set (docs/ARCHITECTURE.md):
+  //   Plain    fetch and decode every instruction from core: the reference;
+  //   Decoded  run pre-decoded instructions, one per core word, decoded when first reached
+  //            and again after any write to that word (CoreMemory's shadow): the default.
+  enum class Loop : std::uint8_t { Plain, Decoded };
+  void set_loop(Loop l) { loop_ = l; }
+  Loop loop() const { return loop_; }
+
   // A profiler (profile.h) fed every instruction's cycles; nullptr turns it off. Runs
   // take the debug loop while one is set. An EXU's target counts at the EXU.
   void set_profiler(Profiler* p) { profiler_ = p; }
@@ -169,9 +183,25 @@ class Cpu {
 
  private:
   enum class Exec : std::uint8_t { Next, Stopped };
+  friend struct ops::Regs;
+  // One pre-decoded instruction (run_decoded): the address of its handler in the loop (in
+  // handler_), what the loop can know before running it, and its cost where the
+  // configuration sets it (in info_).
+  struct Info {
+    std::uint32_t operand;  // the direct address, the shift count, the POP's opcode
+    std::uint32_t cost;     // (cycles << kCountBits) + 1: the clock and the count
+  };
+  struct Decoded {
+    std::uint64_t handler;
+    Info info;
+  };
 
   template <bool kDebug>
   Stop run_plain(std::uint64_t max_instructions, Cycle cycle_limit);
+  Stop run_decoded(std::uint64_t max_instructions, Cycle cycle_limit);
+  ops::Regs run_regs();  // registers, core and configuration for a run (cpu_ops.h)
+  Decoded decode(Word inst) const;  // the pre-decoded entry of an instruction word
+  void reset_decoded();
   Exec io_wait(const IoStatus& st, Word loc);
   [[gnu::noinline]] void store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock);
   Exec stop(StopReason why, Word p, std::string message = {});
@@ -203,6 +233,13 @@ class Cpu {
   EmptyBus empty_bus_;
   IoBus* bus_ = &empty_bus_;
   std::array<std::uint8_t, 128> base_cycles_{};  // by bits 2-8: opcode, or POP
+  Loop loop_ = Loop::Decoded;
+  // One per core word, and two that wrap P from 37777 to 0 and 1. handler_ is mem_'s
+  // shadow: a write to a word sets its handler back to `decode`.
+  std::array<std::uint64_t, CoreMemory::kMaxWords + 2> handler_{};
+  std::array<Info, CoreMemory::kMaxWords + 2> info_{};
+  const void* const* entry_labels_ = nullptr;  // run_decoded's handlers, by Entry (cpu.cpp)
+  std::uint64_t decode_label_ = 0;             // the one that decodes
   unsigned switches_ = 0;
   bool interrupts_enabled_ = false;
   volatile bool interrupt_requested_ = false;

@@ -2,7 +2,7 @@
 // registers the run loops keep in host registers, and the list of them (SDS_CPU_OPS) that
 // cpu.cpp expands into its dispatch tables and its handlers.
 //
-//   Regs e{a, b, x, ov, core, cfg};
+//   Regs e{a, b, x, ov, cpu, configuration};   // memory through the Cpu
 //   Go g = LDA(e, 0200, loc);         // e.a = M[200]; g.kind == Go::Next
 //   Go s = SKE(e, 0200, loc);         // s.kind == Go::Skip when A == M[200]
 //   Go j = BRM(e, 0522, 01517);       // M[522] = mark of 1517; j == jump(523)
@@ -16,6 +16,7 @@
 #include <cstdint>
 
 #include "emulator/arith.h"
+#include "emulator/cpu.h"
 #include "emulator/isa.h"
 #include "emulator/memory.h"
 #include "emulator/word.h"
@@ -28,27 +29,32 @@ namespace sds::ops {
 // a local, so that the compiler keeps A, B, X and OV in host registers for the whole run.
 struct Regs {
   Word a, b, x;
-  bool ov;
-  CoreMemory& core;
+  Word ov;  // 0 or 1 (a full register: the compiler keeps it in one)
+  Cpu& cpu;  // its core memory and pre-decoded instructions
   // The configuration a body needs (constant during a run).
   bool carry_into_x0;
-  Word mark_extension;       // memory-extension bits of BRM/POP marks (930: isa::kMarkExtension930)
+  Word mark_extension;    // memory-extension bits of BRM/POP marks (930: isa::kMarkExtension930)
   std::uint8_t brx_no_branch_extra;
 
-  Word read(Word ea) const { return core.fetch(ea); }
-  void write(Word ea, Word v) { core.write(ea, v); }
+  Word read(Word ea) const { return cpu.mem_.words()[ea]; }  // ea < 040000
+  // A write to an installed word; its pre-decoded instruction is decoded again if it runs.
+  void write(Word ea, Word v) {
+    if (ea < cpu.mem_.size()) cpu.mem_.words()[ea] = v, cpu.handler_[ea] = cpu.decode_label_;
+  }
   Word mark(Word loc) const { return (ov ? kSign : 0) | mark_extension | (loc & kAddrMask); }
 };
 
-// Where control goes after an instruction, and the cycles it took beyond the table's.
-struct Go {
-  enum Kind : std::uint8_t { Next, Skip, Jump } kind = Next;
-  Word target = 0;             // Jump
-  std::uint8_t extra = 0;      // extra cycles (BRX without a branch)
-};
-SDS_OP constexpr Go next(std::uint8_t extra = 0) { return {Go::Next, 0, extra}; }
-SDS_OP constexpr Go skip_if(bool c) { return {c ? Go::Skip : Go::Next, 0, 0}; }
-SDS_OP constexpr Go jump(Word p) { return {Go::Jump, p & kAddrMask, 0}; }
+// Where control goes after an instruction, and the cycles it took beyond the table's, in
+// one scalar (so that the loops' registers stay registers): the jump target in bits 0-13,
+// the kind in bits 14-15, the extra cycles in bits 16-23.
+using Go = std::uint32_t;
+enum GoKind : Word { kNext = 0, kSkip = 1, kJump = 2 };
+SDS_OP constexpr Go next(std::uint8_t extra = 0) { return Go{extra} << 16; }
+SDS_OP constexpr Go skip_if(bool c) { return c ? Go{kSkip} << 14 : Go{kNext}; }
+SDS_OP constexpr Go jump(Word p) { return (Go{kJump} << 14) | (p & kAddrMask); }
+SDS_OP constexpr GoKind kind(Go g) { return static_cast<GoKind>((g >> 14) & 3); }
+SDS_OP constexpr Word target(Go g) { return g & kAddrMask; }
+SDS_OP constexpr unsigned extra(Go g) { return (g >> 16) & 0377; }
 
 SDS_OP constexpr bool overflowed(Word s1, Word s2, Word sum) {
   return ((~(s1 ^ s2) & (s1 ^ sum)) & kSign) != 0;  // same-sign operands, other-sign sum
@@ -252,6 +258,21 @@ SDS_OP void register_change(Regs& e, Word inst) {
   }
 }
 
+// ---- System EOM codes (sds920.md §4.11, §7.2): the CPU's, in a mode-2 word's address bits --
+
+constexpr Word kModeMask = 030000;
+constexpr Word kSystemMode = isa::code("ROV") & kModeMask;  // EOM/SKS 2xxxx
+constexpr Word kEomCpuCodes =
+    (isa::code("ROV") | isa::code("EIR") | isa::code("DIR") | isa::code("REO")) & ~kModeMask;
+
+// ROV, EIR, DIR, REO, any combination; a word known at compile time folds (ROV: OV off).
+SDS_OP void system_eom(Regs& e, bool& interrupts_enabled, Word f) {
+  if (f & isa::code("ROV") & ~kModeMask) e.ov = false;
+  if (f & isa::code("EIR") & ~kModeMask) interrupts_enabled = true;
+  if (f & isa::code("DIR") & ~kModeMask) interrupts_enabled = false;
+  if ((f & isa::code("REO") & ~kModeMask) && (((e.x >> 9) ^ (e.x >> 8)) & 1)) e.ov = true;  // X bits 14, 15 differ
+}
+
 }  // namespace sds::ops
 
 // ---- The handler list ----------------------------------------------------------------------
@@ -274,17 +295,12 @@ SDS_OP void register_change(Regs& e, Word inst) {
   X(RSH, Shift) X(LSH, Shift) X(SKM, Memory) X(LDX, Memory) X(SKA, Memory) X(SKG, Memory)    \
   X(SKD, Memory) X(LDB, Memory) X(LDA, Memory) X(EAX, Memory)
 
-// The memory-reference instructions that the pre-decoded loop runs itself (the others,
-// rarer, it hands to the plain loop one at a time).
-#define SDS_CPU_DECODED_MEMORY(X)                                                           \
-  X(BRU) X(ETR) X(MRG) X(EOR) X(STA) X(STB) X(STX) X(BRX) X(BRM) X(SKE) X(BRR) X(SKB) X(SKN) \
-  X(SUB) X(ADD) X(SUC) X(ADC) X(SKR) X(MIN) X(XMA) X(ADM) X(MUL) X(DIV) X(SKM) X(LDX) X(SKA) \
-  X(SKG) X(SKD) X(LDB) X(LDA) X(EAX)
-
 // Named shift rows (isa::kTable, Form::Shift) and named register-change rows (Form::Fixed in
 // opcode 046): the pre-decoded loop gives each its own handler, its body folded from the
 // row's word.
 #define SDS_CPU_SHIFTS(X) X(RSH) X(RCY) X(LRSH) X(LSH) X(NOD) X(LCY) X(NODC)
+// Named system words the pre-decoded loop runs in line (the rest go out through io_EOM).
+#define SDS_CPU_SYSTEM_EOMS(X) X(ROV)
 #define SDS_CPU_REGISTER_CHANGES(X)                                                          \
   X(CLA) X(CLB) X(CLR) X(CAB) X(ABC) X(CBA) X(BAC) X(XAB) X(CBX) X(CXB) X(XXB) X(STE) X(LDE) \
   X(XEE) X(CXA) X(CAX) X(XXA) X(CNA) X(CLX)
