@@ -3,6 +3,11 @@
 // BM_PopLoop is shaped like the FORTRAN run-time's floating-point POPs that dominate
 // `sds920 reproduce` (fortran/runtime/fp.s: LDP, STD, an add): POP, vector BRU, EAX* 0
 // through the mark, indexed operands, RCH, shifts and BRR 0 back.
+//
+// Each loop runs on each technique of cpu.h (Cpu::Loop), side by side in one run:
+//   /plain    the threaded plain loop: fetch and decode every instruction;
+//   /decoded  pre-decoded instructions per core word, direct-threaded, the clock counting;
+//   /debug    the plain loop with history on (breakpoints, history, profiler).
 #include <benchmark/benchmark.h>
 
 #include "emulator/cpu.h"
@@ -22,8 +27,15 @@ void load_loop(sds::Cpu& cpu, const char* op1, const char* op2, const char* op3,
   cpu.memory().write(0205, 011427);
 }
 
+// The technique of the benchmark's argument: 0 plain, 1 decoded, 2 debug.
+void choose_loop(sds::Cpu& cpu, const benchmark::State& state) {
+  cpu.set_loop(state.range(0) == 0 ? sds::Cpu::Loop::Plain : sds::Cpu::Loop::Decoded);
+  cpu.set_history(state.range(0) == 2 ? 64 : 0);
+}
+
 void run(benchmark::State& state, const char* op1, const char* op2, const char* op3) {
   sds::Cpu cpu;
+  choose_loop(cpu, state);
   std::uint64_t total = 0;
   for (auto _ : state) {
     load_loop(cpu, op1, op2, op3, 0, 1);
@@ -68,6 +80,7 @@ void load_pop_loop(sds::Cpu& cpu) {
 
 void BM_PopLoop(benchmark::State& state) {
   sds::Cpu cpu;
+  choose_loop(cpu, state);
   std::uint64_t total = 0;
   for (auto _ : state) {
     load_pop_loop(cpu);
@@ -84,7 +97,7 @@ void BM_MulDivLoop(benchmark::State& s) { run(s, "LDA 204", "MUL 205", "DIV 205"
 
 }  // namespace
 
-BENCHMARK(BM_AddLoop)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MulDivLoop)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PopLoop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AddLoop)->ArgName("loop")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MulDivLoop)->ArgName("loop")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PopLoop)->ArgName("loop")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
