@@ -1,8 +1,12 @@
 cmake_minimum_required(VERSION 3.25)
 project(sds920 VERSION 0.1 LANGUAGES CXX)
 
-# One executable (sds920) with subcommands; one library per top-level folder.
-# Dependencies point one way: emulator <- loader <- fortran <- model/listings <- app.
+# One executable (sds920) with subcommands. The CMake targets are the layers
+# (docs/ARCHITECTURE.md); each depends only on the ones below it:
+#   sds_cpu <- sds_devices <- sds_machine;  sds_cpu <- sds_loader, sds_fortran;
+#   sds_render (Cairo) <- sds_pictures (with sds_devices);
+#   sds_fortran + sds_loader + sds_machine <- sds_toolchain;  sds_float39 + sds_render <- sds_model;
+#   sds_toolchain + sds_model + sds_pictures <- sds_listings <- sds920.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -32,22 +36,54 @@ if(SDS_SANITIZE)
   endif()
 endif()
 
-# Where the shared material (SIMH scripts, SDS decks, references) sits: ../shared beside
-# the checkout. Tests that need it skip with a clear message when it is absent.
+# Where the shared material (SIMH scripts, SDS decks, references) sits for the tests:
+# ../shared beside the checkout. Tests that need it skip with a clear message when it is
+# absent.
 get_filename_component(SDS_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 set(SDS_SHARED_DIR "${SDS_SHARED_DIR}" CACHE PATH "The project's ../shared folder")
 
-# Which folders to build (all by default); a developer working on one part while others
-# are mid-change can build a subset, e.g. -DSDS_SUBDIRS="emulator;app".
-set(SDS_SUBDIRS "emulator;loader;fortran;model;listings;app" CACHE STRING "folders to build")
-foreach(dir ${SDS_SUBDIRS})
-  if(EXISTS "${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt")
-    add_subdirectory(${dir})
+foreach(dir emulator render loader fortran toolchain model listings app)
+  add_subdirectory(${dir})
+endforeach()
+
+# What sds920 reads at run time (app/data_paths.h): installed under share/sds920, laid
+# out as the source tree; the executable finds it as ../share/sds920 beside itself.
+install(TARGETS sds920 RUNTIME DESTINATION bin)
+install(DIRECTORY fortran/runtime DESTINATION share/sds920/fortran FILES_MATCHING PATTERN "*.s" PATTERN "*.md")
+install(DIRECTORY listings/ DESTINATION share/sds920/listings FILES_MATCHING
+  PATTERN "*.f" PATTERN "*.s" PATTERN "*.md" PATTERN "*.dat" PATTERN "*.ptp" PATTERN "*.op" PATTERN "*.txt"
+  PATTERN "CMakeLists.txt" EXCLUDE)
+install(DIRECTORY model/data DESTINATION share/sds920/model)
+install(FILES examples/demo.sim DESTINATION share/sds920/examples)
+install(FILES README.md DESTINATION share/doc/sds920)
+install(DIRECTORY docs/ DESTINATION share/doc/sds920/docs)
+# The build tree's share/sds920 is the same layout, its folders links to the source
+# tree's: build/app/sds920 finds them as an installed one does (and ../shared beside
+# the source tree).
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/sds920)
+foreach(dir fortran listings model examples)
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${PROJECT_BINARY_DIR}/share/sds920/${dir} SYMBOLIC)
+endforeach()
+
+# The layers as CMake knows them (each target's folder, files and links), for the layer
+# check (tools/layer_check): a file may include only headers of its own target and of the
+# targets it links. The machine layer and below must build without Cairo.
+set(SDS_LAYERS sds_cpu sds_devices sds_machine sds_render sds_pictures sds_loader sds_float39 sds_fortran
+  sds_toolchain sds_model sds_listings sds920)
+set(SDS_NO_CAIRO sds_cpu sds_devices sds_machine sds_loader sds_float39 sds_fortran sds_toolchain)
+set(manifest "")
+foreach(t ${SDS_LAYERS})
+  string(APPEND manifest "target ${t}\ndir $<TARGET_PROPERTY:${t},SOURCE_DIR>\n"
+    "sources $<TARGET_PROPERTY:${t},SOURCES>\nlinks $<TARGET_PROPERTY:${t},LINK_LIBRARIES>\n")
+  if(t IN_LIST SDS_NO_CAIRO)
+    string(APPEND manifest "forbid PkgConfig::CAIRO\n")
   endif()
 endforeach()
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/layers.txt CONTENT "${manifest}")
 
 if(SDS_BUILD_TESTS)
   enable_testing()
+  add_subdirectory(tools/layer_check)
   add_subdirectory(tests)
 endif()
 if(SDS_BUILD_BENCH)

@@ -15,8 +15,9 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/data_paths.h"
 #include "emulator/machine.h"
-#include "loader/console_load.h"
+#include "toolchain/console_load.h"
 
 namespace sds::app {
 namespace {
@@ -72,9 +73,10 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::IsMember({"decoded", "plain"}));
   cmd->add_option("--max-instructions", max_instructions, "images: stop after this many instructions");
   cmd->callback([] {
-    if (files.empty())
-      for (const char* s : {"bench_add.sim", "bench_muldiv.sim"})
-        files.push_back(std::string(SDS_SHARED_DIR) + "/simh/" + s);
+    if (files.empty()) {
+      const auto shared = shared_root("bench", "simh/bench_add.sim", "the SIMH speed-test scripts");
+      for (const char* s : {"bench_add.sim", "bench_muldiv.sim"}) files.push_back((shared / "simh" / s).string());
+    }
     const Cpu::Loop l = loop == "plain" ? Cpu::Loop::Plain : Cpu::Loop::Decoded;
     for (const std::string& path : files) {
       if (!std::filesystem::exists(path)) {

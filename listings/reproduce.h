@@ -8,14 +8,15 @@
 //   out/ holds map.txt, typewriter.txt, timing.json, plotter.png, oscilloscope.png (and
 //   comparison.csv for odp; profile.txt with o.profile; figures/ with o.figures).
 //
-// `idp` is the inner-dead-point start of memo Appendix E, keystroke for keystroke
-// (listings/procedures/idp-start.txt; the numbers in reproduce.cpp's comments are its
-// steps). `odp` is the outer-dead-point start of memo §5.1 (odp-start.txt), run for a
-// number of engine cycles, and compared cycle by cycle with the native model (model/).
-// The CLI (`sds920 reproduce`) and the tests call this one function.
+// `idp` is the inner-dead-point start of memo Appendix E, keystroke for keystroke: the
+// operator (emulator/operator.h) plays listings/procedures/idp-start.op (the steps of
+// idp-start.txt). `odp` is the outer-dead-point start of memo §5.1, odp-start.op, run
+// for a number of engine cycles (the procedure marks each RPM line) and compared cycle
+// by cycle with the native model (model/). The CLI (`sds920 reproduce`) and the tests
+// call this one function.
 //
-// The operator answers a run-time error halt (ERR ...) with RUN, as the memo's operator
-// would have, and counts it in `error_halts` (none in either procedure). With
+// The procedures answer a run-time error halt (ERR ...) with RUN, as the memo's operator
+// would have; `error_halts` counts them (none in either procedure). With
 // `interactive` the user is the operator: the same program, decks and switches (S SW 4
 // SET for the card read-in), the typewriter and the switches on the terminal.
 #pragma once
@@ -70,6 +71,10 @@ struct ReproduceResult {
   std::string profile;             // the breakdown of the 920's time (with options.profile)
   std::vector<TimeShare> time_by_what_ran;  // its "by what ran" rows; they add up to profiled_s
   double profiled_s = 0;           // 920 time profiled (odp: from the first RPM typeout on)
+  // A breakpoint typeout (S SW 3, the memo's T2 lines COMP INL, EX CL, PB=PBREF,Y, 3/,
+  // COMP OUTL, EX OP; memo §5.1 "3 to 4 seconds"): its characters, the blank line its
+  // FORMAT starts with and the carriage return, at the typewriter's rate; 0 if none typed.
+  double breakpoint_typeout_s = 0;
   std::vector<std::filesystem::path> figures;  // the pictures written (with options.figures)
 };
 
