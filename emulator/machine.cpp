@@ -273,9 +273,26 @@ std::string Machine::fill(const std::string& device) {
 }
 
 namespace {
-Cpu* g_machine_running = nullptr;
-extern "C" void machine_on_sigint(int) {
-  if (g_machine_running) g_machine_running->interrupt();
+// SIGINT stops the running machine. The handler goes in at the first run and stays: a pair
+// of sigaction calls per run costs more than the run itself when the operator looks at the
+// machine every 0.05 s of 920 time (several thousand runs per engine cycle). Outside a run
+// SIGINT does what it did before the first run.
+Cpu* volatile g_machine_running = nullptr;
+void (*g_sigint_before)(int) = SIG_DFL;
+extern "C" void machine_on_sigint(int sig) {
+  if (Cpu* c = g_machine_running) return c->interrupt();
+  if (g_sigint_before == SIG_IGN) return;
+  if (g_sigint_before != SIG_DFL) return g_sigint_before(sig);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+void install_sigint_handler() {
+  static const bool installed = [] {
+    const auto before = std::signal(SIGINT, machine_on_sigint);
+    if (before != SIG_ERR) g_sigint_before = before;
+    return true;
+  }();
+  (void)installed;
 }
 }  // namespace
 
@@ -283,10 +300,9 @@ Stop Machine::run(Cycle cycle_limit, std::uint64_t max_instructions) {
   io_.release();
   // While the machine stood halted, the typewriter or printer finished the word in W.
   if (!looked_) io_.drain_output(cpu_.cycles());
+  install_sigint_handler();
   g_machine_running = &cpu_;
-  auto old = std::signal(SIGINT, machine_on_sigint);
   Stop s = cpu_.run(max_instructions, cycle_limit);
-  std::signal(SIGINT, old);
   g_machine_running = nullptr;
   looked_ = s.reason == StopReason::CycleLimit;
   if (!looked_) sync();
