@@ -51,7 +51,8 @@ void add_reproduce_command(CLI::App& app) {
     std::printf("; host %.2f s", r.host_s);
     if (r.cycles.size() >= 2) {
       const double per = (r.cycles.back().host_s - r.cycles.front().host_s) / (r.cycles.size() - 1);
-      std::printf(", %.1f ms per engine cycle", 1e3 * per);
+      const double cpu = (r.cycles.back().host_cpu_s - r.cycles.front().host_cpu_s) / (r.cycles.size() - 1);
+      std::printf(", %.1f ms per engine cycle (CPU %.1f ms)", 1e3 * per, 1e3 * cpu);
     }
     std::printf("; %d run-time error halts answered with RUN; results in %s\n", r.error_halts,
                 o.out.string().c_str());

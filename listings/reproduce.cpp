@@ -5,6 +5,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -80,8 +81,8 @@ void run_odp(Session& s, ReproduceResult& r, int cycles, std::ostream* progress,
         }
       }
       CycleTime c{static_cast<int>(r.cycles.size()) + 1, mk.seconds,
-                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), last_rpm, last_y,
-                  last_pb};
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                  static_cast<double>(std::clock()) / CLOCKS_PER_SEC, last_rpm, last_y, last_pb};
       r.cycles.push_back(c);
       if (prof && r.cycles.size() == 1) prof->clear();  // profile whole cycles only
       if (progress)
@@ -258,7 +259,7 @@ std::string timing_json(const ReproduceOptions& o, const ReproduceResult& r, dou
     << ",\n  \"memo_seconds_per_breakpoint_typeout\": \"3 to 4\",\n  \"cycle_times\": [";
   for (std::size_t i = 0; i < r.cycles.size(); ++i)
     j << (i ? ", " : "") << "{\"cycle\": " << r.cycles[i].cycle << ", \"emulated_s\": " << exact(r.cycles[i].emulated_s)
-      << ", \"host_s\": " << exact(r.cycles[i].host_s) << ", \"rpm\": " << r.cycles[i].rpm << "}";
+      << ", \"host_s\": " << exact(r.cycles[i].host_s) << ", \"host_cpu_s\": " << exact(r.cycles[i].host_cpu_s) << ", \"rpm\": " << r.cycles[i].rpm << "}";
   j << "]\n}\n";
   return j.str();
 }

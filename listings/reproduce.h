@@ -50,6 +50,7 @@ struct CycleTime {
   int cycle;
   double emulated_s;  // 920 time at the cycle's RPM typeout
   double host_s;
+  double host_cpu_s;  // the process's CPU time (std::clock), which a loaded host does not inflate
   int rpm;            // as typed
   double y_odp, pb_odp;
 };
