@@ -65,19 +65,19 @@ void add_bench_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Measure emulated instructions per second on SIMH scripts or memory images");
   static std::vector<std::string> files;
   static int repeat = 3;
-  static std::string loop = "decoded";
+  static std::string loop = "fused";
   static std::uint64_t max_instructions = 1000000000;
   cmd->add_option("files", files, "scripts (.sim) or images (.img, .ptp) to time (default: the ../shared/simh loops)");
   cmd->add_option("--repeat", repeat, "runs per file; the fastest is reported")->check(CLI::PositiveNumber);
-  cmd->add_option("--loop", loop, "run loop: decoded (default) or plain (cpu.h)")
-      ->check(CLI::IsMember({"decoded", "plain"}));
+  cmd->add_option("--loop", loop, "run loop: fused (default), decoded or plain (cpu.h Cpu::Loop)")
+      ->check(CLI::IsMember({"fused", "decoded", "plain"}));
   cmd->add_option("--max-instructions", max_instructions, "images: stop after this many instructions");
   cmd->callback([] {
     if (files.empty()) {
       const auto shared = shared_root("bench", "simh/bench_add.sim", "the SIMH speed-test scripts");
       for (const char* s : {"bench_add.sim", "bench_muldiv.sim"}) files.push_back((shared / "simh" / s).string());
     }
-    const Cpu::Loop l = loop == "plain" ? Cpu::Loop::Plain : Cpu::Loop::Decoded;
+    const Cpu::Loop l = loop == "plain" ? Cpu::Loop::Plain : loop == "decoded" ? Cpu::Loop::Decoded : Cpu::Loop::Fused;
     for (const std::string& path : files) {
       if (!std::filesystem::exists(path)) {
         std::cerr << path << ": no such file\n";

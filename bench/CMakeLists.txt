@@ -19,7 +19,7 @@ if(SDS_BUILD_TESTS AND TARGET sds920 AND TARGET sds_loader)
   add_test(NAME bench_cli_image_build
     COMMAND sh -c "$<TARGET_FILE:sds920> asm ${CMAKE_CURRENT_SOURCE_DIR}/pop_loop.s -o ${img}.rel && $<TARGET_FILE:sds920> link ${img}.rel -o ${img}.img")
   set_tests_properties(bench_cli_image_build PROPERTIES FIXTURES_SETUP bench_image)
-  foreach(loop decoded plain)
+  foreach(loop fused decoded plain)
     add_test(NAME bench_cli_image_${loop} COMMAND sds920 bench --repeat 1 --loop ${loop} ${img}.img)
     set_tests_properties(bench_cli_image_${loop} PROPERTIES FIXTURES_REQUIRED bench_image
       PASS_REGULAR_EXPRESSION "pop_loop.img: 32768600 ${rate}")

@@ -5,9 +5,11 @@
 // through the mark, indexed operands, RCH, shifts and BRR 0 back.
 //
 // Each loop runs on each technique of cpu.h (Cpu::Loop), side by side in one run:
-//   /plain    the threaded plain loop: fetch and decode every instruction;
-//   /decoded  pre-decoded instructions per core word, direct-threaded, the clock counting;
-//   /debug    the plain loop with history on (breakpoints, history, profiler).
+//   loop:0  plain    the threaded plain loop: fetch and decode every instruction;
+//   loop:1  decoded  pre-decoded instructions per core word (direct and indexed addresses
+//                    resolved), direct-threaded, the clock counting instructions too;
+//   loop:2  fused    decoded, with POP + vector BRU as one superinstruction (the default);
+//   loop:3  debug    the plain loop with history on (breakpoints, history, profiler).
 #include <benchmark/benchmark.h>
 
 #include "emulator/cpu.h"
@@ -27,10 +29,12 @@ void load_loop(sds::Cpu& cpu, const char* op1, const char* op2, const char* op3,
   cpu.memory().write(0205, 011427);
 }
 
-// The technique of the benchmark's argument: 0 plain, 1 decoded, 2 debug.
+// The technique of the benchmark's argument: 0 plain, 1 decoded, 2 fused, 3 debug.
 void choose_loop(sds::Cpu& cpu, const benchmark::State& state) {
-  cpu.set_loop(state.range(0) == 0 ? sds::Cpu::Loop::Plain : sds::Cpu::Loop::Decoded);
-  cpu.set_history(state.range(0) == 2 ? 64 : 0);
+  using L = sds::Cpu::Loop;
+  const auto t = state.range(0);
+  cpu.set_loop(t == 1 ? L::Decoded : t == 2 ? L::Fused : L::Plain);
+  cpu.set_history(t == 3 ? 64 : 0);
 }
 
 void run(benchmark::State& state, const char* op1, const char* op2, const char* op3) {
@@ -97,7 +101,7 @@ void BM_MulDivLoop(benchmark::State& s) { run(s, "LDA 204", "MUL 205", "DIV 205"
 
 }  // namespace
 
-BENCHMARK(BM_AddLoop)->ArgName("loop")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MulDivLoop)->ArgName("loop")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PopLoop)->ArgName("loop")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AddLoop)->ArgName("loop")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MulDivLoop)->ArgName("loop")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PopLoop)->ArgName("loop")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

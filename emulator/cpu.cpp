@@ -97,7 +97,7 @@ enum Entry : std::uint8_t {
   kEntryDecode,
   kEntryWrap,
 #define SDS_E(M, KIND) SDS_E_##KIND(M)
-#define SDS_E_Memory(M) kDirect##M, kGeneral##M,
+#define SDS_E_Memory(M) kDirect##M, kIndexed##M, kGeneral##M,
 #define SDS_E_Io(M) kBus##M,
 #define SDS_E_Special(M) kSpecial##M,
 #define SDS_E_Shift(M)
@@ -110,13 +110,14 @@ enum Entry : std::uint8_t {
   kRchGeneral,
   SDS_CPU_SYSTEM_EOMS(SDS_E_NAMED)
   kEntryPop,
+  kEntryPopVector,
   kEntryUnassigned,
   kEntryCount
 };
 static_assert(kEntryCount <= 256);
 
 // The entry of each primary handler: a memory-reference instruction's direct one (its
-// general one follows), the others' only one.
+// indexed and its general one follow), the others' only one.
 constexpr std::array<Entry, kUnassigned + 1> kEntryOf = [] {
   std::array<Entry, kUnassigned + 1> t{};
 #define SDS_OF(M, KIND) SDS_OF_##KIND(M)
@@ -227,9 +228,10 @@ Cpu::Decoded Cpu::decode(Word inst) const {
   unsigned id = kEntryOf[op], cycles = base_cycles_[op7];
   Word operand = 0;
   if (kIsMemory[op]) {
-    id += direct ? 0 : 1;  // the general handler follows the direct one
+    id += direct ? 0 : (inst & kIndirectBit) ? 2 : 1;  // indexed, general
     operand = inst & kAddrMask;
   } else if (op == kPOP) {
+    if (loop_ == Loop::Fused) id = kEntryPopVector;
     operand = op7 & 077;
   } else if (op == kRCH || op == kEOM || op == kRSH || op == kLSH) {
     const Instruction* row = isa::decode(inst, cfg_.model);
@@ -596,9 +598,11 @@ out:
   else tc += (Cycle{isa::row(#M).cycles} << kCountBits) | 1
 // The handlers of each kind of SDS_CPU_OPS entry, and of the named rows.
 #define SDS_DECODED(M, KIND) SDS_DECODED_##KIND(M)
-#define SDS_DECODED_Memory(M)                          \
-  direct_##M : SDS_TICK(M);                            \
-  SDS_FOLLOW(ops::M(e, address_operand(info_[p].operand), SDS_P()));   \
+#define SDS_DECODED_Memory(M)                                                 \
+  direct_##M : SDS_TICK(M);                                                   \
+  SDS_FOLLOW(ops::M(e, address_operand(info_[p].operand), SDS_P()));          \
+  indexed_##M : SDS_TICK(M);                                                  \
+  SDS_FOLLOW(ops::M(e, (info_[p].operand + e.x) & kAddrMask, SDS_P()));       \
   general_##M : {                                      \
     SDS_TICK(M);                                       \
     const Word loc = SDS_P();                          \
@@ -635,7 +639,7 @@ out:
   ++p;                                                                             \
   SDS_NEXT();
 #define SDS_ENTRY(M, KIND) SDS_ENTRY_##KIND(M)
-#define SDS_ENTRY_Memory(M) &&direct_##M, &&general_##M,
+#define SDS_ENTRY_Memory(M) &&direct_##M, &&indexed_##M, &&general_##M,
 #define SDS_ENTRY_Io(M) &&bus_##M,
 #define SDS_ENTRY_Special(M) &&special_##M,
 #define SDS_ENTRY_Shift(M)
@@ -650,9 +654,10 @@ Stop Cpu::run_decoded(std::uint64_t budget, Cycle cycle_limit) {
   static const void* const kEntry[] = {
       &&decode, &&wrap, SDS_CPU_OPS(SDS_ENTRY) SDS_CPU_SHIFTS(SDS_ENTRY_SHIFT) &&shift_general,
       SDS_CPU_REGISTER_CHANGES(SDS_ENTRY_RCH) &&rch_general, SDS_CPU_SYSTEM_EOMS(SDS_ENTRY_EOM) &&pop,
-      &&unassigned};
+      &&pop_vector, &&unassigned};
   static_assert(std::size(kEntry) == kEntryCount);
   entry_labels_ = kEntry;
+  const std::uint64_t bru_entry = reinterpret_cast<std::uint64_t>(&&direct_BRU);
   const Shift* const shifts = cfg_.model == k920 ? kShifts920.data() : kShifts930.data();
   const int indirect_limit = cfg_.indirect_limit;
   const double shift_per_position = cfg_.shift_cycles_per_position;
@@ -701,6 +706,16 @@ rch_general:
 pop:
   tc += info_[p].cost;
   SDS_FOLLOW(ops::POP(e, info_[p].operand, SDS_P()));
+pop_vector: {  // POP and, in the same step, its vector word's BRU (a superinstruction)
+  tc += info_[p].cost;
+  const ops::Go g = ops::POP(e, info_[p].operand, SDS_P());
+  p = ops::target(g);
+  if (handler_[p] == bru_entry && tc < limit) {
+    SDS_TICK(BRU);
+    p = info_[p].operand;
+  }
+  SDS_NEXT();
+}
 special_HLT:  // P stays on the next word
   SDS_TICK(HLT);
   ++p;

@@ -163,9 +163,15 @@ class Cpu {
   // set (docs/ARCHITECTURE.md):
   //   Plain    fetch and decode every instruction from core: the reference;
   //   Decoded  run pre-decoded instructions, one per core word, decoded when first reached
-  //            and again after any write to that word (CoreMemory's shadow): the default.
-  enum class Loop : std::uint8_t { Plain, Decoded };
-  void set_loop(Loop l) { loop_ = l; }
+  //            and again after any write to that word (CoreMemory's shadow), with direct
+  //            and indexed addresses resolved in the entry;
+  //   Fused    Decoded, and a POP runs its vector word's BRU in the same step (the
+  //            superinstruction of every FORTRAN run-time call): the default.
+  enum class Loop : std::uint8_t { Plain, Decoded, Fused };
+  void set_loop(Loop l) {
+    loop_ = l;
+    reset_decoded();  // the POP entries depend on it
+  }
   Loop loop() const { return loop_; }
 
   // A profiler (profile.h) fed every instruction's cycles; nullptr turns it off. Runs
@@ -233,7 +239,7 @@ class Cpu {
   EmptyBus empty_bus_;
   IoBus* bus_ = &empty_bus_;
   std::array<std::uint8_t, 128> base_cycles_{};  // by bits 2-8: opcode, or POP
-  Loop loop_ = Loop::Decoded;
+  Loop loop_ = Loop::Fused;
   // One per core word, and two that wrap P from 37777 to 0 and 1. handler_ is mem_'s
   // shadow: a write to a word sets its handler back to `decode`.
   std::array<std::uint64_t, CoreMemory::kMaxWords + 2> handler_{};

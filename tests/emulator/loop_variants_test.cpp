@@ -20,12 +20,16 @@ using namespace sds;
 
 namespace {
 
-enum class Variant { Plain, Decoded, Debug };
-constexpr Variant kVariants[] = {Variant::Plain, Variant::Decoded, Variant::Debug};
-const char* name(Variant v) { return v == Variant::Plain ? "plain" : v == Variant::Decoded ? "decoded" : "debug"; }
+enum class Variant { Plain, Decoded, Fused, Debug };
+constexpr Variant kVariants[] = {Variant::Plain, Variant::Decoded, Variant::Fused, Variant::Debug};
+const char* name(Variant v) {
+  return v == Variant::Plain ? "plain" : v == Variant::Decoded ? "decoded" : v == Variant::Fused ? "fused" : "debug";
+}
 
 void select(Cpu& cpu, Variant v) {
-  cpu.set_loop(v == Variant::Plain ? Cpu::Loop::Plain : Cpu::Loop::Decoded);
+  cpu.set_loop(v == Variant::Plain      ? Cpu::Loop::Plain
+               : v == Variant::Decoded ? Cpu::Loop::Decoded
+                                        : Cpu::Loop::Fused);
   cpu.set_history(v == Variant::Debug ? 64 : 0);
 }
 
