@@ -727,9 +727,10 @@ special_NOP:
 special_EXU: {  // the plain loop executes it and its target, and counts it
   SDS_SAVE();
   const std::uint64_t counted = instructions_;
-  const Stop s = run_plain<false>(1, 0);
+  // Only the reason is kept: a Stop (its message) in scope would bar the jumps out of it.
+  const StopReason why = run_plain<false>(1, 0).reason;
   budget -= instructions_ - counted;
-  if (s.reason != StopReason::StepDone) goto out;  // the registers are in the members
+  if (why != StopReason::StepDone) goto out;  // the registers are in the members
   SDS_LOAD();
   SDS_NEXT();
 }
