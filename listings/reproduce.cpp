@@ -48,8 +48,8 @@ void write(const fs::path& p, const std::string& text) {
 
 // The inner-dead-point start of memo Appendix E, played by the operator from
 // procedures/idp-start.op (idp-start.txt's steps in its comments).
-void run_idp(Session& s, ReproduceResult& r) {
-  const Played p = s.play("idp-start.op");
+void run_idp(Session& s, ReproduceResult& r, const std::string& cards) {
+  const Played p = s.play("idp-start.op", {{"CARDS", cards}});
   r.error_halts += static_cast<int>(p.halts - p.pauses);
   if (p.ending != Operator::Ending::Stopped)
     throw std::runtime_error("the procedure did not reach the RPM typeout (920 time " +
@@ -60,7 +60,7 @@ void run_idp(Session& s, ReproduceResult& r) {
 // the parameter typeout, S SW 2 for the dead-point typeouts, S SW 4 reset for the ODP
 // start), `cycles` engine cycles: the procedure marks every RPM line, and each mark is
 // a cycle, with the ODP line typed before it.
-void run_odp(Session& s, ReproduceResult& r, int cycles, std::ostream* progress,
+void run_odp(Session& s, ReproduceResult& r, const std::string& cards, int cycles, std::ostream* progress,
              const std::chrono::steady_clock::time_point t0, Profiler* prof) {
   std::size_t scanned = 0, seen = 0;
   double last_y = 0, last_pb = 0;
@@ -92,7 +92,7 @@ void run_odp(Session& s, ReproduceResult& r, int cycles, std::ostream* progress,
     }
     return true;
   };
-  const Played p = s.play("odp-start.op", {}, look, [](Operator& op) { op.limits().seconds = 0; });
+  const Played p = s.play("odp-start.op", {{"CARDS", cards}}, look, [](Operator& op) { op.limits().seconds = 0; });
   r.error_halts += static_cast<int>(p.halts - p.pauses);
   if (static_cast<int>(r.cycles.size()) < cycles)
     throw std::runtime_error("the machine stopped after " + std::to_string(r.cycles.size()) +
@@ -264,6 +264,15 @@ std::string timing_json(const ReproduceOptions& o, const ReproduceResult& r, dou
   return j.str();
 }
 
+// The native model's deck from the emulated run's cards: statement 105's first eight
+// (the ninth, K1..J1 MO NUM NC N1 N2 J1, sets the display and the unmonitored run).
+model::Deck model_deck(const fs::path& cards) {
+  std::ifstream f(cards);
+  std::string text, line;
+  for (int n = 0; n < 8 && std::getline(f, line); ++n) text += line + "\n";
+  return model::parse_deck(text, cards.string());
+}
+
 }  // namespace
 
 ReproduceResult reproduce(const ReproduceOptions& o) {
@@ -285,20 +294,23 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
       s.m.console().execute("att plot " + (o.out / "plotter.png").string());
       s.m.console().execute("att scope " + (o.out / "oscilloscope.png").string());
     }
+    // The parameter cards read at statement 105: listings/data/appendix-e.dat unless --deck.
+    const fs::path data = root / "listings" / "data";
+    const fs::path deck = o.deck.empty() ? data / "appendix-e.dat" : o.deck;
+    if (!fs::exists(deck)) throw std::runtime_error(deck.string() + ": no such deck");
+    const std::string cards = (data / "scale-factors.dat").string() + "," + deck.string();
     if (o.interactive) {
       // The user is the operator: the same decks, S SW 4 SET for the card read-in (§5.1).
-      const fs::path data = root / "listings" / "data";
-      if (!s.m.console().execute("att cr " + (data / "scale-factors.dat").string() + "," +
-                                 (data / "appendix-e.dat").string()))
+      if (!s.m.console().execute("att cr " + cards))
         throw std::runtime_error("cannot attach the data decks: " + s.messages());
       s.m.cpu().set_breakpoint_switch(4, true);
       Operator op(s.m, o.progress ? *o.progress : std::cerr);
       const int status = op.interactive(o.real_time);
       if (status == 2) throw std::runtime_error("--interactive needs a terminal on standard input");
     } else if (o.mode == "idp") {
-      run_idp(s, r);
+      run_idp(s, r, cards);
     } else {
-      run_odp(s, r, o.cycles, o.progress, t0, o.profile ? &prof : nullptr);
+      run_odp(s, r, cards, o.cycles, o.progress, t0, o.profile ? &prof : nullptr);
     }
     r.transcript = s.paper();
     r.emulated_s = s.m.cpu().seconds();
@@ -327,7 +339,7 @@ ReproduceResult reproduce(const ReproduceOptions& o) {
       if (o.mode == "odp") {  // the native model, cycle by cycle
         model::RunOptions mo;
         mo.cycles = static_cast<int>(r.cycles.size());
-        auto native = model::run_odp_start<double>(model::appendix_e_deck(), mo);
+        auto native = model::run_odp_start<double>(o.deck.empty() ? model::appendix_e_deck() : model_deck(deck), mo);
         // Engine speed as typed (I5, rev/min), the ODP stroke Y(1) (in) and the bounce
         // pressure PB (psi) at the ODP; the model's at full precision.
         std::ostringstream csv;
