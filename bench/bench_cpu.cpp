@@ -3,6 +3,13 @@
 // BM_PopLoop is shaped like the FORTRAN run-time's floating-point POPs that dominate
 // `sds920 reproduce` (fortran/runtime/fp.s: LDP, STD, an add): POP, vector BRU, EAX* 0
 // through the mark, indexed operands, RCH, shifts and BRR 0 back.
+//
+// Each loop runs on each technique of cpu.h (Cpu::Loop), side by side in one run:
+//   loop:0  plain    the threaded plain loop: fetch and decode every instruction;
+//   loop:1  decoded  pre-decoded instructions per core word (direct and indexed addresses
+//                    resolved), direct-threaded, the clock counting instructions too;
+//   loop:2  fused    decoded, with POP + vector BRU as one superinstruction (the default);
+//   loop:3  debug    the plain loop with history on (breakpoints, history, profiler).
 #include <benchmark/benchmark.h>
 
 #include "emulator/cpu.h"
@@ -22,8 +29,17 @@ void load_loop(sds::Cpu& cpu, const char* op1, const char* op2, const char* op3,
   cpu.memory().write(0205, 011427);
 }
 
+// The technique of the benchmark's argument: 0 plain, 1 decoded, 2 fused, 3 debug.
+void choose_loop(sds::Cpu& cpu, const benchmark::State& state) {
+  using L = sds::Cpu::Loop;
+  const auto t = state.range(0);
+  cpu.set_loop(t == 1 ? L::Decoded : t == 2 ? L::Fused : L::Plain);
+  cpu.set_history(t == 3 ? 64 : 0);
+}
+
 void run(benchmark::State& state, const char* op1, const char* op2, const char* op3) {
   sds::Cpu cpu;
+  choose_loop(cpu, state);
   std::uint64_t total = 0;
   for (auto _ : state) {
     load_loop(cpu, op1, op2, op3, 0, 1);
@@ -68,6 +84,7 @@ void load_pop_loop(sds::Cpu& cpu) {
 
 void BM_PopLoop(benchmark::State& state) {
   sds::Cpu cpu;
+  choose_loop(cpu, state);
   std::uint64_t total = 0;
   for (auto _ : state) {
     load_pop_loop(cpu);
@@ -84,7 +101,7 @@ void BM_MulDivLoop(benchmark::State& s) { run(s, "LDA 204", "MUL 205", "DIV 205"
 
 }  // namespace
 
-BENCHMARK(BM_AddLoop)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_MulDivLoop)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_PopLoop)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AddLoop)->ArgName("loop")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MulDivLoop)->ArgName("loop")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PopLoop)->ArgName("loop")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -1,26 +1,253 @@
-// cpu.cpp — fetch, effective address, execute. See cpu.h for the model and its limits.
+// cpu.cpp — dispatch from the ISA table, the run loops, the I/O instructions. See cpu.h for
+// the model and its limits, cpu_ops.h for what each instruction does.
 #include "emulator/cpu.h"
-
-#include "emulator/arith.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+
+#include "emulator/cpu_ops.h"
 
 namespace sds {
 namespace {
 
-constexpr Word kShiftCountMask = 0777;  // bits 15-23
-constexpr std::uint64_t kAbMask = (std::uint64_t{1} << 48) - 1;
-constexpr std::uint64_t kAbSign = std::uint64_t{1} << 47;
+// ---- Dispatch, generated from isa::kTable --------------------------------------------------
 
-constexpr bool overflowed(Word s1, Word s2, Word sum) {
-  return ((~(s1 ^ s2) & (s1 ^ sum)) & kSign) != 0;  // same-sign operands, other-sign sum
+// The handlers, numbered in SDS_CPU_OPS order, then the two every loop adds.
+enum Op : std::uint8_t {
+#define SDS_ENUM(M, KIND) k##M,
+  SDS_CPU_OPS(SDS_ENUM)
+#undef SDS_ENUM
+  kPOP,
+  kUnassigned,
+};
+constexpr std::string_view kOpName[] = {
+#define SDS_NAME(M, KIND) #M,
+    SDS_CPU_OPS(SDS_NAME)
+#undef SDS_NAME
+};
+
+// The rows that stand for a whole opcode: the primary rows, and for the shift opcodes (which
+// have none) their sub-operation-0 rows RSH and LSH.
+constexpr bool stands_for_opcode(const Instruction& in) {
+  return in.primary() || (in.form == Form::Shift && (in.word & 034000) == 0);
 }
-constexpr Word sext9(Word w) { return (w & 0400) ? (w | ~Word{0777}) & kWordMask : w & 0777; }
+
+constexpr Op op_named(std::string_view mnemonic) {
+  for (std::size_t i = 0; i < std::size(kOpName); ++i)
+    if (kOpName[i] == mnemonic) return static_cast<Op>(i);
+  throw "a primary row of isa::kTable has no handler in SDS_CPU_OPS (cpu_ops.h)";
+}
+
+// Handler by the P bit and opcode (instruction bits 2-8) on one model: each row that stands
+// for an opcode on that model to the handler of its mnemonic, POP words to POP, the rest
+// unassigned.
+constexpr std::array<Op, 128> dispatch_for(Model model) {
+  std::array<Op, 128> t{};
+  t.fill(kUnassigned);
+  for (const Instruction& in : isa::kTable)
+    if (stands_for_opcode(in) && (in.models & model)) t[in.opcode()] = op_named(in.mnemonic);
+  for (Word op = 0100; op < 0200; ++op) t[op] = kPOP;
+  return t;
+}
+constexpr std::array<Op, 128> kDispatch920 = dispatch_for(k920), kDispatch930 = dispatch_for(k930);
+
+constexpr bool every_handler_has_its_row() {
+  for (std::string_view name : kOpName) {
+    bool found = false;
+    for (const Instruction& in : isa::kTable) found = found || (stands_for_opcode(in) && in.mnemonic == name);
+    if (!found) return false;
+  }
+  return true;
+}
+static_assert(every_handler_has_its_row(), "SDS_CPU_OPS names an opcode that isa::kTable does not have");
+
+// The shift rows (Form::Shift) by opcode bit 8 and sub-operation (address bits 10-12), on one
+// model; kNoShift where the table has none.
+enum Shift : std::uint8_t {
+#define SDS_ENUM(M) kShift##M,
+  SDS_CPU_SHIFTS(SDS_ENUM)
+#undef SDS_ENUM
+  kNoShift,
+};
+constexpr std::string_view kShiftName[] = {
+#define SDS_NAME(M) #M,
+    SDS_CPU_SHIFTS(SDS_NAME)
+#undef SDS_NAME
+};
+constexpr std::array<Shift, 16> shifts_for(Model model) {
+  std::array<Shift, 16> t{};
+  t.fill(kNoShift);
+  for (const Instruction& in : isa::kTable) {
+    if (in.form != Form::Shift || !(in.models & model)) continue;
+    Shift id = kNoShift;
+    for (std::size_t i = 0; i < std::size(kShiftName); ++i)
+      if (kShiftName[i] == in.mnemonic) id = static_cast<Shift>(i);
+    if (id == kNoShift) throw "a shift row of isa::kTable has no handler in SDS_CPU_SHIFTS (cpu_ops.h)";
+    t[(in.opcode() & 1) * 8 + ops::shift_sub(in.word)] = id;
+  }
+  return t;
+}
+constexpr std::array<Shift, 16> kShifts920 = shifts_for(k920), kShifts930 = shifts_for(k930);
+
+
+// The pre-decoded loop's handlers (run_decoded), numbered: Cpu::handler_ holds the address
+// of one of them per word.
+enum Entry : std::uint8_t {
+  kEntryDecode,
+  kEntryWrap,
+#define SDS_E(M, KIND) SDS_E_##KIND(M)
+#define SDS_E_Memory(M) kDirect##M, kIndexed##M, kGeneral##M,
+#define SDS_E_Io(M) kBus##M,
+#define SDS_E_Special(M) kSpecial##M,
+#define SDS_E_Shift(M)
+#define SDS_E_Register(M)
+#define SDS_E_NAMED(M) kNamed##M,
+  SDS_CPU_OPS(SDS_E)
+  SDS_CPU_SHIFTS(SDS_E_NAMED)
+  kShiftGeneral,
+  SDS_CPU_REGISTER_CHANGES(SDS_E_NAMED)
+  kRchGeneral,
+  SDS_CPU_SYSTEM_EOMS(SDS_E_NAMED)
+  kEntryPop,
+  kEntryPopVector,
+  kEntryUnassigned,
+  kEntryCount
+};
+static_assert(kEntryCount <= 256);
+
+// The entry of each primary handler: a memory-reference instruction's direct one (its
+// indexed and its general one follow), the others' only one.
+constexpr std::array<Entry, kUnassigned + 1> kEntryOf = [] {
+  std::array<Entry, kUnassigned + 1> t{};
+#define SDS_OF(M, KIND) SDS_OF_##KIND(M)
+#define SDS_OF_Memory(M) t[k##M] = kDirect##M;
+#define SDS_OF_Io(M) t[k##M] = kBus##M;
+#define SDS_OF_Special(M) t[k##M] = kSpecial##M;
+#define SDS_OF_Shift(M) t[k##M] = kShiftGeneral;
+#define SDS_OF_Register(M) t[k##M] = kRchGeneral;
+  SDS_CPU_OPS(SDS_OF)
+  t[kPOP] = kEntryPop;
+  t[kUnassigned] = kEntryUnassigned;
+  return t;
+}();
+constexpr std::array<bool, kUnassigned + 1> kIsMemory = [] {
+  std::array<bool, kUnassigned + 1> t{};
+#define SDS_IS(M, KIND) t[k##M] = std::string_view(#KIND) == "Memory";
+  SDS_CPU_OPS(SDS_IS)
+  return t;
+}();
+
+// The named rows with their own entries, by row of isa::kTable; the table's every shift row
+// and every register-change word must be among them, and each name must be such a row.
+constexpr std::array<Entry, isa::kTable.size()> kNamedEntry = [] {
+  std::array<Entry, isa::kTable.size()> t{};
+  auto name = [&](std::string_view m, Entry id, bool ok_row(const Instruction&)) {
+    for (std::size_t i = 0; i < isa::kTable.size(); ++i)
+      if (isa::kTable[i].mnemonic == m) {
+        if (!ok_row(isa::kTable[i])) throw "a named handler's row is not of its kind";
+        t[i] = id;
+        return;
+      }
+    throw "a named handler (cpu_ops.h) is not a row of isa::kTable";
+  };
+  auto shift_row = [](const Instruction& in) { return in.form == Form::Shift; };
+  auto rch_row = [](const Instruction& in) { return in.form == Form::Fixed && in.opcode() == 046; };
+  auto eom_row = [](const Instruction& in) { return in.form == Form::Fixed && in.opcode() == 002; };
+#define SDS_NAMED_SHIFT(M) name(#M, kNamed##M, shift_row);
+#define SDS_NAMED_RCH(M) name(#M, kNamed##M, rch_row);
+#define SDS_NAMED_EOM(M) name(#M, kNamed##M, eom_row);
+  SDS_CPU_SHIFTS(SDS_NAMED_SHIFT)
+  SDS_CPU_REGISTER_CHANGES(SDS_NAMED_RCH)
+  SDS_CPU_SYSTEM_EOMS(SDS_NAMED_EOM)
+  for (std::size_t i = 0; i < isa::kTable.size(); ++i)
+    if ((shift_row(isa::kTable[i]) || rch_row(isa::kTable[i])) && !t[i])
+      throw "a shift or register-change row of isa::kTable has no named handler (cpu_ops.h)";
+  return t;
+}();
+#undef SDS_NAMED_EOM
+#undef SDS_NAMED_RCH
+#undef SDS_NAMED_SHIFT
+#undef SDS_IS
+#undef SDS_OF_Register
+#undef SDS_OF_Shift
+#undef SDS_OF_Special
+#undef SDS_OF_Io
+#undef SDS_OF_Memory
+#undef SDS_OF
+#undef SDS_E_NAMED
+#undef SDS_E_Register
+#undef SDS_E_Shift
+#undef SDS_E_Special
+#undef SDS_E_Io
+#undef SDS_E_Memory
+#undef SDS_E
+
+// The rows whose cycles CpuConfig may change (mul_cycles, div_cycles, shift_cycles): their
+// handlers charge the entry's cycles, every other one the ISA table's.
+constexpr bool configured_cycles(std::string_view m) { return m == "MUL" || m == "DIV" || m == "RSH" || m == "LSH"; }
+
+// An entry's direct address: 14 bits, which the compiler may rely on (no masking again).
+[[gnu::always_inline]] inline Word address_operand(std::uint32_t operand) {
+  if (operand > kAddrMask) __builtin_unreachable();
+  return operand;
+}
+
+// The pre-decoded loop counts instructions in the low bits of its clock (run_decoded).
+constexpr unsigned kCountBits = 20;
+constexpr Cycle kCountMask = (Cycle{1} << kCountBits) - 1;
+constexpr Cycle kCountedClockLimit = Cycle{1} << (64 - kCountBits - 1);
 
 }  // namespace
 
-Cpu::Cpu(CpuConfig cfg) { configure(cfg); }
+Cpu::Cpu(CpuConfig cfg) {
+  run_decoded(0, 0);  // learns its handlers' addresses (entry_labels_)
+  configure(cfg);
+}
+
+ops::Regs Cpu::run_regs() {
+  return {r_.a, r_.b, r_.x, r_.ov, *this, cfg_.carry_into_x0, cfg_.em_bits_in_marks ? isa::kMarkExtension930 : 0,
+          cfg_.brx_no_branch_extra};
+}
+
+// Every entry to be decoded (the memory's shadow), the two past 37777 wrapping P.
+void Cpu::reset_decoded() {
+  decode_label_ = reinterpret_cast<std::uint64_t>(entry_labels_[kEntryDecode]);
+  mem_.set_shadow(handler_.data(), 1, decode_label_);
+  for (std::size_t a = CoreMemory::kMaxWords; a < handler_.size(); ++a)
+    handler_[a] = reinterpret_cast<std::uint64_t>(entry_labels_[kEntryWrap]);
+}
+
+// What the pre-decoded loop keeps for an instruction word: its handler (the named row's, for
+// shifts, register changes and ROV), what it can know before it runs (the direct address,
+// the count), and its cost (base cycles, a direct shift's per-position cost, and the count).
+Cpu::Decoded Cpu::decode(Word inst) const {
+  const Word op7 = (inst >> 15) & 0177;
+  const Op op = (cfg_.model == k920 ? kDispatch920 : kDispatch930)[op7];
+  const bool direct = !(inst & (kIndexBit | kIndirectBit));
+  unsigned id = kEntryOf[op], cycles = base_cycles_[op7];
+  Word operand = 0;
+  if (kIsMemory[op]) {
+    id += direct ? 0 : (inst & kIndirectBit) ? 2 : 1;  // indexed, general
+    operand = inst & kAddrMask;
+  } else if (op == kPOP) {
+    if (loop_ == Loop::Fused) id = kEntryPopVector;
+    operand = op7 & 077;
+  } else if (op == kRCH || op == kEOM || op == kRSH || op == kLSH) {
+    const Instruction* row = isa::decode(inst, cfg_.model);
+    const Entry named = row ? kNamedEntry[static_cast<std::size_t>(row - isa::kTable.data())] : kEntryDecode;
+    if (op == kRCH || op == kEOM) {
+      if (named) id = named;
+    } else {
+      const unsigned count = inst & ops::kShiftCountMask;
+      const double per = cfg_.shift_cycles_per_position;
+      const unsigned with_count = cycles + (per > 0 ? static_cast<unsigned>(std::ceil(count * per)) : 0);
+      if (direct && named && with_count < 010000) id = named, cycles = with_count, operand = count;
+    }
+  }
+  return {reinterpret_cast<std::uint64_t>(entry_labels_[id]),
+          {operand, static_cast<std::uint32_t>((Cycle{cycles} << kCountBits) | 1)}};
+}
 
 void Cpu::configure(const CpuConfig& cfg) {
   cfg_ = cfg;
@@ -30,6 +257,8 @@ void Cpu::configure(const CpuConfig& cfg) {
   if (cfg_.div_cycles) base_cycles_[065] = cfg_.div_cycles;
   if (cfg_.shift_cycles) base_cycles_[066] = base_cycles_[067] = cfg_.shift_cycles;
   for (Word op = 64; op < 128; ++op) base_cycles_[op] = cfg_.pop_cycles;
+  reset_decoded();  // the entries hold the old configuration's handlers and cycles
+  bus_->set_cycle_time(cfg_.cycle_us);
 }
 
 void Cpu::reset() {
@@ -72,13 +301,11 @@ std::vector<HistoryEntry> Cpu::history(std::size_t n) const {
 Stop Cpu::run(std::uint64_t max_instructions, Cycle cycle_limit) {
   interrupt_requested_ = false;
   if (breakpoint_count_ || !history_.empty() || profiler_)
-    return run_loop<true>(max_instructions, cycle_limit);
-  return run_loop<false>(max_instructions, cycle_limit);
-}
-
-Stop Cpu::step(std::uint64_t n) {
-  Stop s = run(n);
-  return s;
+    return run_plain<true>(max_instructions, cycle_limit);
+  // The pre-decoded loop's clock has 43 bits (years of 920 time); beyond, the plain loop.
+  if (loop_ == Loop::Plain || cycles_ >= kCountedClockLimit || cycle_limit >= kCountedClockLimit)
+    return run_plain<false>(max_instructions, cycle_limit);
+  return run_decoded(max_instructions, cycle_limit);
 }
 
 Cpu::Exec Cpu::stop(StopReason why, Word p, std::string message) {
@@ -114,209 +341,138 @@ void Cpu::store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock) {
   cycles_ = clock;
 }
 
-Cpu::Exec Cpu::buffer_in(Channel ch, Word ea, Word loc) {
-  Word v = 0;
-  IoStatus st = bus_->from_buffer(ch, v, cycles_);
-  if (st.kind == IoStatus::Done) mem_.write(ea, v);
-  return io_wait(st, loc);
-}
-
-Cpu::Exec Cpu::parallel_in(Word ea, Word loc) {
-  Word v = 0;
-  IoStatus st = bus_->pin(v, cycles_);
-  if (st.kind == IoStatus::Done) mem_.write(ea, v);
-  return io_wait(st, loc);
-}
-
-namespace {
-
-// The register-only operations take and return values, so that the run loop's registers
-// stay in host registers (a reference to them passed out of line would pin them to memory).
-struct Regs3 {
-  Word a, b, x;
-  bool ov;
-};
-
-[[gnu::always_inline]] inline void register_change(Word inst, Word& ra, Word& rb, Word& rx) {
-  const Word f = inst & 01777;  // bits 9-13 ignored: SYMBOL's 910-compatible words
-  const Word a = ra, b = rb, x = rx;
-  const bool exponent_only = f & 0100;
-  if (f & (01 | 010 | 0200 | 01000)) {
-    Word n = ((f & 01000) ? negate(a) : 0) | ((f & 0200) ? x : 0) | ((f & 010) ? b : 0);
-    ra = exponent_only ? ((a & ~Word{0777}) | (n & 0777)) : n;
-  }
-  if (f & (02 | 04 | 040)) {
-    Word n = ((f & 040) ? x : 0) | ((f & 04) ? a : 0);
-    rb = exponent_only ? ((b & ~Word{0777}) | (n & 0777)) : n;
-  }
-  if ((inst & kIndexBit) || (f & (0400 | 020))) {
-    Word n = ((f & 0400) ? a : 0) | ((f & 020) ? b : 0);
-    rx = exponent_only ? sext9(n) : n;
-  }
-}
-
-[[gnu::always_inline]] inline Regs3 shift_right(Regs3 r, Word ea) {
-  const Word sub = (ea >> 11) & 7;
-  unsigned n = ea & kShiftCountMask;
-  std::uint64_t ab = (std::uint64_t{r.a} << 24) | r.b;
-  if (sub == 4) {  // RCY: rotate, count mod 48 (sds_diag #16)
-    n %= 48;
-    if (n) ab = ((ab >> n) | (ab << (48 - n))) & kAbMask;
-  } else if (sub == 5) {  // LRSH
-    ab = n >= 48 ? 0 : ab >> n;
-  } else {  // RSH: arithmetic
-    const bool neg = ab & kAbSign;
-    if (n >= 48) ab = neg ? kAbMask : 0;
-    else if (n) ab = ((ab >> n) | (neg ? (kAbMask << (48 - n)) : 0)) & kAbMask;
-  }
-  r.a = static_cast<Word>(ab >> 24);
-  r.b = static_cast<Word>(ab & kWordMask);
-  return r;
-}
-
-[[gnu::always_inline]] inline Regs3 shift_left(Regs3 r, Word ea) {
-  const Word sub = (ea >> 11) & 7;
-  unsigned n = ea & kShiftCountMask;
-  std::uint64_t ab = (std::uint64_t{r.a} << 24) | r.b;
-  if (sub == 4) {  // LCY
-    n %= 48;
-    if (n) ab = ((ab << n) | (ab >> (48 - n))) & kAbMask;
-  } else if (sub == 2 || sub == 6) {  // NOD: normalize, X counts the shifts down
-    // Sub-op 6 (930 diagnostics) rotates: B bit 23 takes the old A bit 0.
-    const std::uint64_t fill = sub == 6 ? 1 : 0;
-    unsigned done = 0;
-    while (done < n && !(((ab >> 47) ^ (ab >> 46)) & 1))
-      ab = ((ab << 1) | (fill & (ab >> 47))) & kAbMask, ++done;
-    r.x = (r.x - done) & kWordMask;
-  } else {  // LSH: OV if bit 0 ever differs from the original sign
-    if (n > 48) n = 48;
-    if (n) {
-      const std::uint64_t lost = n == 48 ? ab : ab >> (47 - n);  // sign + the bits that pass it
-      const std::uint64_t width_mask = n == 48 ? kAbMask : ((std::uint64_t{1} << (n + 1)) - 1);
-      if (n == 48 ? ab != 0 : (lost != 0 && lost != width_mask)) r.ov = true;
-      ab = n == 48 ? 0 : (ab << n) & kAbMask;
-    }
-  }
-  r.a = static_cast<Word>(ab >> 24);
-  r.b = static_cast<Word>(ab & kWordMask);
-  return r;
-}
-
-}  // namespace
-
-// The hot loop: fetch, effective address (sds920.md §2.2, §2.3) and execute, a jump
-// through a table on the P bit and opcode. kDebug adds breakpoints, history and the
-// profile; both check the instruction budget, the cycle limit (one compare per
-// instruction, so that a program can be run in slices of emulated time at full speed)
-// and, once per chunk, the host's stop request. `instructions` counts fetches from P: an
-// EXU and its target count as one.
+// ---- The plain loop ------------------------------------------------------------------------
+// Fetch, effective address (sds920.md §2.2, §2.3), execute: threaded dispatch through the
+// table above, every handler ending in its own copy of the fetch and the jump (SDS_NEXT), so
+// the host predicts each jump from the instruction before it. kDebug adds breakpoints,
+// history and the profile, and goes back through `executed` after every instruction. Both
+// check the instruction budget and the cycle limit per instruction and the host's stop
+// request once per chunk. `instructions` counts fetches from P: an EXU and its target count
+// as one.
 //
-// A, B, X, P, OV and the clock live in locals for the whole run so that the compiler keeps
-// them in host registers: as members they were stored and reloaded around every core
-// write (a Word store may alias them). They go back to r_/cycles_ (SDS_SAVE) before
-// anything that reads or changes the members — bus calls (a device may test or clear OV),
-// stop(), the system EOM/SKS codes — and are reloaded after (SDS_LOAD).
-template <bool kDebug>
-Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
-  constexpr std::uint64_t kChunk = 4096;
-  stop_ = Stop{};
-  if (!cycle_limit) cycle_limit = ~Cycle{0};
+// A, B, X, OV live in the local `e` and P and the clock in locals for the whole run, so that
+// the compiler keeps them in host registers. They go back to r_/cycles_ (SDS_SAVE) before
+// anything that reads or changes the members (bus calls, stop()) and are reloaded after.
 
-  // The configuration cannot change during a run; locals are not reloaded after stores.
-  const int indirect_limit = cfg_.indirect_limit;
-  const bool carry_into_x0 = cfg_.carry_into_x0;
-  const bool is930 = (cfg_.model & k930) != 0;
-  const unsigned brx_no_branch_extra = cfg_.brx_no_branch_extra;
-  const double shift_per_position = cfg_.shift_cycles_per_position;
-  const bool unassigned_stops = cfg_.unassigned_stops;
-  const Word em_bits = cfg_.em_bits_in_marks ? 03200000 : 0;
-
-  Word a, b, x, p, last_ea = last_ea_;
-  bool ov;
-  Cycle clock;
-  // Out of line: scalar stores here would let the vectorizer pack A, B, X, P into a
-  // vector register on every instruction, ready for the rare save.
-#define SDS_SAVE() store_state(a, b, x, p, ov, clock)
-#define SDS_LOAD() (a = r_.a, b = r_.b, x = r_.x, p = r_.p, ov = r_.ov, clock = cycles_)
-  SDS_LOAD();
-
-#define RD(e) mem_.fetch(e)
-#define WR(e, v) mem_.write((e), (v))
-#define SKIP() (p = (p + 1) & kAddrMask)
-#define MARK(loc) ((ov ? kSign : 0) | em_bits | ((loc) & kAddrMask))
-  // An instruction that stops ends the run after the debug loop's bookkeeping.
-#define SDS_STOP(...)          \
-  do {                         \
-    SDS_SAVE();                \
-    stop(__VA_ARGS__);         \
-    SDS_LOAD();                \
-    goto stopped;              \
+// Out of line: scalar stores here would let the vectorizer pack A, B, X, P into a vector
+// register on every instruction, ready for the rare save.
+#define SDS_SAVE() store_state(e.a, e.b, e.x, p, e.ov, clock)
+#define SDS_LOAD() (e.a = r_.a, e.b = r_.b, e.x = r_.x, p = r_.p, e.ov = r_.ov, clock = cycles_)
+#define SDS_LEVEL() charge(clock, 1)  // an indirect level's cycle
+// An instruction that stops ends the run after the debug loop's bookkeeping.
+#define SDS_STOP(...)  \
+  do {                 \
+    SDS_SAVE();        \
+    stop(__VA_ARGS__); \
+    SDS_LOAD();        \
+    goto stopped;      \
   } while (0)
-  // An out-of-line operation on the members.
-#define SDS_SLOW(expr)                 \
-  do {                                 \
-    SDS_SAVE();                        \
-    const Exec e_ = (expr);            \
-    SDS_LOAD();                        \
+// An out-of-line operation on the members.
+#define SDS_SLOW(expr)                     \
+  do {                                     \
+    SDS_SAVE();                            \
+    const Exec e_ = (expr);                \
+    SDS_LOAD();                            \
     if (e_ == Exec::Stopped) goto stopped; \
   } while (0)
-  // Effective address: index before indirect, at every level; one cycle per level.
-#define SDS_EA()                                                        \
-  do {                                                                  \
-    ea = inst & kAddrMask;                                              \
-    if (inst & kIndexBit) ea = (ea + x) & kAddrMask;                    \
-    if (inst & kIndirectBit) [[unlikely]] {                             \
-      Word w_ = inst;                                                   \
-      for (int level_ = 0; w_ & kIndirectBit; ++level_) {               \
-        if (level_ >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc); \
-        charge(clock, 1);                                               \
-        w_ = RD(ea);                                                    \
-        ea = w_ & kAddrMask;                                            \
-        if (w_ & kIndexBit) ea = (ea + x) & kAddrMask;                  \
-      }                                                                 \
-    }                                                                   \
-    last_ea = ea;                                                       \
+// Effective address: index before indirect, at every level; one cycle per level.
+#define SDS_EA()                                                                    \
+  do {                                                                              \
+    ea = inst & kAddrMask;                                                          \
+    if (inst & kIndexBit) ea = (ea + e.x) & kAddrMask;                              \
+    if (inst & kIndirectBit) [[unlikely]] {                                         \
+      Word w_ = inst;                                                               \
+      for (int level_ = 0; w_ & kIndirectBit; ++level_) {                           \
+        if (level_ >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);     \
+        SDS_LEVEL();                                                                \
+        w_ = e.read(ea);                                                            \
+        ea = w_ & kAddrMask;                                                        \
+        if (w_ & kIndexBit) ea = (ea + e.x) & kAddrMask;                            \
+      }                                                                             \
+    }                                                                               \
+    if constexpr (kDebug) last_ea = ea;                                             \
   } while (0)
-
-  // Threaded dispatch: every handler ends in its own copy of the fetch and the indirect
-  // jump (SDS_NEXT), so the host predicts each jump from the instruction before it rather
-  // than sharing one jump for all. The debug loop goes back through `executed` instead.
-  static const void* const kOps[128] = {
-      &&op_000, &&op_001, &&op_002, &&unassigned, &&unassigned, &&unassigned, &&op_006, &&unassigned,  // 000
-      &&op_010, &&unassigned, &&op_012, &&op_013, &&op_014, &&unassigned, &&op_016, &&op_017,  // 010
-      &&op_020, &&unassigned, &&unassigned, &&op_023, &&unassigned, &&unassigned, &&unassigned, &&unassigned,  // 020
-      &&op_030, &&unassigned, &&op_032, &&op_033, &&unassigned, &&op_035, &&op_036, &&op_037,  // 030
-      &&op_040, &&op_041, &&unassigned, &&op_043, &&unassigned, &&unassigned, &&op_046, &&unassigned,  // 040
-      &&op_050, &&op_051, &&op_052, &&op_053, &&op_054, &&op_055, &&op_056, &&op_057,  // 050
-      &&op_060, &&op_061, &&op_062, &&op_063, &&op_064, &&op_065, &&op_066, &&op_067,  // 060
-      &&op_070, &&op_071, &&op_072, &&op_073, &&op_074, &&op_075, &&op_076, &&op_077,  // 070
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,  // 100-177
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-      &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop, &&op_pop,
-  };
-  // The next instruction, as at the top of the loop: budget, cycle limit, fetch, charge.
-#define SDS_NEXT()                                                   \
-  do {                                                               \
-    if constexpr (!kDebug) {                                         \
-      if (left && clock < cycle_limit) [[likely]] {                  \
-        loc = p;                                                     \
-        inst = fetched = RD(loc);                                    \
-        p = (loc + 1) & kAddrMask;                                   \
-        --left;                                                      \
-        op7 = (inst >> 15) & 0177;                                   \
-        charge(clock, base_cycles_[op7]);                            \
-        goto* kOps[op7];                                             \
-      }                                                              \
-    }                                                                \
-    goto executed;                                                   \
+// Shift address (sds920.md §2.3): indexing at the indirect levels as above, but the last,
+// direct level indexes only the count.
+#define SDS_SHIFT_EA()                                                                   \
+  do {                                                                                   \
+    Word w_ = inst;                                                                      \
+    ea = w_ & kAddrMask;                                                                 \
+    for (int level_ = 0; w_ & kIndirectBit; ++level_) {                                  \
+      if (level_ >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);            \
+      if (w_ & kIndexBit) ea = (ea + e.x) & kAddrMask;                                   \
+      SDS_LEVEL();                                                                       \
+      w_ = e.read(ea);                                                                   \
+      ea = w_ & kAddrMask;                                                               \
+    }                                                                                    \
+    if (w_ & kIndexBit) ea = (ea & ~ops::kShiftCountMask) | ((ea + e.x) & ops::kShiftCountMask); \
+    if constexpr (kDebug) last_ea = ea;                                                  \
   } while (0)
+// Where an instruction's Go sends control, then the next instruction.
+#define SDS_FOLLOW(go)                                           \
+  do {                                                           \
+    const ops::Go g_ = (go);                                     \
+    charge(clock, ops::extra(g_));                               \
+    if (ops::kind(g_) == ops::kSkip) p = (p + 1) & kAddrMask;    \
+    else if (ops::kind(g_) == ops::kJump) p = ops::target(g_);   \
+    SDS_NEXT();                                                  \
+  } while (0)
+// The next instruction, as at the top of the loop: budget, cycle limit, fetch, charge.
+#define SDS_NEXT()                                  \
+  do {                                              \
+    if constexpr (!kDebug) {                        \
+      if (left && clock < cycle_limit) [[likely]] { \
+        loc = p;                                    \
+        inst = fetched = e.read(loc);               \
+        p = (loc + 1) & kAddrMask;                  \
+        --left;                                     \
+        op7 = (inst >> 15) & 0177;                  \
+        charge(clock, base_cycles_[op7]);           \
+        goto* kLabel[optable[op7]];                \
+      }                                             \
+    }                                               \
+    goto executed;                                  \
+  } while (0)
+// The handler of each kind of SDS_CPU_OPS entry (cpu_ops.h).
+#define SDS_HANDLER(M, KIND) SDS_HANDLER_##KIND(M)
+#define SDS_HANDLER_Memory(M) \
+  M : SDS_EA();               \
+  SDS_FOLLOW(ops::M(e, ea, loc));
+#define SDS_HANDLER_Shift(M)                                                              \
+  M : SDS_SHIFT_EA();                                                                     \
+  switch (shifts[(op7 & 1) * 8 + ops::shift_sub(ea)]) {                                   \
+    SDS_CPU_SHIFTS(SDS_SHIFT_CASE)                                                        \
+    default: goto unassigned;                                                             \
+  }                                                                                       \
+  if (shift_per_position > 0)                                                             \
+    charge(clock, static_cast<unsigned>(std::ceil((ea & ops::kShiftCountMask) * shift_per_position))); \
+  SDS_NEXT();
+#define SDS_SHIFT_CASE(S) \
+  case kShift##S: ops::S(e, ea & ops::kShiftCountMask); break;
+#define SDS_HANDLER_Register(M)         \
+  M : ops::register_change(e, inst);    \
+  SDS_NEXT();
+#define SDS_HANDLER_Io(M)                                                \
+  M : if constexpr (isa::row(#M).form == Form::Memory) SDS_EA();         \
+  SDS_SLOW(io_##M(inst, ea, loc));                                       \
+  SDS_NEXT();
+#define SDS_HANDLER_Special(M)
+#define SDS_LABEL(M, KIND) &&M,
 
-  Word loc = 0, fetched = 0, inst = 0, op7 = 0, ea = 0;
+template <bool kDebug>
+Stop Cpu::run_plain(std::uint64_t budget, Cycle cycle_limit) {
+  constexpr std::uint64_t kChunk = 4096;
+  static const void* const kLabel[] = {SDS_CPU_OPS(SDS_LABEL) &&POP, &&unassigned};
+  const Op* const optable = cfg_.model == k920 ? kDispatch920.data() : kDispatch930.data();
+  const Shift* const shifts = cfg_.model == k920 ? kShifts920.data() : kShifts930.data();
+  const int indirect_limit = cfg_.indirect_limit;
+  const double shift_per_position = cfg_.shift_cycles_per_position;
+  ops::Regs e = run_regs();
+  Word p, loc = 0, fetched = 0, inst = 0, op7 = 0, ea = 0, last_ea = last_ea_;
+  Cycle clock;
+  SDS_LOAD();
+  stop_ = Stop{};
+  if (!cycle_limit) cycle_limit = ~Cycle{0};
   [[maybe_unused]] Registers before;  // the debug loop's record
   [[maybe_unused]] Cycle c0 = 0, w0 = 0;
   while (budget) {
@@ -348,219 +504,42 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
         stop(StopReason::CycleLimit, loc);
         goto out;
       }
-      inst = fetched = RD(loc);
+      inst = fetched = e.read(loc);
       p = (loc + 1) & kAddrMask;
       --left;
-      if constexpr (kDebug) before = {a, b, x, p, ov}, c0 = clock, w0 = waited_;
+      if constexpr (kDebug) before = {e.a, e.b, e.x, p, e.ov != 0}, c0 = clock, w0 = waited_;
     dispatch:  // P bit + opcode
       op7 = (inst >> 15) & 0177;
       charge(clock, base_cycles_[op7]);
-      goto* kOps[op7];
-    {
-        op_000:  // HLT: P stays on the next word
-          SDS_STOP(StopReason::Halt, p);
-        op_001: SDS_EA(); p = ea; SDS_NEXT();  // BRU
-        op_002: SDS_SLOW(system_eom(inst, loc)); SDS_NEXT();  // EOM
-        op_006:  // EOD (930)
-          if (!is930) goto unassigned;
-          SDS_SLOW(io_wait(bus_->eom(inst, cycles_), loc));
-          SDS_NEXT();
-        op_010:  // MIY
-        op_012:  // MIW
-          SDS_EA();
-          SDS_SLOW(io_wait(bus_->to_buffer(op7 == 012 ? Channel::W : Channel::Y, RD(ea), cycles_), loc));
-          SDS_NEXT();
-        op_013: SDS_EA(); SDS_SLOW(io_wait(bus_->pot(RD(ea), cycles_), loc)); SDS_NEXT();  // POT
-        op_014: SDS_EA(); a &= RD(ea); SDS_NEXT();  // ETR
-        op_016: SDS_EA(); a |= RD(ea); SDS_NEXT();  // MRG
-        op_017: SDS_EA(); a ^= RD(ea); SDS_NEXT();  // EOR
-        op_020: SDS_NEXT();                          // NOP
-        op_023:  // EXU: execute M[EA] as if it stood here (at loc); a chain of EXUs
-                   // is followed here, so the target's dispatch needs no depth count
-          for (int depth = 0;; ++depth) {
-            SDS_EA();
-            if (depth >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);
-            inst = RD(ea);
-            if (((inst >> 15) & 0177) != 023) break;
-            charge(clock, base_cycles_[023]);
-          }
-          goto dispatch;
-        op_030:  // YIM
-        op_032:  // WIM
-          SDS_EA();
-          SDS_SLOW(buffer_in(op7 == 032 ? Channel::W : Channel::Y, ea, loc));
-          SDS_NEXT();
-        op_033: SDS_EA(); SDS_SLOW(parallel_in(ea, loc)); SDS_NEXT();  // PIN
-        op_035: SDS_EA(); WR(ea, a); SDS_NEXT();  // STA
-        op_036: SDS_EA(); WR(ea, b); SDS_NEXT();  // STB
-        op_037: SDS_EA(); WR(ea, x); SDS_NEXT();  // STX
-        op_040: SDS_SLOW(system_sks(inst, loc)); SDS_NEXT();  // SKS
-        op_041:  // BRX: X+1; branch if bit 9 of the new X is set
-          SDS_EA();
-          x = (x + 1) & kWordMask;
-          if (x & kIndirectBit) p = ea;
-          else charge(clock, brx_no_branch_extra);
-          SDS_NEXT();
-        op_043:  // BRM
-          SDS_EA();
-          WR(ea, MARK(loc));
-          p = (ea + 1) & kAddrMask;
-          SDS_NEXT();
-        op_046: register_change(inst, a, b, x); SDS_NEXT();  // RCH
-        op_050: SDS_EA(); if (a == RD(ea)) SKIP(); SDS_NEXT();  // SKE
-        op_051: {  // BRR
-          SDS_EA();
-          const Word m = RD(ea);
-          p = (m + 1) & kAddrMask;
-          if (m & kSign) ov = true;
-          SDS_NEXT();
-        }
-        op_052: SDS_EA(); if (!(b & RD(ea))) SKIP(); SDS_NEXT();     // SKB
-        op_053: SDS_EA(); if (RD(ea) & kSign) SKIP(); SDS_NEXT();    // SKN
-        op_055: {  // ADD, on its own: the frequent one
-          SDS_EA();
-          const Word m = RD(ea);
-          const std::uint32_t t = a + m;
-          const Word sum = t & kWordMask;
-          if (overflowed(a, m, sum)) ov = true;
-          if (carry_into_x0) x = (t > kWordMask) ? (x | kSign) : (x & ~kSign);
-          a = sum;
-          SDS_NEXT();
-        }
-        op_054:    // SUB
-        op_056:    // SUC
-        op_057: {  // ADC
-          SDS_EA();
-          const Word m = (op7 == 054 || op7 == 056) ? (~RD(ea) & kWordMask) : RD(ea);
-          const bool with_carry = op7 >= 056;
-          Word carry_in = op7 == 054 ? 1 : 0;
-          if (with_carry) carry_in = (x & kSign) ? 1 : 0, ov = false;  // ADC/SUC clear OV
-          const std::uint32_t t = a + m + carry_in;
-          const Word sum = t & kWordMask;
-          if (overflowed(a, m, sum)) ov = true;
-          if (with_carry || carry_into_x0) x = (t > kWordMask) ? (x | kSign) : (x & ~kSign);
-          a = sum;
-          SDS_NEXT();
-        }
-        op_060: {  // SKR: M-1, skip if negative
-          SDS_EA();
-          const Word m = RD(ea), t = (m + kWordMask) & kWordMask;
-          if (overflowed(m, kWordMask, t)) ov = true;
-          WR(ea, t);
-          if (t & kSign) SKIP();
-          SDS_NEXT();
-        }
-        op_061: {  // MIN
-          SDS_EA();
-          const Word m = RD(ea), t = (m + 1) & kWordMask;
-          if (overflowed(m, 1, t)) ov = true;
-          WR(ea, t);
-          SDS_NEXT();
-        }
-        op_062: {  // XMA
-          SDS_EA();
-          const Word m = RD(ea);
-          WR(ea, a);
-          a = m;
-          SDS_NEXT();
-        }
-        op_063: {  // ADM
-          SDS_EA();
-          const Word m = RD(ea), t = (m + a) & kWordMask;
-          if (overflowed(m, a, t)) ov = true;
-          WR(ea, t);
-          SDS_NEXT();
-        }
-        op_064: {  // MUL (arith.h, tested bit for bit)
-          SDS_EA();
-          const AB r = multiply(a, RD(ea));
-          a = r.a, b = r.b;
-          if (r.overflow) ov = true;
-          SDS_NEXT();
-        }
-        op_065: {  // DIV
-          SDS_EA();
-          const AB r = divide(a, b, RD(ea));
-          a = r.a, b = r.b;
-          if (r.overflow) ov = true;
-          SDS_NEXT();
-        }
-        op_066:    // RSH, RCY, LRSH
-        op_067: {  // LSH, LCY, NOD
-          // Shift address, sds920.md §2.3: the last (direct) level indexes only the count.
-          Word w = inst;
-          ea = w & kAddrMask;
-          for (int level = 0; w & kIndirectBit; ++level) {
-            if (level >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);
-            if (w & kIndexBit) ea = (ea + x) & kAddrMask;
-            charge(clock, 1);
-            w = RD(ea);
-            ea = w & kAddrMask;
-          }
-          if (w & kIndexBit) ea = (ea & ~kShiftCountMask) | ((ea + x) & kShiftCountMask);
-          last_ea = ea;
-          const Word sub = (ea >> 11) & 7;
-          const bool valid = op7 == 066 ? (sub == 0 || sub == 4 || sub == 5)
-                                        : (sub == 0 || sub == 2 || sub == 4 || (sub == 6 && is930));
-          if (!valid) goto unassigned;
-          if (shift_per_position > 0)
-            charge(clock, static_cast<unsigned>(std::ceil((ea & kShiftCountMask) * shift_per_position)));
-          const Regs3 r = op7 == 066 ? shift_right({a, b, x, ov}, ea) : shift_left({a, b, x, ov}, ea);
-          a = r.a, b = r.b, x = r.x, ov = r.ov;
-          SDS_NEXT();
-        }
-        op_070: SDS_EA(); if (!((a ^ RD(ea)) & b)) SKIP(); SDS_NEXT();  // SKM
-        op_071: SDS_EA(); x = RD(ea); SDS_NEXT();                       // LDX
-        op_072: SDS_EA(); if (!(a & RD(ea))) SKIP(); SDS_NEXT();        // SKA
-        op_073:  // SKG: signed A > M
-          SDS_EA();
-          if (to_signed(a) > to_signed(RD(ea))) SKIP();
-          SDS_NEXT();
-        op_074: {  // SKD: compare exponents (bits 15-23); X gets the difference of the whole
-                     // words, as SIMH does (sds_diag #37: "SKD sets all 24b of X")
-          SDS_EA();
-          const Word m = RD(ea);
-          if (to_signed(sext9(b)) < to_signed(sext9(m))) {
-            x = (m - b) & kWordMask;
-            SKIP();
-          } else {
-            x = (b - m) & kWordMask;
-          }
-          SDS_NEXT();
-        }
-        op_075: SDS_EA(); b = RD(ea); SDS_NEXT();  // LDB
-        op_076: SDS_EA(); a = RD(ea); SDS_NEXT();  // LDA
-        op_077:  // EAX: X bits 10-23 <- EA, bits 0-9 kept (SIMH; 920 open)
-          SDS_EA();
-          x = (x & ~kAddrMask) | ea;
-          SDS_NEXT();
-        op_pop:  // programmed operator: mark in 0, OV off, go to 0100+op
-          WR(0, MARK(loc) | kIndirectBit);
-          ov = false;
-          p = 0100 | (op7 & 077);
-          SDS_NEXT();
-    }
-    unassigned:  // an unassigned opcode (or an invalid shift/EOD on this model)
-      if (unassigned_stops) SDS_STOP(StopReason::Unassigned, loc);
+      goto* kLabel[optable[op7]];
+      SDS_CPU_OPS(SDS_HANDLER)
+    HLT:  // P stays on the next word
+      SDS_STOP(StopReason::Halt, p);
+    NOP:
       SDS_NEXT();
-#define SDS_RECORD()                                                                       \
-  if constexpr (kDebug) {                                                                  \
-    if (profiler_) profiler_->charge(loc, clock - c0, waited_ - w0);                       \
-    if (!history_.empty()) {                                                               \
-      history_[history_next_] = {loc, fetched, before.a, before.b, before.x, last_ea, before.ov}; \
-      history_next_ = (history_next_ + 1) % history_.size();                               \
-      history_filled_ = std::min(history_filled_ + 1, history_.size());                    \
-    }                                                                                      \
-  }
+    EXU:  // execute M[EA] as if it stood here (at loc); a chain of EXUs is followed here, so
+          // the target's dispatch needs no depth count
+      for (int depth = 0;; ++depth) {
+        SDS_EA();
+        if (depth >= indirect_limit) SDS_STOP(StopReason::IndirectLimit, loc);
+        inst = e.read(ea);
+        if (((inst >> 15) & 0177) != 023) break;
+        charge(clock, base_cycles_[023]);
+      }
+      goto dispatch;
+    POP:
+      SDS_FOLLOW(ops::POP(e, op7, loc));
+    unassigned:  // an unassigned opcode (or an invalid shift on this model)
+      if (cfg_.unassigned_stops) SDS_STOP(StopReason::Unassigned, loc);
+      SDS_NEXT();
     executed:
-      SDS_RECORD();
+      if constexpr (kDebug) record(loc, fetched, before, last_ea, clock - c0, waited_ - w0);
       continue;
     stopped:  // the instruction stopped the machine; stop_ is set
-      SDS_RECORD();
+      if constexpr (kDebug) record(loc, fetched, before, last_ea, clock - c0, waited_ - w0);
       instructions_ += chunk - left;
       SDS_SAVE();
       goto out;
-#undef SDS_RECORD
     }
     instructions_ += chunk;
     budget -= chunk;
@@ -570,52 +549,362 @@ Stop Cpu::run_loop(std::uint64_t budget, Cycle cycle_limit) {
 out:
   last_ea_ = last_ea;
   return stop_;
+}
+
+// ---- The pre-decoded loop -------------------------------------------------------------------
+// The same instructions through entries decoded once per core word: handler_[P] is the
+// address of the word's handler, with the addressing resolved where it can be (the direct
+// address in info_[P]), so that every handler ends in one indirect jump through the next
+// P's. A write to a word (by anyone: CoreMemory's shadow) sets its handler back to
+// `decode`, which decodes the word again when it is reached, so a program that changes its
+// next instruction, an EXU target or a subroutine's mark word runs as in the plain loop.
+// EXU goes to the plain loop, one instruction at a time.
+//
+// `tc` is the clock shifted left by kCountBits with the instructions since the last count
+// in the low bits: each handler adds its cycles and one instruction in one addition (a
+// constant from the ISA table where no configuration changes it). One compare per
+// instruction against `limit` stops at the cycle limit, and at a bound that keeps the count
+// within the budget: every instruction costs at least a cycle (an unassigned one taken as
+// NOP lowers the bound instead), so the clock reaches the bound before the count passes it.
+
+#undef SDS_SAVE
+#undef SDS_LOAD
 #undef SDS_NEXT
+#undef SDS_FOLLOW
+#undef SDS_LEVEL
+#define SDS_P() (static_cast<Word>(p) & kAddrMask)
+// The instructions counted in tc go to instructions_ and out of the budget.
+#define SDS_COUNT() (instructions_ += tc & kCountMask, budget -= tc & kCountMask, tc &= ~kCountMask)
+#define SDS_SAVE() (SDS_COUNT(), store_state(e.a, e.b, e.x, SDS_P(), e.ov, tc >> kCountBits))
+#define SDS_LOAD() \
+  (e.a = r_.a, e.b = r_.b, e.x = r_.x, p = r_.p, e.ov = r_.ov, tc = cycles_ << kCountBits)
+#define SDS_LEVEL() (tc += Cycle{1} << kCountBits)  // an indirect level's cycle
+#define SDS_NEXT()                                                \
+  do {                                                            \
+    if (tc < limit) [[likely]]                                    \
+      goto* reinterpret_cast<const void*>(handler_[p]);           \
+    goto boundary;                                                \
+  } while (0)
+#define SDS_FOLLOW(go)                                          \
+  do {                                                          \
+    const ops::Go g_ = (go);                                    \
+    tc += Cycle{ops::extra(g_)} << kCountBits;                  \
+    if (ops::kind(g_) == ops::kNext) ++p;                       \
+    else if (ops::kind(g_) == ops::kSkip) p += 2;               \
+    else p = ops::target(g_);                                   \
+    SDS_NEXT();                                                 \
+  } while (0)
+// One instruction of the row named M: its cycles (the table's, or the entry's where the
+// configuration decides) and its count.
+#define SDS_TICK(M)                                                            \
+  if constexpr (configured_cycles(#M)) tc += info_[p].cost;                         \
+  else tc += (Cycle{isa::row(#M).cycles} << kCountBits) | 1
+// The handlers of each kind of SDS_CPU_OPS entry, and of the named rows.
+#define SDS_DECODED(M, KIND) SDS_DECODED_##KIND(M)
+#define SDS_DECODED_Memory(M)                                                 \
+  direct_##M : SDS_TICK(M);                                                   \
+  SDS_FOLLOW(ops::M(e, address_operand(info_[p].operand), SDS_P()));          \
+  indexed_##M : SDS_TICK(M);                                                  \
+  SDS_FOLLOW(ops::M(e, (info_[p].operand + e.x) & kAddrMask, SDS_P()));       \
+  general_##M : {                                      \
+    SDS_TICK(M);                                       \
+    const Word loc = SDS_P();                          \
+    inst = e.read(loc);                                \
+    SDS_EA();                                          \
+    SDS_FOLLOW(ops::M(e, ea, loc));                    \
+  }
+#define SDS_DECODED_Io(M)                                                   \
+  bus_##M : {                                                               \
+    SDS_TICK(M);                                                            \
+    const Word loc = SDS_P();                                               \
+    inst = e.read(loc);                                                     \
+    if constexpr (isa::row(#M).form == Form::Memory) SDS_EA();              \
+    ++p;                                                                   \
+    SDS_SLOW(io_##M(inst, ea, loc));                                        \
+    SDS_NEXT();                                                             \
+  }
+#define SDS_DECODED_Special(M)
+#define SDS_DECODED_Shift(M)
+#define SDS_DECODED_Register(M)
+#define SDS_DECODED_SHIFT(S)        \
+  shift_##S : tc += info_[p].cost;       \
+  ops::S(e, info_[p].operand);           \
+  ++p;                             \
+  SDS_NEXT();
+#define SDS_DECODED_RCH(R)                        \
+  rch_##R : SDS_TICK(RCH);                        \
+  ops::register_change(e, isa::row(#R).word);     \
+  ++p;                                           \
+  SDS_NEXT();
+#define SDS_DECODED_EOM(S)                                                          \
+  sys_##S : SDS_TICK(EOM);                                                          \
+  ops::system_eom(e, interrupts_enabled_, isa::code(#S) & ~ops::kModeMask);         \
+  ++p;                                                                             \
+  SDS_NEXT();
+#define SDS_ENTRY(M, KIND) SDS_ENTRY_##KIND(M)
+#define SDS_ENTRY_Memory(M) &&direct_##M, &&indexed_##M, &&general_##M,
+#define SDS_ENTRY_Io(M) &&bus_##M,
+#define SDS_ENTRY_Special(M) &&special_##M,
+#define SDS_ENTRY_Shift(M)
+#define SDS_ENTRY_Register(M)
+#define SDS_ENTRY_SHIFT(S) &&shift_##S,
+#define SDS_ENTRY_RCH(R) &&rch_##R,
+#define SDS_ENTRY_EOM(S) &&sys_##S,
+
+Stop Cpu::run_decoded(std::uint64_t budget, Cycle cycle_limit) {
+  constexpr std::uint64_t kChunk = 4096;  // instructions between looks at the host's stop request
+  constexpr bool kDebug = false;          // for SDS_EA
+  static const void* const kEntry[] = {
+      &&decode, &&wrap, SDS_CPU_OPS(SDS_ENTRY) SDS_CPU_SHIFTS(SDS_ENTRY_SHIFT) &&shift_general,
+      SDS_CPU_REGISTER_CHANGES(SDS_ENTRY_RCH) &&rch_general, SDS_CPU_SYSTEM_EOMS(SDS_ENTRY_EOM) &&pop,
+      &&pop_vector, &&unassigned};
+  static_assert(std::size(kEntry) == kEntryCount);
+  entry_labels_ = kEntry;
+  const std::uint64_t bru_entry = reinterpret_cast<std::uint64_t>(&&direct_BRU);
+  const Shift* const shifts = cfg_.model == k920 ? kShifts920.data() : kShifts930.data();
+  const int indirect_limit = cfg_.indirect_limit;
+  const double shift_per_position = cfg_.shift_cycles_per_position;
+  ops::Regs e = run_regs();
+  std::size_t p;  // P (a host-word index); 040000 and 040001 stand for 0 and 1 until `wrap`
+  Cycle tc, limit = 0;  // the first instruction finds the limit at 0 and sets it
+  Word inst = 0, ea = 0, op7 = 0;
+  [[maybe_unused]] Word last_ea = 0;  // the debug loop's
+  SDS_LOAD();
+  stop_ = Stop{};
+  if (!cycle_limit) cycle_limit = ~Cycle{0} >> kCountBits;
+  SDS_NEXT();
+decode: {  // an entry not decoded yet, or written since: decode it, then run it
+  const Word loc = SDS_P();
+  const Decoded decoded = decode(e.read(loc));
+  handler_[loc] = decoded.handler, info_[loc] = decoded.info;
+  goto* reinterpret_cast<const void*>(handler_[loc]);
+}
+wrap:  // past 37777: P continues at 0 (or 1 after a skip)
+  p -= CoreMemory::kMaxWords;
+  SDS_NEXT();
+  SDS_CPU_OPS(SDS_DECODED)
+  SDS_CPU_SHIFTS(SDS_DECODED_SHIFT)
+shift_general: {  // indexed, indirect, invalid, or with a per-position cost too large to keep
+  tc += info_[p].cost;
+  const Word loc = SDS_P();
+  inst = e.read(loc);
+  op7 = (inst >> 15) & 0177;
+  SDS_SHIFT_EA();
+  switch (shifts[(op7 & 1) * 8 + ops::shift_sub(ea)]) {
+    SDS_CPU_SHIFTS(SDS_SHIFT_CASE)
+    default: goto unassigned_counted;
+  }
+  if (shift_per_position > 0)
+    tc += Cycle{static_cast<unsigned>(std::ceil((ea & ops::kShiftCountMask) * shift_per_position))} << kCountBits;
+  ++p;
+  SDS_NEXT();
+}
+  SDS_CPU_REGISTER_CHANGES(SDS_DECODED_RCH)
+rch_general:
+  SDS_TICK(RCH);
+  ops::register_change(e, e.read(SDS_P()));
+  ++p;
+  SDS_NEXT();
+  SDS_CPU_SYSTEM_EOMS(SDS_DECODED_EOM)
+pop:
+  tc += info_[p].cost;
+  SDS_FOLLOW(ops::POP(e, info_[p].operand, SDS_P()));
+pop_vector: {  // POP and, in the same step, its vector word's BRU (a superinstruction)
+  tc += info_[p].cost;
+  const ops::Go g = ops::POP(e, info_[p].operand, SDS_P());
+  p = ops::target(g);
+  if (handler_[p] == bru_entry && tc < limit) {
+    SDS_TICK(BRU);
+    p = info_[p].operand;
+  }
+  SDS_NEXT();
+}
+special_HLT:  // P stays on the next word
+  SDS_TICK(HLT);
+  ++p;
+  SDS_STOP(StopReason::Halt, SDS_P());
+special_NOP:
+  SDS_TICK(NOP);
+  ++p;
+  SDS_NEXT();
+special_EXU: {  // the plain loop executes it and its target, and counts it
+  SDS_SAVE();
+  const std::uint64_t counted = instructions_;
+  // Only the reason is kept: a Stop (its message) in scope would bar the jumps out of it.
+  const StopReason why = run_plain<false>(1, 0).reason;
+  budget -= instructions_ - counted;
+  if (why != StopReason::StepDone) goto out;  // the registers are in the members
+  SDS_LOAD();
+  SDS_NEXT();
+}
+unassigned:  // the opcode's cycles on another model (EOD), or none: then the bound on the
+             // count comes down by one instead
+  tc += info_[p].cost;
+  if (!(info_[p].cost >> kCountBits)) limit -= Cycle{1} << kCountBits;
+unassigned_counted:  // (an invalid shift is charged as a shift)
+  if (cfg_.unassigned_stops) SDS_STOP(StopReason::Unassigned, SDS_P());
+  ++p;
+  SDS_NEXT();
+stopped:  // stop_ is set
+  SDS_SAVE();
+  goto out;
+boundary:  // tc reached the limit: the budget, the host's stop request, the cycle limit
+  SDS_COUNT();
+  if (!budget) {
+    SDS_SAVE();
+    stop_ = Stop{StopReason::StepDone, SDS_P(), {}};
+    goto out;
+  }
+  if (interrupt_requested_) {
+    SDS_SAVE();
+    stop(StopReason::Interrupted, SDS_P());
+    goto out;
+  }
+  if ((tc >> kCountBits) >= cycle_limit) {
+    SDS_SAVE();
+    stop(StopReason::CycleLimit, SDS_P());
+    goto out;
+  }
+  limit = std::min(cycle_limit, (tc >> kCountBits) + std::min(budget, kChunk)) << kCountBits;
+  SDS_NEXT();
+out:
+  return stop_;
+}
+
+#undef SDS_ENTRY_EOM
+#undef SDS_ENTRY_RCH
+#undef SDS_ENTRY_SHIFT
+#undef SDS_ENTRY_Register
+#undef SDS_ENTRY_Shift
+#undef SDS_ENTRY_Special
+#undef SDS_ENTRY_Io
+#undef SDS_ENTRY_Memory
+#undef SDS_ENTRY
+#undef SDS_DECODED_EOM
+#undef SDS_DECODED_RCH
+#undef SDS_DECODED_SHIFT
+#undef SDS_DECODED_Register
+#undef SDS_DECODED_Shift
+#undef SDS_DECODED_Special
+#undef SDS_DECODED_Io
+#undef SDS_DECODED_Memory
+#undef SDS_DECODED
+#undef SDS_TICK
+#undef SDS_LEVEL
+#undef SDS_COUNT
+#undef SDS_P
+
+#undef SDS_LABEL
+#undef SDS_HANDLER_Special
+#undef SDS_HANDLER_Io
+#undef SDS_HANDLER_Register
+#undef SDS_SHIFT_CASE
+#undef SDS_HANDLER_Shift
+#undef SDS_HANDLER_Memory
+#undef SDS_HANDLER
+#undef SDS_NEXT
+#undef SDS_FOLLOW
+#undef SDS_SHIFT_EA
 #undef SDS_EA
 #undef SDS_SLOW
 #undef SDS_STOP
-#undef MARK
-#undef SKIP
-#undef WR
-#undef RD
 #undef SDS_LOAD
 #undef SDS_SAVE
+
+// The debug loop's record of one instruction: the profile and the history.
+void Cpu::record(Word loc, Word inst, const Registers& before, Word ea, Cycle cycles, Cycle waited) {
+  if (profiler_) profiler_->charge(loc, cycles, waited);
+  if (!history_.empty()) {
+    history_[history_next_] = {loc, inst, before.a, before.b, before.x, ea, before.ov};
+    history_next_ = (history_next_ + 1) % history_.size();
+    history_filled_ = std::min(history_filled_ + 1, history_.size());
+  }
 }
 
-// EOM mode 2 (sds920.md §4.11, §7.2): the CPU's own system codes.
-Cpu::Exec Cpu::system_eom(Word inst, Word loc) {
-  const Word f = inst & kAddrMask;
-  const bool system = ((f >> 12) & 3) == 2 && !(inst & kIndexBit) && !(f & 0100);
-  if (!system) return io_wait(bus_->eom(inst, cycles_), loc);
-  if (f & 01) r_.ov = false;                      // ROV
-  if (f & 02) interrupts_enabled_ = true;         // EIR
-  if (f & 04) interrupts_enabled_ = false;        // DIR
-  if (f & 010) {                                  // REO: X bits 14, 15 differ
-    if (((r_.x >> 9) ^ (r_.x >> 8)) & 1) r_.ov = true;
-  }
-  if (f & ~Word{020017}) return io_wait(bus_->eom(inst, cycles_), loc);  // clock etc.
+// ---- I/O instructions ------------------------------------------------------------------
+
+// System words: EOM/SKS mode 2 without the 930 channel bit (sds920.md §4.11, §7.2). The
+// CPU decodes them here, with the codes from the ISA table's rows; the bus sees only what
+// belongs to a device or the W buffer channel.
+namespace {
+using ops::kEomCpuCodes, ops::kModeMask, ops::kSystemMode;
+constexpr Word kBpt[5] = {0, isa::code("BPT1") & ~kModeMask, isa::code("BPT2") & ~kModeMask,
+                          isa::code("BPT3") & ~kModeMask, isa::code("BPT4") & ~kModeMask};
+constexpr Word kOvt = isa::code("OVT") & ~kModeMask, kIdt = isa::code("IDT") & ~kModeMask,
+               kIet = isa::code("IET") & ~kModeMask;
+constexpr Word kChannelTests[] = {isa::code("BETW") & ~kModeMask, isa::code("BETY") & ~kModeMask,
+                                  isa::code("BRTW") & ~kModeMask, isa::code("BRTY") & ~kModeMask};
+constexpr bool is_system(Word inst) { return (inst & kModeMask) == kSystemMode && !(inst & kIndexBit); }
+}  // namespace
+
+// EOM: ROV, EIR, DIR, REO act on the CPU; what else a system word asks (AIR, the clock)
+// goes to the bus without them, and every other EOM is the bus's.
+Cpu::Exec Cpu::io_EOM(Word inst, Word, Word loc) {
+  if (!is_system(inst)) return io_wait(bus_->eom(inst, cycles_), loc);
+  const Word f = inst & ~kModeMask & kAddrMask;
+  ops::Regs e = run_regs();
+  ops::system_eom(e, interrupts_enabled_, f);
+  r_.ov = e.ov;
+  if (const Word rest = f & ~kEomCpuCodes) return io_wait(bus_->eom((inst & ~kAddrMask) | kSystemMode | rest, cycles_), loc);
   return Exec::Next;
 }
 
-// SKS mode 2: overflow, interrupt and breakpoint-switch tests; the rest go to the bus.
-// Several tested signals: skip only if every one of them calls for a skip.
-Cpu::Exec Cpu::system_sks(Word inst, Word loc) {
-  const Word f = inst & kAddrMask;
-  const bool system = ((f >> 12) & 3) == 2 && !(inst & kIndexBit) && !(f & 0100) && !(f & 03030);
-  if (!system) {
+Cpu::Exec Cpu::io_EOD(Word inst, Word, Word loc) { return io_wait(bus_->eom(inst, cycles_), loc); }
+
+// SKS: a system word tests the CPU's signals (OV, interrupt enable, breakpoint switches)
+// here and asks the bus about each W/Y buffer signal alone; the answers combine by
+// CpuConfig::sks_rule. Every other SKS (device and 930 channel tests) is the bus's.
+Cpu::Exec Cpu::io_SKS(Word inst, Word, Word loc) {
+  if (!is_system(inst)) {
     bool skip = false;
     IoStatus st = bus_->sks(inst, cycles_, skip);
     if (st.kind == IoStatus::Done && skip) r_.p = (r_.p + 1) & kAddrMask;
     return io_wait(st, loc);
   }
-  bool skip = true;
-  if (f & 01) skip = skip && !r_.ov, r_.ov = false;  // OVT
-  if (f & 02) skip = skip && !interrupts_enabled_;   // IDT
-  if (f & 04) skip = skip && interrupts_enabled_;    // IET
+  const Word f = inst & ~kModeMask & kAddrMask;
+  bool any = false, all = true;  // some / every tested condition calls for a skip
+  auto tested = [&](bool skip) { any = any || skip, all = all && skip; };
+  for (Word t : kChannelTests) {
+    if (!(f & t)) continue;
+    bool skip = false;
+    const IoStatus st = bus_->sks((inst & ~kAddrMask) | kSystemMode | t, cycles_, skip);
+    if (st.kind != IoStatus::Done) return io_wait(st, loc);
+    tested(skip);
+  }
+  const bool ov = r_.ov;
+  if (f & kOvt) tested(!ov), r_.ov = false;  // OVT resets OV in any case
+  if (f & kIdt) tested(!interrupts_enabled_);
+  if (f & kIet) tested(interrupts_enabled_);
   for (int n = 1; n <= 4; ++n)
-    if (f & (0400 >> (n - 1))) skip = skip && !breakpoint_switch(n);
+    if (f & kBpt[n]) tested(!breakpoint_switch(n));
+  const bool skip = cfg_.sks_rule == SksRule::Simh ? ((f & kOvt) ? !ov : any) : all;
   if (skip) r_.p = (r_.p + 1) & kAddrMask;
   return Exec::Next;
+}
+
+Cpu::Exec Cpu::io_MIW(Word, Word ea, Word loc) {
+  return io_wait(bus_->to_buffer(Channel::W, mem_.fetch(ea), cycles_), loc);
+}
+Cpu::Exec Cpu::io_MIY(Word, Word ea, Word loc) {
+  return io_wait(bus_->to_buffer(Channel::Y, mem_.fetch(ea), cycles_), loc);
+}
+Cpu::Exec Cpu::io_POT(Word, Word ea, Word loc) { return io_wait(bus_->pot(mem_.fetch(ea), cycles_), loc); }
+
+Cpu::Exec Cpu::io_WIM(Word, Word ea, Word loc) { return buffer_in(Channel::W, ea, loc); }
+Cpu::Exec Cpu::io_YIM(Word, Word ea, Word loc) { return buffer_in(Channel::Y, ea, loc); }
+
+Cpu::Exec Cpu::buffer_in(Channel ch, Word ea, Word loc) {
+  Word v = 0;
+  IoStatus st = bus_->from_buffer(ch, v, cycles_);
+  if (st.kind == IoStatus::Done) mem_.write(ea, v);
+  return io_wait(st, loc);
+}
+
+Cpu::Exec Cpu::io_PIN(Word, Word ea, Word loc) {
+  Word v = 0;
+  IoStatus st = bus_->pin(v, cycles_);
+  if (st.kind == IoStatus::Done) mem_.write(ea, v);
+  return io_wait(st, loc);
 }
 
 }  // namespace sds

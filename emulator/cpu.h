@@ -38,6 +38,20 @@
 
 namespace sds {
 
+namespace ops {
+struct Regs;
+}
+
+// How an SKS word that tests several signals at once decides. The SDS manuals describe SKS
+// one test at a time ("skip if signal not set", sds920.md §7.2) and say nothing of a word
+// that selects several; we read the selected test lines as one signal (isa.h, SKS):
+//   AllClear  skip only if none of the tested signals is set, i.e. every tested condition
+//             calls for a skip; a word that tests nothing skips (default);
+//   Simh      as SIMH 3.8-1: with the OV test (bit 01) OV alone decides, otherwise skip if
+//             any tested condition calls for it; a word that tests nothing does not skip.
+// Single tests give the same answer under both.
+enum class SksRule : std::uint8_t { AllClear, Simh };
+
 struct CpuConfig {
   Model model = k920;
   double cycle_us = 8.0;             // 920: 8.0 (derived, sds920-timing.md §2); 930: 1.75
@@ -45,7 +59,7 @@ struct CpuConfig {
   // 920/930 FORTRAN II compiler (sds-software S1-S4) miscompiles without it ("NUMBER"
   // errors on valid FORMATs), and with it every golden run matches in 920 mode.
   bool carry_into_x0 = true;
-  bool em_bits_in_marks = false;     // BRM/POP marks carry EM3/EM2 = 03200000 (930, SIMH)
+  bool em_bits_in_marks = false;     // BRM/POP marks carry isa::kMarkExtension930 (930, SIMH)
   bool unassigned_stops = true;      // false: treat an unassigned opcode as NOP
   int indirect_limit = 32;           // levels before "Nested indirects exceed limit"
   // Timing guesses that users may want to change. 0 = the ISA table's value.
@@ -55,6 +69,7 @@ struct CpuConfig {
   double shift_cycles_per_position = 0.0;
   std::uint8_t brx_no_branch_extra = 1;  // manual: BRX 1 if branch, 2 if not
   std::uint8_t pop_cycles = 2;       // fetch + store of location 0, as BRM (timing C)
+  SksRule sks_rule = SksRule::AllClear;  // `set cpu sks=all|simh`
 
   static CpuConfig sds920() { return {}; }
   static CpuConfig sds930() {
@@ -101,6 +116,8 @@ struct HistoryEntry {
 class Cpu {
  public:
   explicit Cpu(CpuConfig cfg = CpuConfig::sds920());
+  Cpu(const Cpu&) = delete;  // the bus, the memory's shadow and the profiler point into it
+  Cpu& operator=(const Cpu&) = delete;
 
   const CpuConfig& config() const { return cfg_; }
   void configure(const CpuConfig& cfg);
@@ -109,7 +126,10 @@ class Cpu {
   const Registers& regs() const { return r_; }
   CoreMemory& memory() { return mem_; }
   const CoreMemory& memory() const { return mem_; }
-  void attach(IoBus* bus) { bus_ = bus ? bus : &empty_bus_; }
+  void attach(IoBus* bus) {
+    bus_ = bus ? bus : &empty_bus_;
+    bus_->set_cycle_time(cfg_.cycle_us);
+  }
   IoBus& bus() { return *bus_; }
 
   // The console's four breakpoint switches, tested by SKS 20400 (BPT1) .. 20040 (BPT4).
@@ -120,10 +140,9 @@ class Cpu {
   bool interrupts_enabled() const { return interrupts_enabled_; }
 
   // Run until something stops the machine, at most `max_instructions` instructions and
-  // (if non-zero) until the clock reaches `cycle_limit`.
+  // (if non-zero) until the clock reaches `cycle_limit`: no instruction starts at or after
+  // it. run(1) executes one instruction.
   Stop run(std::uint64_t max_instructions = UINT64_MAX, Cycle cycle_limit = 0);
-  // Execute n instructions (fewer if something stops first).
-  Stop step(std::uint64_t n = 1);
   // Ask a running run() to stop at the next instruction (safe from a signal handler).
   void interrupt() { interrupt_requested_ = true; }
 
@@ -142,6 +161,22 @@ class Cpu {
   std::size_t history_size() const { return history_.size(); }
   // The last `n` entries, oldest first.
   std::vector<HistoryEntry> history(std::size_t n) const;
+
+  // How run() executes; the same instructions, registers and clock either way, and
+  // breakpoints, history and the profiler take the plain loop's debug variant whatever is
+  // set (docs/ARCHITECTURE.md):
+  //   Plain    fetch and decode every instruction from core: the reference;
+  //   Decoded  run pre-decoded instructions, one per core word, decoded when first reached
+  //            and again after any write to that word (CoreMemory's shadow), with direct
+  //            and indexed addresses resolved in the entry;
+  //   Fused    Decoded, and a POP runs its vector word's BRU in the same step (the
+  //            superinstruction of every FORTRAN run-time call): the default.
+  enum class Loop : std::uint8_t { Plain, Decoded, Fused };
+  void set_loop(Loop l) {
+    loop_ = l;
+    reset_decoded();  // the POP entries depend on it
+  }
+  Loop loop() const { return loop_; }
 
   // A profiler (profile.h) fed every instruction's cycles; nullptr turns it off. Runs
   // take the debug loop while one is set. An EXU's target counts at the EXU.
@@ -162,16 +197,41 @@ class Cpu {
 
  private:
   enum class Exec : std::uint8_t { Next, Stopped };
+  friend struct ops::Regs;
+  // One pre-decoded instruction (run_decoded): the address of its handler in the loop (in
+  // handler_), what the loop can know before running it, and its cost where the
+  // configuration sets it (in info_).
+  struct Info {
+    std::uint32_t operand;  // the direct address, the shift count, the POP's opcode
+    std::uint32_t cost;     // (cycles << kCountBits) + 1: the clock and the count
+  };
+  struct Decoded {
+    std::uint64_t handler;
+    Info info;
+  };
 
   template <bool kDebug>
-  Stop run_loop(std::uint64_t max_instructions, Cycle cycle_limit);
+  Stop run_plain(std::uint64_t max_instructions, Cycle cycle_limit);
+  Stop run_decoded(std::uint64_t max_instructions, Cycle cycle_limit);
+  ops::Regs run_regs();  // registers, core and configuration for a run (cpu_ops.h)
+  Decoded decode(Word inst) const;  // the pre-decoded entry of an instruction word
+  void reset_decoded();
   Exec io_wait(const IoStatus& st, Word loc);
   [[gnu::noinline]] void store_state(Word a, Word b, Word x, Word p, bool ov, Cycle clock);
-  Exec buffer_in(Channel ch, Word ea, Word loc);  // WIM/YIM
-  Exec parallel_in(Word ea, Word loc);            // PIN
   Exec stop(StopReason why, Word p, std::string message = {});
-  Exec system_sks(Word inst, Word loc);
-  Exec system_eom(Word inst, Word loc);
+  // The I/O instructions, out of line on the members (registers stored): `inst` is the
+  // instruction word, `ea` its effective address, `loc` where it stands.
+  Exec io_EOM(Word inst, Word ea, Word loc);
+  Exec io_EOD(Word inst, Word ea, Word loc);
+  Exec io_SKS(Word inst, Word ea, Word loc);
+  Exec io_MIW(Word inst, Word ea, Word loc);
+  Exec io_MIY(Word inst, Word ea, Word loc);
+  Exec io_WIM(Word inst, Word ea, Word loc);
+  Exec io_YIM(Word inst, Word ea, Word loc);
+  Exec io_POT(Word inst, Word ea, Word loc);
+  Exec io_PIN(Word inst, Word ea, Word loc);
+  Exec buffer_in(Channel ch, Word ea, Word loc);  // WIM/YIM
+  void record(Word loc, Word inst, const Registers& before, Word ea, Cycle cycles, Cycle waited);
 
   // The one place where time is charged: n cycles of work (to the run loop's clock, which
   // it keeps in a local and stores to cycles_), or standing still until a device is
@@ -187,6 +247,13 @@ class Cpu {
   EmptyBus empty_bus_;
   IoBus* bus_ = &empty_bus_;
   std::array<std::uint8_t, 128> base_cycles_{};  // by bits 2-8: opcode, or POP
+  Loop loop_ = Loop::Fused;
+  // One per core word, and two that wrap P from 37777 to 0 and 1. handler_ is mem_'s
+  // shadow: a write to a word sets its handler back to `decode`.
+  std::array<std::uint64_t, CoreMemory::kMaxWords + 2> handler_{};
+  std::array<Info, CoreMemory::kMaxWords + 2> info_{};
+  const void* const* entry_labels_ = nullptr;  // run_decoded's handlers, by Entry (cpu.cpp)
+  std::uint64_t decode_label_ = 0;             // the one that decodes
   unsigned switches_ = 0;
   bool interrupts_enabled_ = false;
   volatile bool interrupt_requested_ = false;

@@ -85,7 +85,7 @@ inline constexpr auto kTable = std::to_array<Instruction>({
   {"STA",  003500000, 017700000, Form::Memory,    2, kBoth, 'B', "fetch + store, as BRM"},
   {"STB",  003600000, 017700000, Form::Memory,    2, kBoth, 'B', "fetch + store"},
   {"STX",  003700000, 017700000, Form::Memory,    2, kBoth, 'B', "fetch + store"},
-  {"SKS",  004000000, 017700000, Form::Io,        1, kBoth, 'C', "no operand access"},
+  {"SKS",  004000000, 017700000, Form::Io,        1, kBoth, 'C', "no operand access; several tests: skip if none set (INF)"},
   {"BRX",  004100000, 017700000, Form::Memory,    1, kBoth, 'A', "manual: 1 if branch, 2 if not (CpuConfig)"},
   {"BRM",  004300000, 017700000, Form::Memory,    2, kBoth, 'A', "manual: Timing 2"},
   {"RCH",  004600000, 017700000, Form::RegChange, 1, kBoth, 'C', "register-only"},
@@ -140,7 +140,12 @@ inline constexpr auto kTable = std::to_array<Instruction>({
   {"CNA",  004601000, 037777777, Form::Fixed, 1, kBoth, 'C', "A = -A"},
   {"CLX",  024600000, 037777777, Form::Fixed, 1, kBoth, 'C', "clear X"},
 
-  // System EOM/SKS codes (mode 2), sds920.md §4.11, §7.2. Channel tests for W.
+  // System EOM/SKS codes (mode 2), sds920.md §4.11, §7.2. Channel tests for W. SKS is
+  // "skip if signal not set" (SDS 910/920/930 manuals, sds920.md §3 and §7.2); they give the
+  // tests one word each and say nothing of a word that selects several. We read the
+  // selected test lines as one signal: such a word skips only if none of the tested signals
+  // is set (inferred; CpuConfig::sks_rule; SIMH 3.8-1 skips if any test would, and lets
+  // OVT alone decide when bit 01 is set).
   {"ROV",  000220001, 037777777, Form::Fixed, 1, kBoth, 'C', "reset overflow"},
   {"EIR",  000220002, 037777777, Form::Fixed, 1, kBoth, 'C', "enable interrupts"},
   {"DIR",  000220004, 037777777, Form::Fixed, 1, kBoth, 'C', "disable interrupts"},
@@ -160,6 +165,20 @@ inline constexpr auto kTable = std::to_array<Instruction>({
   {"BRTY", 004022000, 037777777, Form::Fixed, 1, kBoth, 'C', "skip if Y buffer not busy"},
 });
 // clang-format on
+
+// The row of `mnemonic` (spelled as in the table) at compile time: a name that is not in
+// the table does not compile. isa::row("BPT1").word == 04020400.
+consteval const Instruction& row(std::string_view mnemonic) {
+  for (const Instruction& in : kTable)
+    if (in.mnemonic == mnemonic) return in;
+  throw "isa::row: no such mnemonic in kTable";
+}
+// The address-field bits of a named system word: isa::code("ROV") == 020001.
+consteval Word code(std::string_view mnemonic) { return row(mnemonic).word & kAddrMask; }
+
+// The memory-extension field a 930 (SIMH's normal mode) puts into BRM and POP marks: EM3 = 3
+// in bits 3-5, EM2 = 2 in bits 6-8, the registers' power-on values (sds920.md §10 item 1).
+inline constexpr Word kMarkExtension930 = (Word{3} << 18) | (Word{2} << 15);
 
 // The row that describes `w` best (most mask bits), or nullptr for an unassigned opcode.
 // POP words (bit 2 set) have no row: they are decoded by the CPU as programmed operators.

@@ -85,8 +85,8 @@ bool parse_number(const std::string& s, double& v) {
 Machine::Machine(std::ostream& out_stream, std::ostream& err_stream, CpuConfig cfg)
     : out_name_(&out_stream == &std::cout ? "standard output" : "the typewriter's output stream"),
       out_checked_(out_stream.good()),
-      cpu_(cfg),
-      io_(cpu_) {
+      cpu_(cfg) {
+  cpu_.attach(&io_);
   for (io::Device* d : std::initializer_list<io::Device*>{&tty_, &ptr_, &ptp_, &cr_, &cp_, &lpt_, &dac_}) io_.add(d);
   console_ = std::make_unique<Console>(cpu_, out_stream, err_stream);
   io_.set_notice_sink([this](const std::string& s) {
