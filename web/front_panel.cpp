@@ -75,7 +75,8 @@ void FrontPanel::new_machine() {
   m_ = std::make_unique<Machine>(out_, out_);
   m_->set_echo_typewriter(false);  // the page has the paper
   if (program_) toolchain::load_program(*program_, *m_);
-  m_->console().set_runner([this](std::uint64_t max_instructions) { return run_sliced(max_instructions); });
+  m_->console().set_runner(
+      [this](std::uint64_t max_instructions, Cycle cycle_limit) { return run_sliced(max_instructions, cycle_limit); });
   last_stop_ = Stop{};
   standing_ = waiting_key_ = running_ = halt_requested_ = false;
   procedure_.clear();
@@ -142,7 +143,7 @@ bool FrontPanel::waits_for_key(const Stop& s, const Machine& m) {
 // The console's go/c/step/boot: slices of 920 time (shorter at lower speeds, so the
 // lamps move smoothly), the pacer between them; a program waiting for a key waits for
 // the user, as at the real typewriter.
-Stop FrontPanel::run_sliced(std::uint64_t max_instructions) {
+Stop FrontPanel::run_sliced(std::uint64_t max_instructions, Cycle cycle_limit) {
   Cpu& cpu = m_->cpu();
   running_ = true, standing_ = false, waiting_key_ = false;
   pace_.restart();
@@ -157,8 +158,10 @@ Stop FrontPanel::run_sliced(std::uint64_t max_instructions) {
       break;
     }
     const std::uint64_t i0 = cpu.instructions();
-    s = m_->run(cpu.cycles() + slice, left);
+    const bool last_slice = cycle_limit != 0 && cycle_limit <= cpu.cycles() + slice;
+    s = m_->run(last_slice ? cycle_limit : cpu.cycles() + slice, left);
     if (left != UINT64_MAX) left -= std::min(left, cpu.instructions() - i0);
+    if (s.reason == StopReason::CycleLimit && last_slice) break;  // the caller's time limit
     if (s.reason == StopReason::CycleLimit) {
       if (left == 0) {  // the step count ran out with the slice
         s = m_->run(0, 0);

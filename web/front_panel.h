@@ -116,7 +116,8 @@ class FrontPanel {
   std::string take_output();
 
  private:
-  Stop run_sliced(std::uint64_t max_instructions);
+  // cycle_limit: the console's limit (an absolute cycle count; 0 = none).
+  Stop run_sliced(std::uint64_t max_instructions, Cycle cycle_limit);
   Stop halt_now();
   static bool waits_for_key(const Stop& s, const Machine& m);
 
