@@ -48,6 +48,13 @@ CompileResult compile(std::string_view source, const std::string& filename) {
     bool unit_ok = d.count() == errors_before;
     if (unit_ok) {
       CodeGen cg = generate(*sema, d);
+      // The unit's code and data, more than a 920 can hold: the assembler would refuse
+      // the generated code; reported here, at the unit's END card.
+      if (d.count() == errors_before && cg.words > kMaxUnitWords && !uc.cards.empty())
+        d.error({uc.cards.back().line, 7},
+                "this unit needs " + std::to_string(cg.words) + " words of code and data, more than the largest 920 memory (" +
+                    std::to_string(kMaxUnitWords) + " words)",
+                uc.cards.back().text);
       unit_ok = d.count() == errors_before;
       lay = cg.layout;
       cu.assembly = cg.assembly;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fortran/lexer.h"
+#include "loader/charset.h"
 
 namespace sds::fortran {
 
@@ -403,9 +404,11 @@ void StmtParser::format_stmt(Stmt& out, const Form&) {
   // the raw text from the '(' after FORMAT to the last ')', blanks kept (§3.5); a card
   // that is continued keeps its blanks up to column 72, as the card image has them
   std::string text;
+  std::vector<SourcePos> where;  // each character's card and column
   for (std::size_t c = 0; c < st_.cards.size(); ++c) {
     std::string body = st_.cards[c].second.size() > 6 ? st_.cards[c].second.substr(6) : std::string();
     if (c + 1 < st_.cards.size()) body.resize(66, ' ');
+    for (std::size_t j = 0; j < body.size(); ++j) where.push_back({st_.cards[c].first, static_cast<int>(7 + j)});
     text += body;
   }
   std::size_t letters = 0, i = 0;
@@ -414,6 +417,11 @@ void StmtParser::format_stmt(Stmt& out, const Form&) {
   std::size_t open = text.find('(', i);
   std::size_t close = text.rfind(')');
   out.format_text = text.substr(open, close - open + 1);
+  // The FORMAT's text goes into the object as SDS characters: one with no SDS code
+  // (a lower-case letter, '~', '{') is the user's mistake on this card.
+  for (std::size_t k = open; k <= close; ++k)
+    if (text[k] != ' ' && text[k] != '(' && text[k] != ')' && !loader::to_sds(text[k]))
+      fail(where[k], std::string("character '") + text[k] + "' has no SDS code (the 920 cannot print it)");
   out.format_cards = static_cast<int>(st_.cards.size());
   if (out.label == 0) fail(out.pos, "FORMAT statement without a statement number");
 }

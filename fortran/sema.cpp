@@ -249,6 +249,9 @@ void Analyzer::declare(const Stmt& st) {
           err(a.pos, a.name + " is dimensioned twice");
         } else {
           s->dims = a.dims;
+          if (s->words() > kMaxUnitWords)
+            err(a.pos, a.name + " needs " + std::to_string(s->words()) + " words, more than the largest 920 memory (" +
+                           std::to_string(kMaxUnitWords) + " words)");
         }
       }
       break;
@@ -375,7 +378,20 @@ void Analyzer::declarations() {
     declare(st);
   }
   std::uint32_t top = abi::kCommonTop + 1;
+  int common_words = 0;
   for (Symbol* s : s_->common) {
+    common_words += s->words();
+    if (common_words > kMaxUnitWords) {
+      SourcePos at = s->pos;  // the name in its COMMON statement
+      for (const Stmt& st : ast_.stmts)
+        if (st.kind == K::Common)
+          for (const auto& [name, pos] : st.names)
+            if (name == s->name) cur_ = &st, at = pos;
+      err(at, "COMMON needs " + std::to_string(common_words) + " words up to " + s->name +
+                      ", more than the largest 920 memory (" + std::to_string(kMaxUnitWords) + " words)");
+      cur_ = nullptr;
+      break;
+    }
     top -= static_cast<std::uint32_t>(s->words());
     s->common_addr = top;
     s_->common_listing.push_back(s);

@@ -19,6 +19,7 @@
 // allocated at the first one.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -30,6 +31,9 @@
 #include "fortran/diagnostics.h"
 
 namespace sds::fortran {
+
+// The largest 920 memory (16K words): no array, COMMON or unit can be larger.
+inline constexpr int kMaxUnitWords = 16384;
 
 struct Symbol {
   enum class Kind { Variable, External, StmtFunc };
@@ -48,10 +52,13 @@ struct Symbol {
   int equiv_offset = 0;
   bool is_unit_name = false;
   bool called = false;             // External used in CALL (subroutine)
+  // Words of storage; saturates at kTooManyWords (bounds whose product passes any 920
+  // memory are refused by sema, kMaxUnitWords), so that no sum of them overflows.
+  static constexpr int kTooManyWords = 1 << 24;
   int words() const {
-    int n = 1;
-    for (int d : dims) n *= d;
-    return n * (type == Type::Real ? 2 : 1);
+    std::int64_t n = type == Type::Real ? 2 : 1;
+    for (int d : dims) n = std::min<std::int64_t>(n * std::max(d, 0), kTooManyWords);
+    return static_cast<int>(n);
   }
   int elem_words() const { return type == Type::Real ? 2 : 1; }
   bool array() const { return !dims.empty(); }

@@ -59,6 +59,7 @@ struct Line {
   Word loc = 0;
   int literal = -1;  // index in the literal pool
   std::vector<Emitted> out;
+  bool overlap_reported = false;  // pass 2: one message per line
 };
 
 using text::upper;
@@ -667,6 +668,26 @@ class Assembler {
 
   // ---------------------------------------------------------------- pass 2
   void emit(Line& l, Word w, Reloc r, const std::string& ext = {}) {
+    // A word past 037777 exists in no 920 (16K at most) and in no object file: refused
+    // here, on the first line that places one, rather than by the linker.
+    if (here() > kAddrMask && !past_memory_reported_) {
+      past_memory_reported_ = true;
+      const std::string what = l.no > 0 ? "this word" : "the literal pool";
+      error(l.no > 0 ? l : lines_.back(), 1,
+            "location " + octal(here(), 6) + " is past 037777: " + what + " would lie beyond the largest 920 memory (16K)");
+    }
+    // A word placed twice (an ORG or AORG back over words already placed): the linker
+    // would refuse the unit as overlapping itself, so the assembler refuses the line.
+    if (here() <= kAddrMask) {
+      int& first = (abs_ ? abs_placed_ : rel_placed_)[here()];
+      if (first && !l.overlap_reported) {
+        l.overlap_reported = true;
+        error(l.no > 0 ? l : lines_.back(), 1,
+              "location " + octal(here(), 5) + (abs_ ? "" : " (relocatable)") + " already holds a word (line " +
+                  std::to_string(first) + ")");
+      }
+      if (!first) first = l.no > 0 ? l.no : static_cast<int>(lines_.size());
+    }
     ObjectWord ow;
     ow.section = abs_ ? Section::Absolute : Section::Relocatable;
     ow.location = here();
@@ -986,6 +1007,9 @@ class Assembler {
   bool ended_ = false;
   bool ident_seen_ = false;
   Word rel_loc_ = 0, rel_max_ = 0, abs_loc_ = 0;
+  bool past_memory_reported_ = false;
+  // the line that placed each word, per section (0: none yet)
+  std::vector<int> abs_placed_ = std::vector<int>(kAddrMask + 1, 0), rel_placed_ = std::vector<int>(kAddrMask + 1, 0);
   bool pool_abs_ = false;
   Word pool_start_ = 0;
 };

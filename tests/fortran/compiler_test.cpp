@@ -593,6 +593,33 @@ TEST(FortranDiagnostics, EveryKindOfMalformedProgram) {
   }
 }
 
+// Errors the source holds are reported by the compiler at their card and column, never
+// by the assembler in code the user never wrote (issue 16 item 3): what compiles assembles.
+TEST(FortranDiagnostics, WhatTheAssemblerWouldRefuseIsTheCompilersErrorAtItsCard) {
+  struct Case { const char* src; const char* message; int line, col; };
+  const Case cases[] = {
+      {"      PRINT 1\n    1 FORMAT(5HA~BCD)\n      END\n", "character '~' has no SDS code", 2, 17},
+      {"      PRINT 1\n    1 FORMAT(3HAB ,\n     1 3HA{C)\n      END\n", "character '{' has no SDS code", 3, 11},
+      {"      DIMENSION A(20000)\n      A(1) = 1.\n      END\n", "A needs 40000 words", 1, 17},
+      {"      DIMENSION K(100000,100000)\n      K(1,1) = 1\n      END\n", "more than the largest 920 memory", 1, 17},
+      {"      DIMENSION A(8000),B(8000)\n      COMMON A,B\n      END\n", "COMMON needs 32000 words up to B", 2, 16},
+      {"      DIMENSION A(8000),B(8000)\n      A(1) = B(1)\n      END\n", "this unit needs", 3, 7},
+  };
+  for (const Case& c : cases) {
+    auto r = compile(c.src, "m.f");
+    EXPECT_FALSE(r.ok()) << c.src;
+    std::string all = r.diagnostics.format();
+    EXPECT_NE(all.find(c.message), std::string::npos) << c.src << "\n" << all;
+    EXPECT_NE(all.find("m.f:" + std::to_string(c.line) + ":" + std::to_string(c.col) + ":"), std::string::npos)
+        << c.src << "\n" << all;
+    EXPECT_TRUE(r.assembly.empty());
+  }
+  // the largest array that fits compiles, and its code assembles
+  auto r = compile("      DIMENSION A(8000)\n      A(8000) = 1.\n      END\n", "m.f");
+  ASSERT_TRUE(r.ok()) << r.diagnostics.format();
+  for (const auto& u : r.units) EXPECT_TRUE(sds::loader::assemble(u.assembly, "m.s").ok());
+}
+
 // ---------------------------------------------------------------- listing
 
 TEST(FortranListing, CardsNumberedLikeTheOriginal) {

@@ -301,7 +301,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{" C CEQU 5\n END\n", 1, 2, "unknown opcode C"},
         BadCase{"C CEQU 5\n DATA -C\n END\n", 2, 7, "cannot negate"},
         BadCase{" LDA (5)\n END\n", 1, 6, "unexpected '('"},
-        BadCase{" END 077610\n", 1, 6, "start address out of range"}));
+        BadCase{" END 077610\n", 1, 6, "start address out of range"},
+        // a word past 037777: no 920 has it, no object file can hold it (link refused it)
+        BadCase{" BSS 037777\n DATA 1\n DATA 2\n END\n", 3, 1, "location 040000 is past 037777"},
+        BadCase{" AORG 037777\n NOP\n NOP\n END\n", 3, 1, "past 037777"},
+        BadCase{" BSS 037777\n LDA =5\n END\n", 3, 1, "the literal pool would lie beyond"},
+        // a word placed twice: link refused the unit as overlapping itself
+        BadCase{" AORG 0100\n DATA 1,2\n AORG 0101\n DATA 3\n END\n", 4, 1, "location 00101 already holds a word (line 2)"},
+        BadCase{" DATA 1,2\n ORG 1\n DATA 3\n END\n", 3, 1, "(relocatable) already holds a word"}));
 
 TEST(Assembler, ReportsEveryErrorOfAUnitWithCaret) {
   auto r = assemble("A LDA B\n FROB\nA DATA 1\n LDA 5,7\n END\n", "many.s");
