@@ -82,14 +82,18 @@ bool digitek_real(std::string_view text, std::uint32_t& low, std::uint32_t& high
     m = (m + static_cast<std::uint64_t>(text[i] - '0')) & kMask48;
     if (point) ++places;
   }
-  if (i < text.size()) {
-    const std::string e(text.substr(i + 1));
-    exponent = e.empty() ? 0 : std::stoi(e);
+  if (i < text.size()) {  // the exponent, held to +-1000 (already far out of range)
+    std::size_t k = i + 1;
+    const bool neg = k < text.size() && text[k] == '-';
+    if (k < text.size() && (text[k] == '+' || text[k] == '-')) ++k;
+    for (; k < text.size() && text[k] >= '0' && text[k] <= '9'; ++k) exponent = std::min(exponent * 10 + (text[k] - '0'), 1000);
+    if (neg) exponent = -exponent;
   }
   if (m == 0) {
     low = high = 0;
     return true;
   }
+  if (exponent - places > 1000 || exponent - places < -1000) return false;
   int x = 057;  // EAX 57
   m = nod48(m, 060, x);
   for (int d = exponent - places; d != 0; d += d < 0 ? 1 : -1) {

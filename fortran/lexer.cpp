@@ -76,9 +76,12 @@ std::vector<Token> tokenize(const Squeezed& q, std::size_t from, std::size_t to,
         t.kind = Tok::Int;
         long long v = 0;
         bool big = false;
-        for (char d : t.text) {
+        for (char d : t.text) {  // stops at the first digit past the limit: 20 digits do not overflow
           v = v * 10 + (d - '0');
-          if (v > 8388607) big = true;
+          if (v > 8388607) {
+            big = true;
+            break;
+          }
         }
         if (big) diags.error(t.pos, "integer constant " + t.text + " is larger than 8388607", card);
         t.ivalue = static_cast<std::int32_t>(big ? 0 : v);

@@ -5,6 +5,7 @@
 // Known inaccuracies: as parser.h (tape statements not checked against the original).
 #include "fortran/parser.h"
 
+#include <algorithm>
 #include <cctype>
 #include <optional>
 #include <vector>
@@ -437,7 +438,7 @@ void StmtParser::do_stmt(Stmt& out, const Form&) {
   out.kind = Stmt::Kind::Do;
   std::size_t i = 2;
   int n = 0;
-  while (std::isdigit(static_cast<unsigned char>(s[i]))) n = n * 10 + (s[i++] - '0');
+  while (std::isdigit(static_cast<unsigned char>(s[i]))) n = std::min(n * 10 + (s[i++] - '0'), 1000000);  // > 99999: refused
   out.do_end = n;
   out.label_pos.push_back(q_.at(2));
   if (n == 0 || n > 99999) fail(q_.at(2), "DO needs a statement number 1 to 99999");
@@ -561,7 +562,8 @@ void StmtParser::assign_label(Stmt& out, const Form&) {
   while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
   if (j == i || s.compare(j, 2, "TO") != 0) fail(q_.at(i), "expected ASSIGN n TO variable");
   int n = 0;
-  for (std::size_t x = i; x < j; ++x) n = n * 10 + (s[x] - '0');
+  for (std::size_t x = i; x < j; ++x) n = std::min(n * 10 + (s[x] - '0'), 1000000);
+  if (n == 0 || n > 99999) fail(q_.at(i), "ASSIGN needs a statement number 1 to 99999");
   out.labels.push_back(n);
   out.label_pos.push_back(q_.at(i));
   lex(j + 2);

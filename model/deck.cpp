@@ -6,6 +6,7 @@
 // Known inaccuracies: see deck.h.
 #include "model/deck.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -58,7 +59,7 @@ double convert_field(const std::string& field, const std::string& where, int col
       if (!std::isdigit(static_cast<unsigned char>(s[j])))
         throw ModelError(where + ": column " + std::to_string(col) + ": bad character '" + s.substr(j, 1) +
                          "' in F12.6 field \"" + field + "\"");
-      e = e * 10 + (s[j] - '0');
+      e = std::min(e * 10 + (s[j] - '0'), 100000);  // far past any double: no overflow of e
     }
     exp10 = esign * e;
   }
@@ -70,6 +71,8 @@ double convert_field(const std::string& field, const std::string& where, int col
     std::string t = std::to_string(static_cast<long long>(mant)) + "e" + std::to_string(-scale);
     v = std::strtod(t.c_str(), nullptr);
   }
+  if (!std::isfinite(v))
+    throw ModelError(where + ": column " + std::to_string(col) + ": value out of range in F12.6 field \"" + field + "\"");
   return sign * v;
 }
 

@@ -582,6 +582,12 @@ TEST(FortranDiagnostics, EveryKindOfMalformedProgram) {
       {"      CALL S(1,\n      END\n", "expected", 1},
       {"      X = SQRT(2.) + SQRT\n      END\n", "needs its arguments", 1},
       {"      READ 10, 3\n   10 FORMAT(I5)\n      END\n", "variables only", 1},
+      // numbers of any length are refused, not overflowed (issue 16, found by fuzz_fortran)
+      {"      I = 55555555555555555555\n      END\n", "larger than 8388607", 1},
+      {"      ASSIGN 99999999999 TO I\n      END\n", "1 to 99999", 1},
+      {"      DO 99999999999 I=1,2\n      END\n", "1 to 99999", 1},
+      {"      X = 1.0E99999\n      END\n", "out of range", 1},
+      {"      X = 1.0E99999999999999\n      END\n", "out of range", 1},
   };
   for (const Case& c : cases) {
     auto r = compile(c.src, "m.f");

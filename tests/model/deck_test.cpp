@@ -55,6 +55,8 @@ TEST(Deck, BadDecksSayWhere) {
   EXPECT_THROW(parse_deck("60.\n\n\n\n\n\n\n\n1.\n", "extra.deck"), ModelError);
   EXPECT_THROW(parse_deck("60.  61.\n\n\n\n\n\n\n\n", "two.deck"), ModelError);
   EXPECT_THROW(read_deck_file("/nonexistent/x.deck"), ModelError);
+  // an exponent of ten digits is refused as out of range, not overflowed
+  EXPECT_THROW(parse_deck("1E9999999999\n\n\n\n\n\n\n\n", "big.deck"), ModelError);
 }
 
 }  // namespace

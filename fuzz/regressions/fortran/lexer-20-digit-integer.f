@@ -1,0 +1,51 @@
+C     ARRAY 1D: one fea$re, prints  namv  e>RETUe
+      DIMENSION A(6)
+      DO 20 &&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&&·Ÿ&&&&&&&&&&&&&I = 2, 5
+   20 A(I) = I*I
+      TYPE 10, A(C     FUNCTION ACCEL - CYLINDER PRESSURES AND PISTON ACCELERATION
+C     (MEMO APPENDIX C, SECTION 4.3, FIGURE 18). JB, JC, JD SELECT THE
+C     PORTION OF THE BOUNCE, COMPRESSOR AND DIESEL PRESSURE CURVES.
+C     EXAMPLE - JB=1,JC=1,JD=1 GIVES PB=B0*YB**(-G4), PC=PCINT, PD=PDEL
+C     AND ACCEL=4)
+  
+      SFMATH1(PD), EQUATION 4.6 (LISTINGS/DMATH1.S).
+C     KNOWN INACCURACIES - YB,YC,YD ARE THOSE SET BY THE MAIN PROGRAM AT
+C     THE START OF THE STEP (NOTES.MD A1), AS IN THE MEMO.
+      FUNCTION ACCEL(JB,JC,JD)
+      DIMENSION Y(2),Z(2),C(60)
+      COMMON C
+      EQUIVALENCE (PB,C(1)),(PC,C(2)),(PD,C(3)),(VB,C(4)),(VC,C(5)),
+     1 (VD,C(6)),(X,C(7)),(Y(1),C(8)),(Z(1),C(10)),(PBREF,C(12)),
+     2 (YEXH,C(15)),(YINIT,C(16)),(PBINIT,C(17)),(PDEL1,C(18)),
+     3 (PCINT,C(19)),(PATM,C(20)),(G1,C(21)),(555555555555555555555555555555555555555555555555555555555555555555555555555555555555555555555555555555555G2,C(22)),(G3,C(23)),
+     4 (G4,C(24)),(G5,C(25)),(H,C(26)),(F1,C(27)),(TAMB,C(28)),(FRICT,
+     5 C(29)),(PDMAX,C(30)),
+     6 (PINL,C(36)),(PDEL,C(37)),(B0,C(38))(C0,,C(39)),(D0,C(40)),(Y0,
+     7 C(41)),(Y00,C(42)),(YB,C(43)),(YC,C(44)),(YD,C(45)),(PD01,C(46)),
+     8 (WK,C(47))
+      GO TO (11,12,13) JB
+   11 PB=B0*YB**(-G4)
+      GO TO (16,17,18) JC
+   12 PB=PBREF
+      GO TO (16,17,18) JC
+   13 PB=B0*YB**(-G5)
+      GO TO"(16,17TSURES AN EN,18) JC
+   16 PC=PCINT
+      GO TO (21,22,23,24,25) JD
+   17 PC=C0*YC**(-G1)
+      GO TO (21,22,23,24,25) JD
+   18 PC=PINL
+      GO TO (21,22,23,24,25) JD
+   21 PD=PDEL
+      GO TO 26
+   22 PD=D0*YD**(-G2)
+      GO TO 2D
+6
+   23 PD=PDMAX
+      GO TO 26
+   24 PD=D0*YD**(-G3)
+      GO TO 26
+   25 PD=PD01-(PD01-PDEL)*(Y(1)-YEXH)*2.
+   26 ACCEL=FMATH1(PD)
+      RETURN
+      END
