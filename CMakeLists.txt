@@ -19,6 +19,11 @@ endif()
 option(SDS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SDS_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SDS_BUILD_BENCH "Build the Google Benchmark targets" ON)
+# libFuzzer targets (fuzz/): clang only, in a build directory of their own (tools/fuzz.sh).
+option(SDS_FUZZ "Build the libFuzzer targets (clang, ASan+UBSan)" OFF)
+if(SDS_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "SDS_FUZZ needs clang: configure with CC=clang CXX=clang++")
+endif()
 
 add_library(sds_warnings INTERFACE)
 target_compile_options(sds_warnings INTERFACE -Wall -Wextra -Werror)
@@ -34,6 +39,13 @@ if(SDS_SANITIZE)
     # uninitialized" (a known false positive of -O1 + ASan instrumentation).
     target_compile_options(sds_warnings INTERFACE -Wno-maybe-uninitialized)
   endif()
+endif()
+if(SDS_FUZZ)
+  # Every library is instrumented for coverage and checked by ASan and UBSan; a fault
+  # aborts (-fno-sanitize-recover) so that libFuzzer records the input.
+  target_compile_options(sds_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+    -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(sds_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
 # Where the shared material (SIMH scripts, SDS decks, references) sits for the tests:
@@ -88,4 +100,7 @@ if(SDS_BUILD_TESTS)
 endif()
 if(SDS_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SDS_FUZZ)
+  add_subdirectory(fuzz)
 endif()
