@@ -15,12 +15,14 @@ shift || true
 all=(fortran asm object image tape cbn digitek link console operator cpu deck)
 targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=("${all[@]}")
-build=${SDS_FUZZ_BUILD:-build-fuzz}
+build=$(realpath -m "${SDS_FUZZ_BUILD:-build-fuzz}")  # absolute: the console and operator targets chdir
 jobs=${SDS_FUZZ_JOBS:-$(nproc)}
 
-CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="-O1" \
-  -DSDS_FUZZ=ON -DSDS_BUILD_TESTS=OFF -DSDS_BUILD_BENCH=OFF >/dev/null
-cmake --build "$build" -j "$jobs" --target "${targets[@]/#/fuzz_}"
+if [ -z "${SDS_FUZZ_NO_BUILD:-}" ]; then  # set it to run targets already built
+  CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="-O1" \
+    -DSDS_FUZZ=ON -DSDS_BUILD_TESTS=OFF -DSDS_BUILD_BENCH=OFF >/dev/null
+  cmake --build "$build" -j "$jobs" --target "${targets[@]/#/fuzz_}"
+fi
 
 # Seeds: the repository's own inputs, copied fresh (the corpus keeps what the fuzzer added).
 seed() {  # seed TARGET FILE...
@@ -70,7 +72,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$art" "$build/corpus/$t"
   log=$build/fuzz-$t.log
   regress=()
-  [ -d "fuzz/regressions/$t" ] && regress=("fuzz/regressions/$t")
+  [ -d "fuzz/regressions/$t" ] && regress=("$PWD/fuzz/regressions/$t")
   set +e
   "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$art/" "$build/corpus/$t" "${regress[@]}" >"$log" 2>&1
