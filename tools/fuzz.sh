@@ -74,13 +74,14 @@ for t in "${targets[@]}"; do
   regress=()
   [ -d "fuzz/regressions/$t" ] && regress=("$PWD/fuzz/regressions/$t")
   set +e
+  start=$(date +%s)
   "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$art/" "$build/corpus/$t" "${regress[@]}" >"$log" 2>&1
   rc=$?
   set -e
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo 0)
-  secs=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$log" | grep -o '[0-9]* second' | grep -o '[0-9]*' || true)
-  echo "fuzz $t: ${runs:-0} inputs executed in ${secs:-$seconds} s, exit $rc$( [ $rc -ne 0 ] && echo ", see $log and $art/")"
+  secs=$(($(date +%s) - start))
+  echo "fuzz $t: ${runs:-0} inputs executed in $secs s, exit $rc$( [ $rc -ne 0 ] && echo ", see $log and $art/")"
   [ $rc -ne 0 ] && { tail -40 "$log"; status=1; }
 done
 exit $status
