@@ -5,8 +5,8 @@ project(sds920 VERSION 0.1 LANGUAGES CXX)
 # (docs/ARCHITECTURE.md); each depends only on the ones below it:
 #   sds_cpu <- sds_devices <- sds_machine;  sds_cpu <- sds_loader, sds_fortran;
 #   sds_render (Cairo) <- sds_pictures (with sds_devices);
-#   sds_fortran + sds_loader + sds_machine <- sds_toolchain;  sds_float39 + sds_render <- sds_model;
-#   sds_toolchain + sds_model + sds_pictures <- sds_listings <- sds920.
+#   sds_fortran + sds_loader + sds_machine <- sds_toolchain <- sds_session <- sds_web (the page);
+#   sds_float39 + sds_render <- sds_model;  sds_session + sds_model + sds_pictures <- sds_listings <- sds920.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -54,7 +54,36 @@ endif()
 get_filename_component(SDS_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" ABSOLUTE)
 set(SDS_SHARED_DIR "${SDS_SHARED_DIR}" CACHE PATH "The project's ../shared folder")
 
-foreach(dir emulator render loader fortran toolchain model listings app)
+if(EMSCRIPTEN)
+  # The web page (docs/WEB.md; the `web` preset of CMakePresets.json): the layers without
+  # Cairo, the memo's session and web/, nothing else. Emscripten's exceptions make every
+  # call that might unwind through a function with a landing pad a call through
+  # JavaScript, so only the files that catch (what bad input throws: the console, the
+  # operator's parser, the card reader, the FORTRAN parser ...) are compiled to catch;
+  # elsewhere a throw unwinds to the nearest of them. The files are found by their
+  # `catch (`, so a new one cannot be missed.
+  set(SDS_WEB_DIRS emulator loader fortran toolchain listings web)
+  set(SDS_WEB_CATCHING "")
+  foreach(dir ${SDS_WEB_DIRS})
+    file(GLOB_RECURSE files CONFIGURE_DEPENDS ${dir}/*.cpp)
+    foreach(f ${files})
+      file(STRINGS ${f} catches REGEX "catch \\(")
+      if(catches)
+        list(APPEND SDS_WEB_CATCHING ${f})
+      endif()
+    endforeach()
+  endforeach()
+  add_link_options(-fexceptions)
+  foreach(dir ${SDS_WEB_DIRS})
+    add_subdirectory(${dir})
+  endforeach()
+  set_source_files_properties(${SDS_WEB_CATCHING} TARGET_DIRECTORY sds_cpu sds_loader sds_fortran sds_toolchain
+    sds_session sds_web PROPERTIES COMPILE_OPTIONS -fexceptions)
+  message(STATUS "web: compiled to catch exceptions: ${SDS_WEB_CATCHING}")
+  return()
+endif()
+
+foreach(dir emulator render loader fortran toolchain model listings web app)
   add_subdirectory(${dir})
 endforeach()
 
@@ -81,8 +110,9 @@ endforeach()
 # check (tools/layer_check): a file may include only headers of its own target and of the
 # targets it links. The machine layer and below must build without Cairo.
 set(SDS_LAYERS sds_cpu sds_devices sds_machine sds_render sds_pictures sds_loader sds_float39 sds_fortran
-  sds_toolchain sds_model sds_listings sds920)
-set(SDS_NO_CAIRO sds_cpu sds_devices sds_machine sds_loader sds_float39 sds_fortran sds_toolchain)
+  sds_toolchain sds_session sds_web sds_model sds_listings sds920)
+set(SDS_NO_CAIRO sds_cpu sds_devices sds_machine sds_loader sds_float39 sds_fortran sds_toolchain sds_session
+  sds_web)
 set(manifest "")
 foreach(t ${SDS_LAYERS})
   string(APPEND manifest "target ${t}\ndir $<TARGET_PROPERTY:${t},SOURCE_DIR>\n"
