@@ -30,8 +30,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   enter_private_directory();
   std::ostringstream out, err;
   sds::Machine m(out, err);
-  m.console().set_runner([&m](std::uint64_t max_instructions) {
-    return m.run(m.cpu().cycles() + kMaxCycles, std::min(max_instructions, kMaxInstructions));
+  m.console().set_runner([&m](std::uint64_t max_instructions, sds::Cycle cycle_limit) {
+    const sds::Cycle cap = m.cpu().cycles() + kMaxCycles;
+    return m.run(cycle_limit ? std::min(cycle_limit, cap) : cap, std::min(max_instructions, kMaxInstructions));
   });
   std::istringstream in(sds::fuzz::text(data, size));
   int lines = 0;

@@ -33,8 +33,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (sds::fuzz::safe_line(line)) text += line + "\n";
   std::ostringstream out, err, log;
   sds::Machine m(out, err);
-  m.console().set_runner([&m](std::uint64_t max_instructions) {  // a `do go` is capped too
-    return m.run(m.cpu().cycles() + 2'000'000, std::min<std::uint64_t>(max_instructions, 50000));
+  m.console().set_runner([&m](std::uint64_t max_instructions, sds::Cycle cycle_limit) {  // a `do go` is capped too
+    const sds::Cycle cap = m.cpu().cycles() + 2'000'000;
+    return m.run(cycle_limit ? std::min(cycle_limit, cap) : cap, std::min<std::uint64_t>(max_instructions, 50000));
   });
   sds::Operator op(m, log);
   const std::string error = op.parse(text, "fuzz.op", ".");

@@ -75,7 +75,8 @@ void FrontPanel::new_machine() {
   m_ = std::make_unique<Machine>(out_, out_);
   m_->set_echo_typewriter(false);  // the page has the paper
   if (program_) toolchain::load_program(*program_, *m_);
-  m_->console().set_runner([this](std::uint64_t max_instructions) { return run_sliced(max_instructions); });
+  // The page paces the run in slices of its own; a console cycle limit is not applied here.
+  m_->console().set_runner([this](std::uint64_t max_instructions, Cycle) { return run_sliced(max_instructions); });
   last_stop_ = Stop{};
   standing_ = waiting_key_ = running_ = halt_requested_ = false;
   procedure_.clear();
