@@ -5,11 +5,13 @@
 // Known inaccuracies: as parser.h (tape statements not checked against the original).
 #include "fortran/parser.h"
 
+#include <algorithm>
 #include <cctype>
 #include <optional>
 #include <vector>
 
 #include "fortran/lexer.h"
+#include "loader/charset.h"
 
 namespace sds::fortran {
 
@@ -403,9 +405,11 @@ void StmtParser::format_stmt(Stmt& out, const Form&) {
   // the raw text from the '(' after FORMAT to the last ')', blanks kept (§3.5); a card
   // that is continued keeps its blanks up to column 72, as the card image has them
   std::string text;
+  std::vector<SourcePos> where;  // each character's card and column
   for (std::size_t c = 0; c < st_.cards.size(); ++c) {
     std::string body = st_.cards[c].second.size() > 6 ? st_.cards[c].second.substr(6) : std::string();
     if (c + 1 < st_.cards.size()) body.resize(66, ' ');
+    for (std::size_t j = 0; j < body.size(); ++j) where.push_back({st_.cards[c].first, static_cast<int>(7 + j)});
     text += body;
   }
   std::size_t letters = 0, i = 0;
@@ -414,6 +418,11 @@ void StmtParser::format_stmt(Stmt& out, const Form&) {
   std::size_t open = text.find('(', i);
   std::size_t close = text.rfind(')');
   out.format_text = text.substr(open, close - open + 1);
+  // The FORMAT's text goes into the object as SDS characters: one with no SDS code
+  // (a lower-case letter, '~', '{') is the user's mistake on this card.
+  for (std::size_t k = open; k <= close; ++k)
+    if (text[k] != ' ' && text[k] != '(' && text[k] != ')' && !loader::to_sds(text[k]))
+      fail(where[k], std::string("character '") + text[k] + "' has no SDS code (the 920 cannot print it)");
   out.format_cards = static_cast<int>(st_.cards.size());
   if (out.label == 0) fail(out.pos, "FORMAT statement without a statement number");
 }
@@ -429,7 +438,7 @@ void StmtParser::do_stmt(Stmt& out, const Form&) {
   out.kind = Stmt::Kind::Do;
   std::size_t i = 2;
   int n = 0;
-  while (std::isdigit(static_cast<unsigned char>(s[i]))) n = n * 10 + (s[i++] - '0');
+  while (std::isdigit(static_cast<unsigned char>(s[i]))) n = std::min(n * 10 + (s[i++] - '0'), 1000000);  // > 99999: refused
   out.do_end = n;
   out.label_pos.push_back(q_.at(2));
   if (n == 0 || n > 99999) fail(q_.at(2), "DO needs a statement number 1 to 99999");
@@ -553,7 +562,8 @@ void StmtParser::assign_label(Stmt& out, const Form&) {
   while (j < s.size() && std::isdigit(static_cast<unsigned char>(s[j]))) ++j;
   if (j == i || s.compare(j, 2, "TO") != 0) fail(q_.at(i), "expected ASSIGN n TO variable");
   int n = 0;
-  for (std::size_t x = i; x < j; ++x) n = n * 10 + (s[x] - '0');
+  for (std::size_t x = i; x < j; ++x) n = std::min(n * 10 + (s[x] - '0'), 1000000);
+  if (n == 0 || n > 99999) fail(q_.at(i), "ASSIGN needs a statement number 1 to 99999");
   out.labels.push_back(n);
   out.label_pos.push_back(q_.at(i));
   lex(j + 2);
