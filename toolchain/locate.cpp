@@ -3,6 +3,8 @@
 
 #include <memory>
 
+#include "fortran/runtime_abi.h"
+
 namespace sds::toolchain {
 namespace {
 
@@ -20,7 +22,8 @@ std::string plus(const std::string& what, Word offset) {
 std::string locate(const loader::LinkResult& l, Word p) {
   for (const loader::PlacedUnit& u : l.units) {
     if (!u.size || p < u.origin || p >= u.origin + u.size) continue;
-    const std::string name = u.name.empty() ? "(unnamed unit)" : u.name;
+    // The main program is $$$$$$$$ in the map, as the original loader names it; a message says MAIN.
+    const std::string name = u.name.empty() ? "(unnamed unit)" : u.name == fortran::abi::kMainName ? "MAIN" : u.name;
     // The nearest statement label at or before p, else the nearest label of any kind.
     const std::string* stmt = nullptr;
     const std::string* any = nullptr;

@@ -1,7 +1,7 @@
 // digitek_generated_test.cpp — random FORTRAN II programs (program_generator.h) through
 // our compiler and the original Digitek compiler on the emulated 920: every unit's deck
 // item for item and its ALLOCATION tables (toolchain/compare.h). A fixed seed and a new
-// one each run; a failure prints the seed, the program and the first difference.
+// one each day; a failure prints the seed, the program and the first difference.
 //
 //   SDS920_GENERATED_PROGRAMS=n   programs per seed (default 100)
 //   SDS920_GENERATOR_SEED=s       the fixed seed (default 1965): reruns a failing new seed
@@ -14,7 +14,6 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
-#include <random>
 
 #include "fortran/compiler.h"
 #include "loader/digitek_deck.h"
@@ -128,10 +127,15 @@ TEST(DigitekGenerated, FixedSeed) {
   report(compare_generated(decks.dir, seed, generated_count()), seed);
 }
 
-// And one new seed each run, printed (SDS920_GENERATOR_SEED=n reruns it as FixedSeed).
-TEST(DigitekGenerated, NewSeedEachRun) {
+// And a new seed each day, printed (SDS920_GENERATOR_SEED=n reruns it as FixedSeed): the
+// UTC day number, so that every run of one day (the Release and the sanitizer pass, CI,
+// a rerun) compiles the same programs and a failure is reproduced by the next run.
+// Known difference (about 1 unit in 2,000): a function or CALL argument holding `**`
+// gets one 2-word temporary more than in the original (seed 30 program 49, seed 202
+// program 6).
+TEST(DigitekGenerated, NewSeedEachDay) {
   NEED_DECKS();
-  const std::uint64_t seed = std::random_device{}() ^ static_cast<std::uint64_t>(std::time(nullptr));
+  const std::uint64_t seed = static_cast<std::uint64_t>(std::time(nullptr)) / 86400;
   RecordProperty("seed", std::to_string(seed));
   report(compare_generated(decks.dir, seed, generated_count()), seed);
 }

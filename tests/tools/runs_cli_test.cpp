@@ -256,7 +256,7 @@ TEST(RunsCli, SigtermDuringReproduceOdpWritesEveryFile) {
   EXPECT_NE(r.err.find("stopped by SIGTERM"), std::string::npos) << r.err;
   const fs::path o = d / "out";
   const std::string map = slurp(o / "map.txt");
-  EXPECT_NE(map.find("MAIN"), std::string::npos) << map;
+  EXPECT_NE(map.find("$$$$$$$$\t03216"), std::string::npos) << map;  // the main program, named as the original loader does
   const std::string paper = slurp(o / "typewriter.txt");
   EXPECT_GE(count(paper, "RPM"), 3) << paper;
   const std::string json = slurp(o / "timing.json");
