@@ -25,14 +25,8 @@ namespace sds {
 namespace {
 
 using text::lower;
+using text::trim_blanks;  // a typed line: blanks and tabs only (its other characters are the user's)
 using text::upper;
-
-// Blanks and tabs only (a typed line's other characters are the user's).
-std::string trim(const std::string& s) {
-  const auto a = s.find_first_not_of(" \t");
-  if (a == std::string::npos) return {};
-  return s.substr(a, s.find_last_not_of(" \t") - a + 1);
-}
 
 std::vector<std::string> split_words(const std::string& line) {
   std::vector<std::string> w;
@@ -301,11 +295,11 @@ bool Console::execute(const std::string& raw) {
   std::vector<std::string> words;
   if (line[start] == '!') {
     words = {line.substr(start)};
-    error = cmd_shell(trim(line.substr(start + 1)));
+    error = cmd_shell(std::string(trim_blanks(line.substr(start + 1))));
   } else {
     words = split_words(line);
     const auto end_of_verb = line.find_first_of(" \t", start);
-    args_ = end_of_verb == std::string::npos ? std::string() : trim(line.substr(end_of_verb));
+    args_ = end_of_verb == std::string::npos ? std::string() : std::string(trim_blanks(line.substr(end_of_verb)));
     // echo prints the rest of the line as SIMH does: leading blanks dropped, trailing kept.
     echo_text_.clear();
     if (end_of_verb != std::string::npos)
@@ -463,7 +457,7 @@ namespace {
 unsigned take_switches(std::string& text) {
   unsigned s = 0;
   for (;;) {
-    text = trim(text);
+    text = std::string(trim_blanks(text));
     if (text.size() < 2 || text[0] != '-' || !std::isalpha(static_cast<unsigned char>(text[1]))) return s;
     std::size_t i = 1;
     for (; i < text.size() && std::isalpha(static_cast<unsigned char>(text[i])); ++i)
@@ -502,7 +496,7 @@ std::string Console::cmd_deposit(const Words&) {
   const std::string list = text.substr(0, blank);
   // The value: the rest of the line, its blanks kept for -c ("d -c 100 A B").
   std::string value = text.substr(text.find_first_not_of(" \t", blank));
-  if (!(s & (sw('C') | sw('A'))) && value[0] != '"' && value[0] != '\'') value = trim(value);
+  if (!(s & (sw('C') | sw('A'))) && value[0] != '"' && value[0] != '\'') value = std::string(trim_blanks(value));
   std::vector<Item> items;
   if (std::string e = parse_items(list, true, items); !e.empty()) return e;
   for (const Item& it : items) {
@@ -529,7 +523,7 @@ std::string Console::cmd_set(const Words& w) {
   const std::string dev = upper(w[1]);
   if (dev == "CONSOLE") return cmd_console(w);
   if (dev == "BREAK" || dev == "NOBREAK") {
-    args_ = trim(args_.substr(w[1].size()));
+    args_ = std::string(trim_blanks(args_.substr(w[1].size())));
     return cmd_break(w, dev == "BREAK");
   }
   if (dev != "CPU") {
@@ -690,8 +684,8 @@ std::string Console::cmd_break(const Words&, bool on) {
   if (on && (s & ~sw('E'))) return "Command not allowed";  // the CPU has execution breakpoints only
   std::string actions;
   if (const auto semi = text.find(';'); on && semi != std::string::npos) {
-    actions = trim(text.substr(semi + 1));
-    text = trim(text.substr(0, semi));
+    actions = std::string(trim_blanks(text.substr(semi + 1)));
+    text = std::string(trim_blanks(text.substr(0, semi)));
   }
   std::vector<Item> items;
   if (text.empty()) {

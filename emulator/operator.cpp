@@ -6,6 +6,7 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -165,9 +166,11 @@ std::string Operator::parse(const std::string& text, const std::string& name, co
         else if (what == "repeats") limits_.repeats = static_cast<unsigned>(std::stoul(v));
         else if (what == "time") limits_.seconds = std::stod(v);
         else if (what == "instructions") limits_.instructions = std::stoull(v);
+        else if (what == "reader-empty") limits_.reader_empty = std::stod(v);
+        else if (what == "no-halt") limits_.no_halt = std::stod(v);
         else if (what == "typed") {
           if (!quoted(v, limits_.typed)) return bad("limit typed needs a text");
-        } else return bad("unknown limit '" + what + "' (halts, repeats, time, instructions, typed)");
+        } else return bad("unknown limit '" + what + "' (halts, repeats, time, instructions, typed, reader-empty, no-halt)");
       } catch (...) {
         return bad("limit " + what + ": not a number: '" + v + "'");
       }
@@ -196,6 +199,13 @@ std::string Operator::parse(const std::string& text, const std::string& name, co
       for (std::string t; ls >> t;) w.push_back(t);
       if (!w.empty() && w.back() == "once") b.once = true, w.pop_back();
       const bool paper = typed || lines;
+      // A stop block's condition on the machine: `if reader empty`.
+      if (const auto at = std::find(w.begin(), w.end(), "if"); at != w.end()) {
+        if (paper || w.end() - at != 3 || at[1] != "reader" || at[2] != "empty")
+          return bad("a condition is 'if reader empty', after the stop: on STOP if reader empty [once]");
+        b.reader_empty = true;
+        w.erase(at, w.end());
+      }
       const std::string what = paper ? (typed ? "typed" : "line") : (w.empty() ? "" : w[0]);
       const std::string v = paper ? (w.empty() ? "" : w[0]) : (w.size() > 1 ? w[1] : "");
       if (w.size() > (paper ? 1u : 2u)) return bad("on " + what + ": unexpected '" + w.back() + "'");
@@ -309,6 +319,7 @@ Operator::Block* Operator::match(const Stop& s) {
       case Block::Line: break;  // the paper, not a stop (watch_paper)
     }
     if (hit && !b.after.empty()) hit = paper.find(b.after, paper_start_) != std::string::npos;
+    if (hit && b.reader_empty) hit = m_.card_reader().hopper() == 0;
     if (hit) {
       b.used = b.once;
       return &b;
@@ -451,7 +462,12 @@ int Operator::run() {
   start_instructions_ = m_.cpu().instructions();
   const double us = m_.cpu().config().cycle_us;
   const Cycle limit = limits_.seconds > 0 ? start_cycle_ + static_cast<Cycle>(limits_.seconds * 1e6 / us) : 0;
-  const Cycle look = has_paper_blocks_ || look_ ? static_cast<Cycle>(kLookSeconds * 1e6 / us) : 0;
+  const Cycle look =
+      has_paper_blocks_ || look_ || limits_.reader_empty > 0 ? static_cast<Cycle>(kLookSeconds * 1e6 / us) : 0;
+  // limit no-halt and reader-empty count from the start and from each RUN.
+  Cycle resumed = start_cycle_;
+  double empty_since = -1;
+  auto no_halt_at = [&] { return limits_.no_halt > 0 ? resumed + static_cast<Cycle>(limits_.no_halt * 1e6 / us) : 0; };
   // What ended the procedure, logged as "[operator: WHY]" and kept (why_ended()).
   auto end = [&](Ending e, int status, const std::string& why = {}) {
     ending_ = e;
@@ -473,7 +489,8 @@ int Operator::run() {
       pending_.erase(pending_.begin());
     } else {
       Cycle until = limit;
-      if (look && (!limit || m_.cpu().cycles() + look < limit)) until = m_.cpu().cycles() + look;
+      if (const Cycle nh = no_halt_at(); nh && (!until || nh < until)) until = nh;
+      if (look && (!until || m_.cpu().cycles() + look < until)) until = m_.cpu().cycles() + look;
       std::uint64_t budget = UINT64_MAX;
       if (limits_.instructions) {
         const std::uint64_t used = m_.cpu().instructions() - start_instructions_;
@@ -490,6 +507,24 @@ int Operator::run() {
     if (m_.expect_fired())
       return end(Ending::Limit, 0, "\nlimit typed \"" + limits_.typed + "\" after " + std::to_string(halts_) + " halts" + clock());
     const bool at_limit = s.reason == StopReason::CycleLimit && limit && m_.cpu().cycles() >= limit;
+    if (s.reason == StopReason::CycleLimit && !at_limit) {  // the runaways
+      std::ostringstream v;
+      if (const Cycle nh = no_halt_at(); nh && m_.cpu().cycles() >= nh) {
+        v << "limit no-halt " << limits_.no_halt << ": no halt within " << limits_.no_halt << " s of 920 time, at "
+          << m_.where(m_.cpu().regs().p) << clock();
+        return end(Ending::RunLimit, 1, "\n" + v.str());
+      }
+      if (limits_.reader_empty > 0) {
+        if (m_.card_reader().hopper() > 0) empty_since = -1;
+        else if (empty_since < 0) empty_since = m_.cpu().seconds();
+        else if (m_.cpu().seconds() - empty_since >= limits_.reader_empty) {
+          v << "limit reader-empty " << limits_.reader_empty << ": the card reader has been empty for "
+            << limits_.reader_empty << " s of 920 time and the machine has not halted, at " << m_.where(m_.cpu().regs().p)
+            << clock() << ": waiting for cards that are not there";
+          return end(Ending::RunLimit, 1, "\n" + v.str());
+        }
+      }
+    }
     // A look at the running machine (or the program waiting for a key): the paper, and
     // the caller's own look.
     if (s.reason == StopReason::CycleLimit && !at_limit) {
@@ -545,6 +580,7 @@ int Operator::run() {
     }
     const Outcome o = act(*b, pause);
     if (o == Outcome::End) return ended();
+    if (s.reason == StopReason::Halt) resumed = m_.cpu().cycles(), empty_since = -1;
     if (o == Outcome::Hold) return end(Ending::Stopped, 0);
   }
 }

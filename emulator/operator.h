@@ -10,6 +10,8 @@
 //   limit halts 20                  <- stop after 20 halts / pauses
 //   limit time 900                  <- ... or 900 s of emulated time from the start
 //   limit typed "END OF RUN"        <- ... or when the typewriter prints this
+//   limit reader-empty 600          <- status 1: the reader empty 600 s without a halt
+//   limit no-halt 14400             <- status 1: 4 hours of 920 time without a halt
 //   on pause 1                      <- the machine halted at PAUSE 1 (HLT; NOP 1)
 //     switch 1 on
 //     type "0.25  1.5"              <- a line typed at the typewriter (CR added)
@@ -21,6 +23,8 @@
 //   on halt 00224                   <- a HLT (not a PAUSE) leaving P = 00224 (octal)
 //     stop
 //   on any after "*STOP*"           <- any stop, once the typewriter has printed *STOP*
+//     stop
+//   on halt if reader empty         <- a halt that finds the card reader's hopper empty
 //     stop
 //   on typed "L,C[L]" once          <- as soon as the typewriter has printed this,
 //     type "8,3.27,"                   without a stop: the machine keeps running
@@ -96,6 +100,9 @@ class Operator {
     double seconds = 0;             // of emulated time from the start; 0 = none
     std::uint64_t instructions = 0;  // from the start; 0 = none
     std::string typed;              // end as soon as the typewriter has printed this
+    // Runaways, counted from the start or the last RUN; 0 = none. They end with status 1.
+    double reader_empty = 0;        // s of 920 time the card reader may stay empty without a halt
+    double no_halt = 0;             // s of 920 time the machine may run without a halt
   };
   // The `limit` lines, which the caller may change after load().
   Limits& limits() { return limits_; }
@@ -103,7 +110,7 @@ class Operator {
   // What ended the procedure.
   // Stopped: a block's `stop`; Limit: one of the procedure's `limit`s (status 0); Failed:
   // a `type` or `do` action failed; RunLimit: the machine's max-seconds or
-  // max-instructions, or `limit repeats`; OutputError: a file could not be written;
+  // max-instructions, or `limit repeats`, `reader-empty` or `no-halt`; OutputError: a file could not be written;
   // Interrupted: the host's stop request (SIGINT, SIGTERM). All but the first two and
   // Look end with status 1.
   enum class Ending { NotRun, Stopped, Limit, Look, Unanswered, Interrupted, BadStart, Failed, RunLimit, OutputError };
@@ -129,6 +136,7 @@ class Operator {
     std::string text;       // Typed, Line
     std::string after;      // a stop block: only once the typewriter has printed this
     bool once = false;      // answers one stop / fires once, then is skipped
+    bool reader_empty = false;  // a stop block: only when the card reader's hopper is empty
     bool used = false;
     unsigned seen = 0;      // Typed, Line: occurrences found so far
     std::vector<Action> actions;

@@ -2,6 +2,8 @@
 // blanks trimmed, case folded, octal numbers written and read.
 //
 //   text::trim("  LDA 0100 \t\r\n") == "LDA 0100"
+//   text::trim_blanks(" x\r\t") == "x\r"     (blanks and tabs only: a typed line's other characters are its own)
+//   text::without_cr("A\r\nB\r\n") == "A\nB\n"   (a typewriter's paper as text lines)
 //   text::upper("lda") == "LDA";  text::lower("CR") == "cr"
 //   text::octal_number(0100) == "0100";  text::octal_number(-3) == "-03";  text::octal_number(0) == "0"
 //   text::octal_digits(0100) == "100"
@@ -27,6 +29,20 @@ inline std::string_view trim(std::string_view s) {
   while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
   while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
   return s;
+}
+
+inline std::string_view trim_blanks(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+inline std::string without_cr(std::string_view s) {
+  std::string r;
+  r.reserve(s.size());
+  for (char c : s)
+    if (c != '\r') r += c;
+  return r;
 }
 
 inline std::string upper(std::string_view s) {

@@ -5,11 +5,15 @@ file(GLOB SDS_TOOLCHAIN_FILES CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_
 add_library(sds_toolchain ${SDS_TOOLCHAIN_FILES})
 target_link_libraries(sds_toolchain PUBLIC sds_fortran sds_loader sds_machine PRIVATE sds_warnings)
 
-# `go` without --operator plays listings/procedures/go.op, built in as text so that `go`
-# needs no data files beyond the run-time.
-set(SDS_GO_OP_FILE ${PROJECT_SOURCE_DIR}/listings/procedures/go.op)
-file(READ ${SDS_GO_OP_FILE} SDS_GO_OP)
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/toolchain/go_procedure.inc
-  CONTENT "// Generated from listings/procedures/go.op by toolchain/CMakeLists.txt.\nR\"op(@SDS_GO_OP@)op\"\n" @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SDS_GO_OP_FILE})
+# The toolchain's operators, built in as text so that `go` and the Digitek runs need no
+# data files beyond the run-time and the decks: go.op (`go` without --operator),
+# digitek-compile.op and digitek-load.op (toolchain/digitek.h).
+foreach(proc go digitek-compile digitek-load)
+  set(SDS_OP_FILE ${PROJECT_SOURCE_DIR}/listings/procedures/${proc}.op)
+  file(READ ${SDS_OP_FILE} SDS_OP_TEXT)
+  string(REPLACE "-" "_" SDS_OP_INC ${proc})
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/toolchain/${SDS_OP_INC}_procedure.inc
+    CONTENT "// Generated from listings/procedures/${proc}.op by toolchain/CMakeLists.txt.\nR\"op(@SDS_OP_TEXT@)op\"\n" @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${SDS_OP_FILE})
+endforeach()
 target_include_directories(sds_toolchain PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "emulator/machine.h"
+#include "emulator/operator.h"
 #include "emulator/text.h"
 
 namespace fs = std::filesystem;
@@ -17,16 +18,13 @@ namespace fs = std::filesystem;
 namespace sds::toolchain {
 namespace {
 
-// 920 time a compilation or a load may take before the run counts as hung: the memo's
-// main program types about 40,000 characters at 12.5 a second.
-constexpr double kMaxSeconds = 4 * 3600;
-
-std::string without_cr(const std::string& s) {
-  std::string t;
-  for (char c : s)
-    if (c != '\r') t += c;
-  return t;
-}
+// The operators (listings/procedures/): digitek-compile.op, digitek-load.op.
+constexpr const char* kCompileProcedure =
+#include "toolchain/digitek_compile_procedure.inc"
+    ;
+constexpr const char* kLoadProcedure =
+#include "toolchain/digitek_load_procedure.inc"
+    ;
 
 // A scratch file for the card punch, removed on destruction.
 struct ScratchFile {
@@ -46,40 +44,30 @@ struct ScratchFile {
   }
 };
 
-struct Operator {
-  std::ostringstream tty, err;
+// A machine of `memory` words and the operator playing one of the procedures above.
+struct Run {
+  std::ostringstream tty, err, log;
   Machine m{tty, err};
-  explicit Operator(std::size_t memory) { m.cpu().memory().resize(memory); }
-  // RUN until the machine halts; false with `why` for any other stop, or when the reader
-  // has been empty for 10 minutes of 920 time (a deck waiting for cards that will not come).
-  bool run(std::string& why) {
-    const double slice = 60, idle = 600;
-    const double start = m.cpu().seconds();
-    double empty_since = -1;
-    for (;;) {
-      const Cycle limit = m.cpu().cycles() + static_cast<Cycle>(slice / (m.cpu().config().cycle_us * 1e-6));
-      Stop s = m.run(limit);
-      if (s.reason == StopReason::Halt) return true;
-      if (s.reason != StopReason::CycleLimit) {
-        why = m.console().stop_message(s) + " " + err.str();
-        return false;
-      }
-      const double now = m.cpu().seconds();
-      if (m.card_reader().hopper() == 0) {
-        if (empty_since < 0) empty_since = now;
-        if (now - empty_since >= idle) {
-          why = "the reader has been empty for 10 minutes of 920 time and the machine has not halted (P " +
-                octal(m.cpu().regs().p, 5) + "): waiting for cards that are not there";
-          return false;
-        }
-      }
-      if (now - start >= kMaxSeconds) {
-        why = "no halt within 4 hours of 920 time (P " + octal(m.cpu().regs().p, 5) + ")";
-        return false;
-      }
-    }
+  Operator op{m, log};
+  Run(std::size_t memory, const char* procedure, const char* name,
+      const std::vector<std::pair<std::string, std::string>>& params) {
+    m.cpu().memory().resize(memory);
+    for (const auto& [k, v] : params) op.set(k, v);
+    if (std::string e = op.parse(procedure, name); !e.empty()) throw std::logic_error(e);
   }
-  std::string typed() const { return without_cr(tty.str()); }
+  // The typewriter's paper, carriage returns removed: all of it, or between two marks.
+  std::string typed() const { return text::without_cr(tty.str()); }
+  std::string paper(std::size_t from, std::size_t to) const {
+    return text::without_cr(m.typewriter().printed().substr(from, to - from));
+  }
+  // Why the procedure did not end at its `stop`: the stop no block answers, or the
+  // limit that ended it (what stopped, P, the 920 time).
+  std::string why() {
+    if (op.ending() == Operator::Ending::BadStart) return log.str() + err.str();
+    if (op.ending() == Operator::Ending::Unanswered || op.why_ended().empty())
+      return m.console().stop_message(op.last_stop()) + " " + err.str();
+    return op.why_ended();
+  }
 };
 
 std::vector<io::Card> deck_cards(const fs::path& p) { return io::read_deck(p.string()); }
@@ -115,43 +103,35 @@ DigitekCompile digitek_compile(const fs::path& decks, const std::string& source,
                                bool list_all) {
   DigitekCompile r;
   try {
-    Operator op(8192);
+    ScratchFile punch("digitek-deck");
+    Run run(8192, kCompileProcedure, "digitek-compile.op", {{"PUNCH", punch.path.string()}, {"BPT2", list_all ? "0" : "1"}});
     std::vector<io::Card> cards = deck_cards(decks / "fort");
     const std::size_t compiler_cards = cards.size();
     for (io::Card& c : io::text_to_cards(source, name)) cards.push_back(std::move(c));
     const std::size_t source_cards = cards.size() - compiler_cards;
-    op.m.card_reader().attach_cards(std::move(cards), {(decks / "fort").string(), name});
-    ScratchFile punch("digitek-deck");
-    if (!op.m.console().execute("att -n cp " + punch.path.string()))
-      throw std::runtime_error("cannot punch to " + punch.path.string() + ": " + op.err.str());
-    op.m.cpu().set_breakpoint_switch(1, false);  // punch the object deck
-    op.m.cpu().set_breakpoint_switch(2, !list_all);
-    op.m.cpu().set_breakpoint_switch(3, false);
-    op.m.cpu().set_breakpoint_switch(4, false);
-    if (std::string e = op.m.fill("cr"); !e.empty()) throw std::runtime_error(e);
-    std::string why;
-    if (!op.run(why)) throw std::runtime_error("the compiler deck did not start: " + why);
-    if (op.typed().find("COMPILER READY") == std::string::npos)
-      throw std::runtime_error("the compiler did not type COMPILER READY:\n" + op.typed());
-    std::size_t from = op.typed().size();
-    while (op.m.card_reader().hopper() > 0) {
-      if (!op.run(why)) throw std::runtime_error("compiling unit " + std::to_string(r.units.size() + 1) + ": " + why);
-      const std::string t = op.typed();
+    run.m.card_reader().attach_cards(std::move(cards), {(decks / "fort").string(), name});
+    const bool done = run.op.run() == 0 && run.op.ending() == Operator::Ending::Stopped;
+    // The marks are the COMPILER READY halts: the first after FILL, then one after each unit.
+    const auto& marks = run.op.marks();
+    if (marks.empty()) throw std::runtime_error("the compiler deck did not start: " + run.why());
+    if (run.paper(0, marks[0].paper).find("COMPILER READY") == std::string::npos)
+      throw std::runtime_error("the compiler did not type COMPILER READY:\n" + run.typed());
+    for (std::size_t k = 1; k < marks.size(); ++k) {
       DigitekUnitListing u;
-      u.listing = t.substr(from);
+      u.listing = run.paper(marks[k - 1].paper, marks[k].paper);
       const auto ready = u.listing.rfind("COMPILER READY");
       if (ready == std::string::npos)
-        throw std::runtime_error("unit " + std::to_string(r.units.size() + 1) +
-                                 " did not end at COMPILER READY:\n" + u.listing);
+        throw std::runtime_error("unit " + std::to_string(r.units.size() + 1) + " did not end at COMPILER READY:\n" +
+                                 u.listing);
       u.listing.erase(ready);
       while (!u.listing.empty() && u.listing.front() == '\n') u.listing.erase(0, 1);
       u.syntax_error = u.listing.find("\nSYNTAX") != std::string::npos;
       r.units.push_back(std::move(u));
-      from = t.size();
     }
+    if (!done) throw std::runtime_error("compiling unit " + std::to_string(r.units.size() + 1) + ": " + run.why());
     if (source_cards == 0) throw std::runtime_error(name + ": no cards");
-    op.m.console().execute("det cp");
-    r.typed = op.typed();
+    run.m.console().execute("det cp");
+    r.typed = run.typed();
     r.deck = punch.bytes();
     r.ok = true;
   } catch (const std::exception& e) {
@@ -219,7 +199,8 @@ DigitekLoad digitek_load(const fs::path& decks, const std::vector<std::vector<st
                          const DigitekLoadOptions& o) {
   DigitekLoad r;
   try {
-    Operator op(o.memory_words);
+    Run run(o.memory_words, kLoadProcedure, "digitek-load.op",
+            {{"BPT2", o.map ? "1" : "0"}, {"BPT3", o.label_map ? "1" : "0"}, {"LOADED", o.run_time ? "00005" : ""}});
     std::vector<io::Card> cards = deck_cards(decks / "fldr");
     std::vector<std::string> names = {(decks / "fldr").string()};
     for (std::size_t k = 0; k < objects.size(); ++k) {
@@ -233,16 +214,15 @@ DigitekLoad digitek_load(const fs::path& decks, const std::vector<std::vector<st
       for (io::Card& c : deck_cards(decks / d)) cards.push_back(std::move(c));
       names.push_back((decks / d).string());
     }
-    op.m.card_reader().attach_cards(std::move(cards), names);
-    op.m.cpu().set_breakpoint_switch(1, false);  // maps on the typewriter
-    op.m.cpu().set_breakpoint_switch(2, o.map);
-    op.m.cpu().set_breakpoint_switch(3, o.label_map);
-    op.m.cpu().set_breakpoint_switch(4, false);
-    if (std::string e = op.m.fill("cr"); !e.empty()) throw std::runtime_error(e);
-    std::string why;
-    if (!op.run(why)) throw std::runtime_error("the loader deck did not start: " + why);
-    if (!op.run(why)) throw std::runtime_error("loading: " + why + "\n" + op.typed());
-    r.typed = op.typed();
+    run.m.card_reader().attach_cards(std::move(cards), names);
+    run.op.run();
+    // Ended at the load's halt (`stop`), or at another halt no block answers (the loader's
+    // complaints, read below from the paper); anything else is a failed run.
+    const bool halted = run.op.ending() == Operator::Ending::Stopped ||
+                        (run.op.ending() == Operator::Ending::Unanswered && run.op.last_stop().reason == StopReason::Halt);
+    if (run.op.marks().empty()) throw std::runtime_error("the loader deck did not start: " + run.why());
+    if (!halted) throw std::runtime_error("loading: " + run.why() + "\n" + run.typed());
+    r.typed = run.typed();
     if (r.typed.find("LOAD MAIN PROGRAM.") == std::string::npos)
       throw std::runtime_error("the loader did not type LOAD MAIN PROGRAM.:\n" + r.typed);
     r.map = parse_digitek_map(r.typed);
@@ -255,11 +235,11 @@ DigitekLoad digitek_load(const fs::path& decks, const std::vector<std::vector<st
     }
     if (const auto bad = r.typed.find("ILLEGAL INPUT"); bad != std::string::npos)
       throw std::runtime_error("the loader rejected the input: " + r.typed.substr(bad));
-    if (o.run_time && op.m.cpu().regs().p != 5)
+    if (run.op.ending() != Operator::Ending::Stopped)
       throw std::runtime_error("the load did not end at the two-card loader's halt (P " +
-                               octal(op.m.cpu().regs().p, 5) + "):\n" + r.typed);
+                               octal(run.m.cpu().regs().p, 5) + "):\n" + r.typed);
     r.image = loader::Image(o.memory_words);
-    for (Word a = 0; a < o.memory_words; ++a) r.image.set(a, op.m.cpu().memory().read(a));
+    for (Word a = 0; a < o.memory_words; ++a) r.image.set(a, run.m.cpu().memory().read(a));
     r.image.start = 1;
     r.ok = true;
   } catch (const std::exception& e) {

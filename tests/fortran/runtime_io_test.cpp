@@ -18,6 +18,7 @@
 #include <cctype>
 #include <fstream>
 
+#include "emulator/text.h"
 #include "toolchain/build_program.h"
 
 #include <algorithm>
@@ -717,9 +718,7 @@ CorpusRun run_fortran(const std::string& source, const std::string& name) {
 }
 
 std::string normalise(std::string s) {
-  std::string o;
-  for (char c : s)
-    if (c != '\r') o += c;
+  std::string o = text::without_cr(s);
   const std::size_t st = o.find("\n*STOP*");
   if (st != std::string::npos) o.erase(st);
   while (!o.empty() && o.back() == '\n') o.pop_back();

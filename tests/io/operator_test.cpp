@@ -360,3 +360,64 @@ TEST(Operator, LookingDoesNotChangeTheRun) {
   EXPECT_EQ(with.second, without.second);
   EXPECT_GT(with.second.size(), 30u);
 }
+
+// The runaways of a card deck's operator (digitek-compile.op): `limit no-halt S` and
+// `limit reader-empty S` end with status 1, naming the limit, P and the 920 time.
+TEST(Operator, NoHaltLimitNamesPAndTheClock) {
+  Rig r;
+  r.d("100 BRU 100");
+  ASSERT_EQ(r.op.parse("start go 100\nlimit no-halt 1\n", "t.op"), "");
+  EXPECT_EQ(r.op.run(), 1);
+  EXPECT_EQ(r.op.ending(), Operator::Ending::RunLimit);
+  EXPECT_NEAR(r.m.cpu().seconds(), 1.0, 1e-4);
+  EXPECT_NE(r.op.why_ended().find("limit no-halt 1: no halt within 1 s of 920 time, at P 00100, 920 time 1"),
+            std::string::npos)
+      << r.op.why_ended();
+}
+
+// Counted from each RUN after a halt: halts every 0.3 s or so go on past the limit's 1 s.
+TEST(Operator, NoHaltLimitCountsFromEachRun) {
+  Rig r;
+  r.d("100 SKR 200");  // about 0.3 s of counting down, then HLT
+  r.d("101 BRU 100");
+  r.d("102 HLT");
+  r.d("103 LDA 201");
+  r.d("104 STA 200");
+  r.d("105 BRU 100");
+  r.d("200 30000");
+  r.d("201 30000");
+  ASSERT_EQ(r.op.parse("start go 100\nlimit no-halt 1\nlimit halts 6\non halt\n  run\n", "t.op"), "");
+  EXPECT_EQ(r.op.run(), 0) << r.log.str();
+  EXPECT_EQ(r.op.ending(), Operator::Ending::Limit);
+  EXPECT_EQ(r.op.halts(), 6u);
+  EXPECT_GT(r.m.cpu().seconds(), 1.2);
+}
+
+TEST(Operator, ReaderEmptyLimitAndTheReaderCondition) {
+  Rig r;
+  r.d("100 BRU 100");  // no deck in the reader
+  ASSERT_EQ(r.op.parse("start go 100\nlimit reader-empty 2\n", "t.op"), "");
+  EXPECT_EQ(r.op.run(), 1);
+  EXPECT_EQ(r.op.ending(), Operator::Ending::RunLimit);
+  EXPECT_NEAR(r.m.cpu().seconds(), 2.0, 0.2);
+  EXPECT_NE(r.op.why_ended().find("limit reader-empty 2: the card reader has been empty for 2 s of 920 time and the "
+                                  "machine has not halted, at P 00100, 920 time "),
+            std::string::npos)
+      << r.op.why_ended();
+  EXPECT_NE(r.op.why_ended().find("waiting for cards that are not there"), std::string::npos);
+
+  // `on halt if reader empty` answers a halt only when the hopper is empty.
+  const char* proc = "start go 100\non halt if reader empty\n  mark empty\n  stop\non halt\n  mark cards\n  stop\n";
+  for (const bool cards : {false, true}) {
+    Rig h;
+    h.d("100 HLT");
+    if (cards) h.m.card_reader().attach_cards(io::text_to_cards("      END\n", "a.f"), {"a.f"});
+    ASSERT_EQ(h.op.parse(proc, "t.op"), "");
+    EXPECT_EQ(h.op.run(), 0);
+    ASSERT_EQ(h.op.marks().size(), 1u);
+    EXPECT_EQ(h.op.marks()[0].name, cards ? "cards" : "empty");
+  }
+  Rig bad;
+  EXPECT_EQ(bad.op.parse("on halt if reader full\n", "t.op"),
+            "t.op:1: a condition is 'if reader empty', after the stop: on STOP if reader empty [once]");
+}

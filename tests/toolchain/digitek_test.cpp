@@ -9,6 +9,7 @@
 #include <iterator>
 #include <sstream>
 
+#include "emulator/text.h"
 #include "loader/digitek_deck.h"
 #include "toolchain/digitek.h"
 
@@ -30,12 +31,7 @@ std::vector<std::uint8_t> bytes(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
-std::string without_cr(std::string s) {
-  std::string t;
-  for (char c : s)
-    if (c != '\r') t += c;
-  return t;
-}
+using text::without_cr;
 
 // The original decks in ../shared (tests/common/shared.h: $SDS920_SHARED, else beside the
 // source tree), as find_digitek_decks finds them given that folder.
