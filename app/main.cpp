@@ -2,7 +2,8 @@
 //
 // SIGINT and SIGTERM are the host's stop request (emulator/host_stop.h): the run in
 // progress stops, every output is completed up to that moment, and the command exits
-// with 128 + the signal. A second one of the same signal ends the process at once.
+// with 128 + the signal. A second one of the same signal ends the process at once. A
+// usage error (an unknown option, a missing argument) exits 1, --help and --version 0.
 #include <csignal>
 #include <iostream>
 
@@ -68,7 +69,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; a usage error (an unknown option, a missing or bad
+    // argument, in any subcommand) exits 1 with CLI11's message on standard error, not
+    // with CLI11's own codes (105, 106, 109, ...).
+    return app.exit(e) == static_cast<int>(CLI::ExitCodes::Success) ? 0 : 1;
   } catch (const sds::app::DataError& e) {
     std::cerr << e.what() << '\n';
     return 1;

@@ -177,6 +177,46 @@ TEST(RunsCli, VersionAndAMistypedOption) {
   EXPECT_NE(m.err.find("--typewritr"), std::string::npos) << m.err;
 }
 
+// Every subcommand (and model's): an unknown option and a missing or bad argument exit 1
+// with CLI11's message on standard error, not CLI11's codes (105, 106, 109...); --help
+// exits 0.
+TEST(RunsCli, UsageErrorsExitOneInEverySubcommand) {
+  const fs::path d = dir("usage");
+  const std::vector<std::vector<std::string>> commands = {
+      {"asm"},   {"bench"}, {"demo"}, {"disasm"},   {"figures"}, {"fortran"},        {"go"},
+      {"link"},  {"model"}, {"operate"}, {"reproduce"}, {"run"}, {"sim"},           {"timing-probe"},
+      {"model", "compare"}, {"model", "appendix-f"}, {"model", "limit"}, {"model", "sweep"}};
+  for (const auto& c : commands) {
+    std::vector<std::string> bad = c;
+    bad.push_back("--no-such-option");
+    Ran r = sds920(d, bad);
+    EXPECT_EQ(r.status, 1) << c[0] << " " << c.back() << ": " << r.err;
+    // CLI11's message: the first thing wrong (the option, or an argument it lacks).
+    EXPECT_NE(r.err.find("Run with --help for more information."), std::string::npos) << c.back() << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.back() << ": " << r.out;
+    std::vector<std::string> help = c;
+    help.push_back("--help");
+    Ran h = sds920(d, help);
+    EXPECT_EQ(h.status, 0) << c.back() << ": " << h.err;
+    EXPECT_NE(h.out.find("Usage"), std::string::npos) << c.back() << ": " << h.out;
+  }
+  Ran option = sds920(d, {"go", "x.f", "--no-such-option"});  // CLI11: 109 (extras)
+  EXPECT_EQ(option.status, 1) << option.err;
+  EXPECT_NE(option.err.find("--no-such-option"), std::string::npos) << option.err;
+  Ran none = sds920(d, {});  // a subcommand is required (CLI11: 106)
+  EXPECT_EQ(none.status, 1) << none.err;
+  EXPECT_NE(none.err.find("subcommand"), std::string::npos) << none.err;
+  Ran unknown = sds920(d, {"no-such-command"});  // CLI11: 109 (extras)
+  EXPECT_EQ(unknown.status, 1) << unknown.err;
+  Ran bad_value = sds920(d, {"go", "x.f", "--max-seconds", "many"});  // CLI11: 105 (conversion)
+  EXPECT_EQ(bad_value.status, 1) << bad_value.err;
+  EXPECT_NE(bad_value.err.find("many"), std::string::npos) << bad_value.err;
+  Ran missing = sds920(d, {"go", "x.f", "--max-seconds"});  // an option without its argument
+  EXPECT_EQ(missing.status, 1) << missing.err;
+  Ran version = sds920(d, {"--version"});
+  EXPECT_EQ(version.status, 0) << version.err;
+}
+
 // ----------------------------------------------------------------- nothing lost
 
 TEST(RunsCli, AFullDiskIsAnErrorNeverSuccess) {
