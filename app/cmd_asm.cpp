@@ -54,7 +54,7 @@ void add_asm_command(CLI::App& app) {
     }
     if (!deck.empty()) {
       const auto b = loader::write_standard_binary(*r.unit);
-      for (const std::string& e : b.errors) std::cerr << input << ": " << e << "\n";
+      for (const Diagnostic& e : b.errors) std::cerr << input << ": " << e << "\n";
       if (!b.ok()) {
         std::cerr << "no standard binary deck written\n";
         exit_status() = 1;

@@ -76,21 +76,21 @@ void add_link_command(CLI::App& app) {
       link_digitek(inputs, decks, output, map);
       return;
     }
-    std::vector<std::string> errors;
+    std::vector<Diagnostic> errors;
     std::vector<loader::ObjectUnit> units, lib;
     for (const auto& f : inputs) read_units(f, units, errors);
     for (const auto& f : libraries) read_library(f, lib, errors);
     loader::LinkOptions opt;
     auto mem = parse_memory(memory);
-    if (!mem) errors.push_back("--memory " + memory + ": expected 4k, 8k, 12k or 16k");
+    if (!mem) errors.push_back(Diagnostic{"--memory " + memory, {}, "expected 4k, 8k, 12k or 16k", "", ""});
     else opt.memory_words = *mem;
     if (!origin.empty()) {
       if (auto o = parse_octal(origin)) opt.origin = *o;
-      else errors.push_back("--origin " + origin + ": expected an octal address");
+      else errors.push_back(Diagnostic{"--origin " + origin, {}, "expected an octal address", "", ""});
     }
     if (!start.empty()) {
       if (auto s = parse_octal(start)) opt.start = *s;
-      else errors.push_back("--start " + start + ": expected an octal address");
+      else errors.push_back(Diagnostic{"--start " + start, {}, "expected an octal address", "", ""});
     }
     if (!errors.empty()) {
       for (const auto& e : errors) std::cerr << e << "\n";

@@ -37,12 +37,12 @@ inline bool write_bytes(const std::string& path, const void* data, std::size_t n
 }
 
 // Our object text, an SDS standard binary deck or the Digitek FORTRAN compiler's object
-// deck; errors are appended.
+// deck; errors are appended (at their file's line or card).
 inline void read_units(const std::string& path, std::vector<loader::ObjectUnit>& units,
-                       std::vector<std::string>& errors) {
+                       std::vector<Diagnostic>& errors) {
   auto bytes = read_bytes(path);
   if (!bytes) {
-    errors.push_back(path + ": cannot open");
+    errors.push_back(Diagnostic{path, {}, "cannot open", "", ""});
     return;
   }
   const std::string_view text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
@@ -53,7 +53,7 @@ inline void read_units(const std::string& path, std::vector<loader::ObjectUnit>&
     return;
   }
   if (bytes->size() % 160 != 0) {
-    errors.push_back(path + ": neither an object file (SDSREL header) nor a CBN binary card deck");
+    errors.push_back(Diagnostic{path, {}, "neither an object file (SDSREL header) nor a CBN binary card deck", "", ""});
     return;
   }
   if (loader::looks_like_digitek_deck(*bytes)) {  // the original FORTRAN compiler's object deck
@@ -67,14 +67,15 @@ inline void read_units(const std::string& path, std::vector<loader::ObjectUnit>&
     return;
   }
   auto d = loader::read_standard_binary(*bytes, path);
-  if (d.records.empty() && d.errors.empty()) d.errors.push_back(path + ": neither an object file nor a binary card deck");
+  if (d.records.empty() && d.errors.empty())
+    d.errors.push_back(Diagnostic{path, {}, "neither an object file nor a binary card deck", "", ""});
   errors.insert(errors.end(), d.errors.begin(), d.errors.end());
   for (auto& u : d.units) units.push_back(std::move(u));
 }
 
 // A library: a file, or every regular file of a directory in name order.
 inline void read_library(const std::string& path, std::vector<loader::ObjectUnit>& units,
-                         std::vector<std::string>& errors) {
+                         std::vector<Diagnostic>& errors) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     std::vector<std::string> files;

@@ -6,6 +6,8 @@
 //   d.str() == "demo.s:3:9: undefined symbol B\n\tLDA\tB\n\t   \t^\n"    (tabs kept)
 //   d.severity = "error";  d.str() == "demo.s:3:9: error: undefined symbol B\n..."
 //   Diagnostic{"", {}, "nothing to link", "", ""}.str() == "nothing to link\n"
+//   Diagnostic{"lib.rel", {12, 0}, "bad word", "", ""}.str() == "lib.rel:12: bad word\n"   (no column)
+//   Diagnostic{"s4.bo", {2, 0}, "checksum 0 should be 7", "", "", true}.str() == "s4.bo: card 2: checksum 0 should be 7\n"
 //
 // The form file:line:col is what editors understand; the line is shown with a caret
 // under the column, a tab of the line kept as a tab in front of the caret so that the
@@ -14,8 +16,10 @@
 // Known inaccuracies: none known; columns count characters (a tab is one column).
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace sds {
 
@@ -39,16 +43,36 @@ struct Diagnostic {
   std::string message;
   std::string source_line;  // the line or card as written (for the caret display)
   std::string severity;     // "error" (the compiler's), or empty (the assembler's)
+  bool card = false;        // pos.line counts the cards of a binary deck (a CBN file), pos.col its columns
 
-  // "file:line:col: [severity: ]message\n<line>\n<caret>\n"; without a line (a unit's
-  // error, the linker's) "file: message\n", without a file either "message\n".
+  // "file:line:col: [severity: ]message\n<line>\n<caret>\n" (":col" only when known);
+  // a deck's card "file: card N[ column C]: message\n"; without a line (a unit's error,
+  // the linker's) "file: message\n", without a file either "message\n".
   std::string str() const {
     std::string s;
-    if (!file.empty()) s = file + (pos.line > 0 ? ":" + std::to_string(pos.line) + ":" + std::to_string(pos.col) : "") + ": ";
+    if (card && pos.line > 0)
+      s = file + (file.empty() ? "" : ": ") + "card " + std::to_string(pos.line) +
+          (pos.col > 0 ? " column " + std::to_string(pos.col) : "") + ": ";
+    else if (!file.empty())
+      s = file + (pos.line > 0 ? ":" + std::to_string(pos.line) + (pos.col > 0 ? ":" + std::to_string(pos.col) : "") : "") + ": ";
     s += (severity.empty() ? "" : severity + ": ") + message + "\n";
     if (!source_line.empty()) s += source_line + "\n" + caret_under(source_line, pos.col) + "\n";
     return s;
   }
+  // The message alone, with its location: str() without the caret display's lines.
+  std::string headline() const {
+    const std::string s = Diagnostic{file, pos, message, "", severity, card}.str();
+    return s.substr(0, s.size() - 1);
+  }
 };
+
+// Diagnostics one after another (each str()), as a command prints them on stderr.
+inline std::string format(const std::vector<Diagnostic>& ds) {
+  std::string s;
+  for (const Diagnostic& d : ds) s += d.str();
+  return s;
+}
+
+inline std::ostream& operator<<(std::ostream& o, const Diagnostic& d) { return o << d.headline(); }
 
 }  // namespace sds

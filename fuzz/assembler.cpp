@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string object = sds::loader::write_object(*a.unit);
   const sds::loader::ObjectReadResult back = sds::loader::read_objects(object, "fuzz.o");
   sds::fuzz::require(back.errors.empty() && back.units.size() == 1, "the assembler wrote an object it cannot read",
-                     back.errors.empty() ? object : back.errors.front());
+                     back.errors.empty() ? object : back.errors.front().str());
   // Linked alone into the largest memory: an external nobody defines, or relocatable
   // words that do not fit above the unit's own absolute ones, are the link's to refuse.
   sds::loader::LinkOptions opt;

@@ -12,6 +12,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)sds::loader::card_text(card);
   }
   const sds::loader::DeckReadResult d = sds::loader::read_standard_binary(bytes, "fuzz.cbn");
+  // Every error is located: the file, and a card of the deck when it names one.
+  for (const auto& e : d.errors)
+    sds::fuzz::require(e.file == "fuzz.cbn" && (!e.card || (e.pos.line >= 1 && static_cast<std::size_t>(e.pos.line) <=
+                                                                                  size / 160)),
+                       "a deck error without its file or with a card the deck does not have", e.str());
   for (const auto& u : d.units) (void)sds::loader::write_standard_binary(u);
   return 0;
 }

@@ -8,6 +8,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto bytes = sds::fuzz::bytes(data, size);
   (void)sds::loader::looks_like_digitek_deck(bytes);
   const sds::loader::DigitekReadResult r = sds::loader::read_digitek_deck(bytes, "fuzz.cbn");
+  for (const auto& e : r.errors)
+    sds::fuzz::require(e.file == "fuzz.cbn" && (!e.card || (e.pos.line >= 1 && static_cast<std::size_t>(e.pos.line) <=
+                                                                                  size / 160)),
+                       "a deck error without its file or with a card the deck does not have", e.str());
   for (const auto& u : r.units) {
     (void)sds::loader::digitek_to_object(u);
     (void)sds::loader::format_digitek_unit(u);

@@ -112,16 +112,19 @@ std::pair<Word, Word> digitek_pack_name(const std::string& name) {
 
 bool looks_like_digitek_deck(const std::vector<std::uint8_t>& bytes) {
   auto cbn = read_cbn(bytes);
-  return cbn.error.empty() && !cbn.cards.empty() && digitek_card(card_words(cbn.cards.front()));
+  return cbn.ok() && !cbn.cards.empty() && digitek_card(card_words(cbn.cards.front()));
 }
 
 DigitekReadResult read_digitek_deck(const std::vector<std::uint8_t>& bytes, const std::string& filename) {
   DigitekReadResult r;
-  auto cbn = read_cbn(bytes);
-  if (!cbn.error.empty()) {
-    r.errors.push_back(filename + ": " + cbn.error);
+  auto cbn = read_cbn(bytes, filename);
+  if (!cbn.ok()) {
+    r.errors = std::move(cbn.errors);
     return r;
   }
+  auto at_card = [&](std::size_t card, const std::string& m) {
+    r.errors.push_back(Diagnostic{filename, {static_cast<int>(card), 0}, m, "", "", true});
+  };
   std::size_t c = 0;
   while (c < cbn.cards.size()) {
     // One unit: its cards are numbered 0, 1, 2 ... in word 0.
@@ -130,26 +133,26 @@ DigitekReadResult read_digitek_deck(const std::vector<std::uint8_t>& bytes, cons
     for (; c < cbn.cards.size(); ++c) {
       CardWords w = card_words(cbn.cards[c]);
       if (!digitek_card(w)) {
-        r.errors.push_back(filename + ": card " + std::to_string(c + 1) + ": not a FORTRAN object card (word 0 " +
-                           octal(w[0]) + ")");
+        at_card(c + 1, "not a FORTRAN object card (word 0 " + octal(w[0]) + ")");
         return r;
       }
       if ((w[0] & 07777) != cards.size()) break;
       cards.push_back(w);
     }
     if (cards.empty()) {
-      r.errors.push_back(filename + ": card " + std::to_string(c + 1) + ": numbered " +
-                         std::to_string(cbn.cards[c][0]) + " where a unit's first card (0) belongs");
+      at_card(c + 1, "numbered " + std::to_string(cbn.cards[c][0]) + " where a unit's first card (0) belongs");
       return r;
     }
     std::vector<Word> s;
     for (const CardWords& w : cards) s.insert(s.end(), w.begin() + 1, w.begin() + 1 + kItemsPerCard);
     DigitekUnit u;
     u.source = filename + " card " + std::to_string(first + 1);
+    u.file = filename;
+    u.card = static_cast<int>(first + 1);
     std::size_t i = 0;
     auto fail = [&](const std::string& m) {
       const std::size_t card = first + 1 + std::min(i, s.size() - 1) / kItemsPerCard;
-      r.errors.push_back(filename + ": card " + std::to_string(card) + ": " + m);
+      at_card(card, m);
     };
     auto next = [&]() -> std::optional<Word> {
       if (i >= s.size()) return std::nullopt;
@@ -202,8 +205,8 @@ DigitekReadResult read_digitek_deck(const std::vector<std::uint8_t>& bytes, cons
     for (std::size_t k = 0; k < cards.size(); ++k) {
       const int last = k + 1 == cards.size() ? static_cast<int>(used_last) : kItemsPerCard;
       if (end_around_sum(cards[k], last) != cards[k][35])
-        r.errors.push_back(filename + ": card " + std::to_string(first + k + 1) + ": checksum " + octal(cards[k][35]) +
-                           ", the words sum to " + octal(end_around_sum(cards[k], last)));
+        at_card(first + k + 1,
+                "checksum " + octal(cards[k][35]) + ", the words sum to " + octal(end_around_sum(cards[k], last)));
     }
     u.sequence = sequence_of(cards.front());
     r.units.push_back(std::move(u));
@@ -254,7 +257,8 @@ DigitekObject digitek_to_object(const DigitekUnit& u) {
   ob.name = u.name;
   ob.source = u.source;
   auto fail = [&](std::size_t item, const std::string& m) {
-    o.errors.push_back(u.source + ": unit " + u.name + ": item " + std::to_string(item) + ": " + m);
+    o.errors.push_back(Diagnostic{u.file.empty() ? u.source : u.file, {u.card, 0},
+                                  "unit " + u.name + ": item " + std::to_string(item) + ": " + m, "", "", u.card > 0});
   };
   // Pass 1: where each item's word goes, internal labels.
   std::map<Word, Word> label_at;

@@ -87,11 +87,14 @@ struct DigitekUnit {
   std::vector<Word> tail;           // words 1-34 of the last card after the stream (punch buffer)
   int sequence = 0;                 // columns 73-80 of its first card (0: after the previous unit)
   std::string source;               // "file card N", for messages
+  std::string file;                 // the deck it was read from, and its first card there
+  int card = 0;
 };
 
 struct DigitekReadResult {
   std::vector<DigitekUnit> units;
-  std::vector<std::string> errors;  // "file: card N: message"
+  std::vector<Diagnostic> errors;  // at their card: "file: card N: message"
+  bool ok() const { return errors.empty(); }
 };
 // Whether the CBN deck's first card is a Digitek compiler object card.
 bool looks_like_digitek_deck(const std::vector<std::uint8_t>& bytes);
@@ -108,7 +111,8 @@ std::vector<std::uint8_t> punch_digitek_deck(const std::vector<DigitekUnit>& uni
 struct DigitekObject {
   ObjectUnit unit;
   std::vector<std::pair<int, Word>> labels;  // statement label -> origin-relative address
-  std::vector<std::string> errors;
+  std::vector<Diagnostic> errors;             // at the unit's first card: "file: card N: unit U: item I: ..."
+  bool ok() const { return errors.empty(); }
 };
 DigitekObject digitek_to_object(const DigitekUnit& u);
 

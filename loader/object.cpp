@@ -80,7 +80,7 @@ ObjectReadResult read_objects(std::string_view text, const std::string& filename
   int lineno = 0;
   bool header = false;
   auto fail = [&](const std::string& m) {
-    res.errors.push_back(filename + ":" + std::to_string(lineno) + ": " + m);
+    res.errors.push_back(Diagnostic{filename, {lineno, 0}, m, "", ""});
   };
   std::size_t pos = 0;
   while (pos < text.size()) {

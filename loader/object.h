@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "emulator/diagnostic.h"
 #include "emulator/word.h"
 
 namespace sds::loader {
@@ -78,7 +79,8 @@ std::string write_object(const ObjectUnit& u);
 // Several units may follow each other in one text (a library file).
 struct ObjectReadResult {
   std::vector<ObjectUnit> units;
-  std::vector<std::string> errors;  // "file:line: message"
+  std::vector<Diagnostic> errors;  // at the file's line: "file:line: message"
+  bool ok() const { return errors.empty(); }
 };
 ObjectReadResult read_objects(std::string_view text, const std::string& filename);
 // Whether `text` starts like an object file of ours.

@@ -9,10 +9,11 @@
 
 namespace sds::loader {
 
-CbnReadResult read_cbn(const std::vector<std::uint8_t>& bytes) {
+CbnReadResult read_cbn(const std::vector<std::uint8_t>& bytes, const std::string& filename) {
   CbnReadResult r;
   if (bytes.size() % 160 != 0) {
-    r.error = "size " + std::to_string(bytes.size()) + " is not a whole number of 160-byte cards";
+    r.errors.push_back(
+        Diagnostic{filename, {}, "size " + std::to_string(bytes.size()) + " is not a whole number of 160-byte cards", "", ""});
     return r;
   }
   for (std::size_t i = 0; i < bytes.size(); i += 160) {
@@ -20,7 +21,9 @@ CbnReadResult read_cbn(const std::vector<std::uint8_t>& bytes) {
     for (std::size_t k = 0; k < 160; ++k) {
       const std::uint8_t b = bytes[i + k];
       if (std::popcount(static_cast<unsigned>(b & 0177)) % 2 == 0) {
-        r.error = "card " + std::to_string(i / 160 + 1) + " byte " + std::to_string(k) + " has even parity";
+        // Two bytes a column (the card's 12 rows in 6 + 6 bits).
+        r.errors.push_back(Diagnostic{filename, {static_cast<int>(i / 160 + 1), static_cast<int>(k / 2 + 1)},
+                                      "byte " + std::to_string(k) + " has even parity", "", "", true});
         r.cards.clear();
         return r;
       }
@@ -104,9 +107,9 @@ bool standard_binary(const CardWords& w) {
 
 DeckReadResult read_standard_binary(const std::vector<std::uint8_t>& bytes, const std::string& filename) {
   DeckReadResult r;
-  auto cbn = read_cbn(bytes);
-  if (!cbn.error.empty()) {
-    r.errors.push_back(filename + ": " + cbn.error);
+  auto cbn = read_cbn(bytes, filename);
+  if (!cbn.ok()) {
+    r.errors = std::move(cbn.errors);
     return r;
   }
   ObjectUnit unit;
@@ -114,7 +117,7 @@ DeckReadResult read_standard_binary(const std::vector<std::uint8_t>& bytes, cons
   std::vector<std::pair<std::string, Word>> chains;  // REF name, relative address of the last use
   std::string catalog_name;
   auto fail = [&](int card, const std::string& m) {
-    r.errors.push_back(filename + ": card " + std::to_string(card) + ": " + m);
+    r.errors.push_back(Diagnostic{filename, {card, 0}, m, "", "", true});
   };
   int card_no = 0;
   for (const Card& c : cbn.cards) {
@@ -236,7 +239,7 @@ std::vector<std::uint8_t> record_card(int type, const std::vector<Word>& body) {
 
 StandardBinaryWrite write_standard_binary(const ObjectUnit& u) {
   StandardBinaryWrite r;
-  auto fail = [&](const std::string& m) { r.errors.push_back((u.name.empty() ? u.source : u.name) + ": " + m); };
+  auto fail = [&](const std::string& m) { r.errors.push_back(Diagnostic{u.name.empty() ? u.source : u.name, {}, m, "", ""}); };
   auto put = [&](const std::vector<std::uint8_t>& card) { r.bytes.insert(r.bytes.end(), card.begin(), card.end()); };
   if (u.common) fail("COMMON " + std::to_string(u.common) + ": SDS standard binary has no COMMON block");
   // Entries of a DEF/REF record: name (2 words), value (2 DEF / 1 REF in bits 0-1).

@@ -37,9 +37,10 @@ using CardWords = std::array<Word, 40>;
 
 struct CbnReadResult {
   std::vector<Card> cards;
-  std::string error;  // size not a multiple of 160, or a byte with even parity
+  std::vector<Diagnostic> errors;  // size not a multiple of 160, or a byte with even parity (its card and column)
+  bool ok() const { return errors.empty(); }
 };
-CbnReadResult read_cbn(const std::vector<std::uint8_t>& bytes);
+CbnReadResult read_cbn(const std::vector<std::uint8_t>& bytes, const std::string& filename = "");
 CardWords card_words(const Card& c);
 std::vector<std::uint8_t> card_bytes(const CardWords& w);  // with card mark and parity
 // The 80 columns as Hollerith text (IBM 026 code), '?' for other punch combinations.
@@ -60,7 +61,8 @@ struct DeckReadResult {
   std::vector<std::string> catalog;   // catalog / text cards, one line each
   int other_cards = 0;                // bootstrap cards and the like
   std::string end_marker;             // a closing DEF-only record (the library's 777SYS)
-  std::vector<std::string> errors;    // "file: card N: message"
+  std::vector<Diagnostic> errors;     // at their card: "file: card N: message"
+  bool ok() const { return errors.empty(); }
 };
 DeckReadResult read_standard_binary(const std::vector<std::uint8_t>& bytes, const std::string& filename);
 
@@ -71,7 +73,7 @@ DeckReadResult read_standard_binary(const std::vector<std::uint8_t>& bytes, cons
 // reference or COMMON block, an external with an offset or at relative location 0.
 struct StandardBinaryWrite {
   std::vector<std::uint8_t> bytes;  // CBN cards
-  std::vector<std::string> errors;
+  std::vector<Diagnostic> errors;   // the unit's (file: the unit's name): "NAME: message"
   bool ok() const { return errors.empty(); }
 };
 StandardBinaryWrite write_standard_binary(const ObjectUnit& u);

@@ -139,7 +139,7 @@ Comparison compare_with_digitek(const std::filesystem::path& decks, const std::s
   }
   const auto their_deck = loader::read_digitek_deck(theirs.deck, "the original's deck");
   if (!their_deck.errors.empty()) {
-    r.error = their_deck.errors.front();
+    r.error = their_deck.errors.front().headline();
     return r;
   }
   const auto ours = fortran::compile(source, name);

@@ -56,7 +56,7 @@ Batch compare_generated(const fs::path& decks, std::uint64_t seed, int count) {
     auto where = [&](int i) { return "seed " + std::to_string(seed) + " program " + std::to_string(i) + ":\n"; };
     if (!theirs.ok || !their_deck.errors.empty()) {
       b.failures.push_back(where(from) + "the original compiler's run failed: " + theirs.error +
-                           (their_deck.errors.empty() ? "" : their_deck.errors[0]));
+                           (their_deck.errors.empty() ? "" : their_deck.errors[0].str()));
       continue;
     }
     std::size_t u = 0;

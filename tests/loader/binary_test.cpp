@@ -35,7 +35,7 @@ TEST_F(Decks, LibraryEveryRecordParsesWithItsChecksum) {
   const auto bytes = read_file(shared("sds-software/decks/fortran/flib_corrected"));
   ASSERT_EQ(bytes.size(), 323u * 160u);
   auto cbn = read_cbn(bytes);
-  ASSERT_TRUE(cbn.error.empty()) << cbn.error;
+  ASSERT_TRUE(cbn.ok()) << format(cbn.errors);
   int sb = 0, text = 0;
   for (const Card& c : cbn.cards) {
     const CardWords w = card_words(c);
@@ -120,9 +120,53 @@ TEST_F(Decks, CardBytesRoundTrip) {
   }
   auto bad = bytes;
   bad[5] ^= 1;
-  EXPECT_NE(read_cbn(bad).error.find("card 1 byte 5 has even parity"), std::string::npos);
+  EXPECT_NE(read_cbn(bad).errors.at(0).str().find("card 1 column 3: byte 5 has even parity"), std::string::npos);
   bad.pop_back();
-  EXPECT_NE(read_cbn(bad).error.find("not a whole number of 160-byte cards"), std::string::npos);
+  EXPECT_NE(read_cbn(bad).errors.at(0).str().find("not a whole number of 160-byte cards"), std::string::npos);
+}
+
+// Each error of a deck at its place: the file, the card (and the column for a punch).
+TEST_F(Decks, ErrorsNameTheFileAndTheCard) {
+  const auto bytes = read_file(shared("sds-software/decks/fortran/frun.bo"));
+  // A byte with even parity: card 2, its column 4 (bytes 6 and 7).
+  auto bad = bytes;
+  bad[160 + 7] ^= 1;
+  auto d = read_standard_binary(bad, "frun.bo");
+  ASSERT_EQ(d.errors.size(), 1u);
+  EXPECT_EQ(d.errors[0].file, "frun.bo");
+  EXPECT_TRUE(d.errors[0].card);
+  EXPECT_EQ(d.errors[0].pos.line, 2);
+  EXPECT_EQ(d.errors[0].pos.col, 4);
+  EXPECT_EQ(d.errors[0].str(), "frun.bo: card 2 column 4: byte 7 has even parity\n");
+  EXPECT_FALSE(d.ok());
+  // A truncated deck: not a whole card; the file, no card.
+  std::vector<std::uint8_t> cut(bytes.begin(), bytes.end() - 40);
+  d = read_standard_binary(cut, "cut.bo");
+  ASSERT_EQ(d.errors.size(), 1u);
+  EXPECT_EQ(d.errors[0].file, "cut.bo");
+  EXPECT_EQ(d.errors[0].pos.line, 0);
+  EXPECT_EQ(d.errors[0].headline(), "cut.bo: size " + std::to_string(cut.size()) +
+                                        " is not a whole number of 160-byte cards");
+  // A record of a type the loader does not take (POP definitions, type 2), its checksum
+  // made good: at its card.
+  auto cbn = read_cbn(bytes);
+  std::size_t at = 0;
+  for (; at < cbn.cards.size(); ++at)
+    if (standard_binary(card_words(cbn.cards[at])) && (card_words(cbn.cards[at])[0] >> 21) == 0) break;
+  ASSERT_LT(at, cbn.cards.size());
+  CardWords w = card_words(cbn.cards[at]);
+  const int n = static_cast<int>((w[0] >> 15) & 077);
+  w[0] = (w[0] & 017777777) | (Word{2} << 21);
+  w[0] = (w[0] & ~Word{07777}) | record_checksum(w, n);
+  ASSERT_TRUE(standard_binary(w));
+  auto pop = bytes;
+  const auto card = card_bytes(w);
+  std::copy(card.begin(), card.end(), pop.begin() + static_cast<std::ptrdiff_t>(at * 160));
+  d = read_standard_binary(pop, "pop.bo");
+  ASSERT_FALSE(d.errors.empty());
+  EXPECT_EQ(d.errors[0].pos.line, static_cast<int>(at + 1));
+  EXPECT_EQ(d.errors[0].str(),
+            "pop.bo: card " + std::to_string(at + 1) + ": POP definition records are not supported\n");
 }
 
 TEST_F(Decks, LinkingPullsLibraryDecksAndResolvesTheirRefChains) {
@@ -198,13 +242,14 @@ TEST(StandardBinary, WhatTheFormatCannotCarryIsAnError) {
   ASSERT_TRUE(common.ok());
   auto r = write_standard_binary(*common.unit);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.errors[0].find("refers to COMMON"), std::string::npos) << r.errors[0];
+  EXPECT_NE(r.errors[0].str().find("refers to COMMON"), std::string::npos) << r.errors[0];
+  EXPECT_EQ(r.errors[0].file, "C");  // the unit
   EXPECT_TRUE(r.bytes.empty());
   auto offset = assemble(" IDENT O\n REF F\n NOP\n BRM F+2\n END\n", "o.s");
   ASSERT_TRUE(offset.ok());
   r = write_standard_binary(*offset.unit);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.errors[0].find("has an offset"), std::string::npos) << r.errors[0];
+  EXPECT_NE(r.errors[0].str().find("has an offset"), std::string::npos) << r.errors[0];
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <regex>
 #include <sstream>
 
+#include "emulator/text.h"
 #include "loader/digitek_deck.h"
 #include "loader/linker.h"
 #include "loader/sds_binary.h"
@@ -34,10 +35,7 @@ std::string text_of(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
-  std::string t;
-  for (char c : ss.str())
-    if (c != '\r') t += c;
-  return t;
+  return text::without_cr(ss.str());
 }
 
 // The 1966 loader's map in a golden typeout: unit -> (origin, last, base, labels).
@@ -164,7 +162,10 @@ TEST_F(DigitekDeck, BadDecksSayWhereAndWhy) {
   std::vector<std::uint8_t> two(bytes.begin(), bytes.begin() + 2 * 160);
   auto r = read_digitek_deck(two, "cut.bo");
   ASSERT_FALSE(r.errors.empty());
-  EXPECT_NE(r.errors[0].find("cut.bo: card 2: the deck ends inside the code"), std::string::npos) << r.errors[0];
+  EXPECT_EQ(r.errors[0].str(), "cut.bo: card 2: the deck ends inside the code\n");
+  EXPECT_EQ(r.errors[0].file, "cut.bo");
+  EXPECT_TRUE(r.errors[0].card);
+  EXPECT_EQ(r.errors[0].pos.line, 2);
   // a damaged word: the checksum says so
   auto c = read_cbn(bytes).cards;
   CardWords w = card_words(c[1]);
@@ -173,7 +174,19 @@ TEST_F(DigitekDeck, BadDecksSayWhereAndWhy) {
   std::copy(b.begin(), b.end(), bytes.begin() + 160);
   r = read_digitek_deck(bytes, "bad.bo");
   ASSERT_FALSE(r.errors.empty());
-  EXPECT_NE(r.errors[0].find("bad.bo: card 2: checksum"), std::string::npos) << r.errors[0];
+  EXPECT_NE(r.errors[0].str().find("bad.bo: card 2: checksum"), std::string::npos) << r.errors[0];
+  EXPECT_EQ(r.errors[0].pos.line, 2);
+  EXPECT_FALSE(r.ok());
+  // a card of another kind in the deck (a standard binary card, word 0 not a Digitek
+  // card's): at that card
+  auto other = read_file(shared("sds-software/decks/fortran/frun.bo"));
+  std::vector<std::uint8_t> mixed = bytes;
+  mixed.resize(2 * 160);
+  std::copy(other.begin(), other.begin() + 160, mixed.begin() + 160);
+  r = read_digitek_deck(mixed, "mixed.bo");
+  ASSERT_FALSE(r.errors.empty());
+  EXPECT_EQ(r.errors[0].pos.line, 2);
+  EXPECT_NE(r.errors[0].str().find("mixed.bo: card 2: not a FORTRAN object card"), std::string::npos) << r.errors[0];
 }
 
 }  // namespace sds::loader

@@ -228,7 +228,13 @@ TEST(ObjectFormat, MalformedObjectsGiveLocatedErrors) {
   for (const Case& c : cases) {
     auto r = read_objects(c.text, "full.rel");
     ASSERT_FALSE(r.errors.empty()) << c.text;
-    EXPECT_NE(r.errors.front().find(c.message), std::string::npos) << r.errors.front();
+    EXPECT_NE(r.errors.front().str().find(c.message), std::string::npos) << r.errors.front();
+    EXPECT_EQ(r.errors.front().file, "full.rel");
+    // The line as the message says it ("full.rel:3: ...").
+    const std::string m = c.message;
+    if (m.rfind("full.rel:", 0) == 0) {
+      EXPECT_EQ(r.errors.front().pos.line, std::stoi(m.substr(9))) << m;
+    }
   }
 }
 

@@ -358,7 +358,7 @@ TEST(Deck, BootsThroughTheCardFill) {
   auto p = punch_deck(r.image);
   ASSERT_TRUE(p.error.empty()) << p.error;
   auto cbn = read_cbn(p.bytes);
-  ASSERT_TRUE(cbn.error.empty()) << cbn.error;
+  ASSERT_TRUE(cbn.ok()) << format(cbn.errors);
   std::vector<CardWords> cards;
   for (const Card& c : cbn.cards) cards.push_back(card_words(c));
   const Word n = r.first_free - 01000;
