@@ -304,6 +304,7 @@ bool Console::execute(const std::string& raw) {
     error = cmd_shell(trim(line.substr(start + 1)));
   } else {
     words = split_words(line);
+    if (words.empty()) return true;  // only white space (form feeds, vertical tabs): a blank line
     const auto end_of_verb = line.find_first_of(" \t", start);
     args_ = end_of_verb == std::string::npos ? std::string() : trim(line.substr(end_of_verb));
     // echo prints the rest of the line as SIMH does: leading blanks dropped, trailing kept.

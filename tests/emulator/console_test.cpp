@@ -113,3 +113,12 @@ TEST(Snapshot, RestoresWhatWasSaved) {
   EXPECT_EQ(c.regs().a, 0u);
   EXPECT_EQ(c.memory().read(0100), 0u);
 }
+
+// A line of form feeds or vertical tabs is blank, as in SIMH (found by fuzz_console: it
+// reached the command lookup with no words).
+TEST_F(ConsoleFixture, ALineOfOtherWhiteSpaceIsBlank) {
+  EXPECT_TRUE(con.execute("\f\f\f"));
+  EXPECT_TRUE(con.execute(" \v\t\f "));
+  EXPECT_EQ(run("\f\nd 100 5\nex 100\n"), "100:\t00000005\n");
+  EXPECT_EQ(err.str(), "");
+}
