@@ -83,9 +83,11 @@ struct Stmt {
   std::vector<std::pair<std::string, SourcePos>> names;
   std::vector<std::vector<ExprPtr>> groups;
   // FORMAT: the text from '(' to the matching ')', blanks kept (a continued card's up to
-  // column 72), and the number of cards it took
+  // column 72); the characters from the '(' to the ')' that closes it, and the cards up to
+  // that ')' (parser.cpp format_close)
   std::string format_text;
   int format_cards = 1;
+  std::size_t format_span = 0;
   // I/O
   IoKind io = IoKind::Read;
   int format_label = 0;

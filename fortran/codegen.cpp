@@ -455,7 +455,8 @@ void Gen::leftover_codes() {
 // (that statement's own names counted); later statements add nothing. The routine takes
 // the names of plain-name items up to the first item that is not one (a constant, an
 // operator first, or a name followed by something other than a comma, which it takes and
-// stops), each name once.
+// stops). A name it has already taken ends the list too, untaken: CALL S(B,B,C) gets
+// one slot, CALL S(B,C,C,D) two.
 namespace {
 const Expr* leading(const Expr& e) {
   if (e.paren) return nullptr;
@@ -470,7 +471,8 @@ int listed_names(const std::vector<const Expr*>& items) {
   for (const Expr* e : items) {
     const Expr* first = leading(*e);
     if (!first) break;
-    if (std::find(names.begin(), names.end(), first->name) == names.end()) names.push_back(first->name);
+    if (std::find(names.begin(), names.end(), first->name) != names.end()) break;
+    names.push_back(first->name);
     if (first != e || e->has_args) break;
   }
   return static_cast<int>(names.size());
@@ -1106,9 +1108,10 @@ void Gen::format(const Stmt& st) {
   // BRU over; the text, 4 characters a word; over. The original's text area is one
   // character longer than the text, and 7 more for every card continued, rounded up to
   // words; blanks fill the rest (observed: 10 characters take 3 words, 16 take 5, 73 on
-  // two cards 21, 68 on two cards 19).
+  // two cards 21, 68 on two cards 19). The text it counts ends at the ')' that closes the
+  // first '(', on the card that holds it (parser.cpp format_close).
   const std::string& text = st.format_text;
-  const std::size_t length = text.size() + 1 + 7 * static_cast<std::size_t>(st.format_cards - 1);
+  const std::size_t length = st.format_span + 1 + 7 * static_cast<std::size_t>(st.format_cards - 1);
   const std::size_t words = (length + 3) / 4;
   Line l;
   l.kind = Line::Kind::Words;

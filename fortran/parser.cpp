@@ -399,6 +399,28 @@ Stmt StmtParser::parse() {
   fail(out.pos, "SYNTAX: not a FORTRAN II statement");
 }
 
+// The ')' that closes the FORMAT's '(' at `open`, counting parentheses outside nH fields
+// (without one, the last ')'). The original sizes the FORMAT's text area from it but stores
+// the characters up to the last ')': a card that breaks an nH field at column 72 counts
+// that column's blank, so 6HL, / C(L)) is 6HL, C(L, the closing ')' and one ')' more,
+// kept where the area has room for it.
+std::size_t format_close(const std::string& text, std::size_t open) {
+  int depth = 0;
+  for (std::size_t k = open; k < text.size(); ++k) {
+    const char c = text[k];
+    if (c == '(') ++depth;
+    if (c == ')' && --depth == 0) return k;
+    const char before = k > open ? text[k - 1] : '(';
+    if (std::isdigit(static_cast<unsigned char>(c)) && !std::isalnum(static_cast<unsigned char>(before)) && before != '.') {
+      std::size_t j = k, n = 0;
+      while (j < text.size() && std::isdigit(static_cast<unsigned char>(text[j]))) n = std::min<std::size_t>(n * 10 + static_cast<std::size_t>(text[j++] - '0'), text.size());
+      if (j < text.size() && text[j] == 'H') k = std::min(j + n, text.size() - 1);
+      else k = j - 1;
+    }
+  }
+  return text.rfind(')');
+}
+
 // n FORMAT (specifications)
 void StmtParser::format_stmt(Stmt& out, const Form&) {
   out.kind = Stmt::Kind::Format;
@@ -418,12 +440,14 @@ void StmtParser::format_stmt(Stmt& out, const Form&) {
   std::size_t open = text.find('(', i);
   std::size_t close = text.rfind(')');
   out.format_text = text.substr(open, close - open + 1);
+  const std::size_t closing = format_close(text, open);
+  out.format_span = closing - open + 1;
+  out.format_cards = static_cast<int>(std::min<std::size_t>(closing / 66, st_.cards.size() - 1)) + 1;
   // The FORMAT's text goes into the object as SDS characters: one with no SDS code
   // (a lower-case letter, '~', '{') is the user's mistake on this card.
   for (std::size_t k = open; k <= close; ++k)
     if (text[k] != ' ' && text[k] != '(' && text[k] != ')' && !loader::to_sds(text[k]))
       fail(where[k], std::string("character '") + text[k] + "' has no SDS code (the 920 cannot print it)");
-  out.format_cards = static_cast<int>(st_.cards.size());
   if (out.label == 0) fail(out.pos, "FORMAT statement without a statement number");
 }
 

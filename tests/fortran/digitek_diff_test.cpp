@@ -182,3 +182,31 @@ TEST(DigitekIdentical, EveryProgramOfTheCorpus) {
               programs, same, units);
   EXPECT_GE(programs, 55);
 }
+
+// Cases the generator found, reduced: the slot area of a first CALL whose argument list
+// repeats a name (the original stops taking names at the repeat), and the text area of a
+// FORMAT whose nH field a card breaks at column 72, the blank there counted, so that the
+// statement's last ')' is not the one that closes it (the area is sized to that one).
+TEST(DigitekIdentical, RepeatedCallArgumentsAndBrokenHollerithFields) {
+  NEED_DECKS();
+  const char* units[] = {
+      "      CALL S(B,B,C)\n      STOP\n      END\n",
+      "      CALL S(B,C,C,D)\n      STOP\n      END\n",
+      "      CALL S(B,C,B)\n      STOP\n      END\n",
+      "      CALL S(B,B,C5M-T8I**2.5)\n      STOP\n      END\n",
+      "      CALL S(E,F,E+1.)\n      STOP\n      END\n",
+      "      SUBROUTINE F1(Q)\n      RETURN\n"
+      "   10 FORMAT(I2,22HPD1 GREATER THAN PDMAX,0PF10.4,E15.7,2(I4,F9.3),6HL,\n     1C(L))\n      END\n",
+      "      SUBROUTINE F2(Q)\n      RETURN\n"
+      "   10 FORMAT(I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,5HXX,\n     1(C),I2)\n      END\n",
+      "      SUBROUTINE F3(Q)\n      RETURN\n   10 FORMAT(2HX),I2)\n     1\n      END\n",
+      "      SUBROUTINE F4(Q)\n      RETURN\n"
+      "   10 FORMAT(I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,I2,5HXX(\n     1C,I2)\n      END\n",
+  };
+  std::string deck;
+  for (const char* u : units) deck += u;
+  const auto c = compare_with_digitek(decks.dir, deck, "reduced.f");
+  ASSERT_TRUE(c.ok) << c.error;
+  ASSERT_EQ(c.units.size(), std::size(units));
+  for (const auto& u : c.units) EXPECT_TRUE(u.same()) << c.report();
+}

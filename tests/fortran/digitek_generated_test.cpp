@@ -130,9 +130,6 @@ TEST(DigitekGenerated, FixedSeed) {
 // And a new seed each day, printed (SDS920_GENERATOR_SEED=n reruns it as FixedSeed): the
 // UTC day number, so that every run of one day (the Release and the sanitizer pass, CI,
 // a rerun) compiles the same programs and a failure is reproduced by the next run.
-// Known difference (about 1 unit in 2,000): a function or CALL argument holding `**`
-// gets one 2-word temporary more than in the original (seed 30 program 49, seed 202
-// program 6).
 TEST(DigitekGenerated, NewSeedEachDay) {
   NEED_DECKS();
   const std::uint64_t seed = static_cast<std::uint64_t>(std::time(nullptr)) / 86400;
