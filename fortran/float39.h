@@ -62,9 +62,10 @@
 //     significant digits; later digits only move the decimal exponent); then v * 10^p or
 //     v / 10^-p by FLM/FLD, 10^n being the FLM product of the table 10^1, 10^2, 10^4, ...,
 //     10^64 (truncated words, exact up to 10^16) over the bits of n, in increasing order.
-//     So a keyed 725.1699 is FLD(7251699.0, 10^4), truncated: 0.97 units of bit 39 below
-//     725.1699 (words 064417012 026522557), where a conversion to nearest gives one unit
-//     more (0.03 above: 064420012 026522557).
+//     So a keyed 725.1699 is FLD(7251699.0, 10^4), truncated: 0.9744 units of bit 39
+//     below 725.1699 (words 064417012 026522557), where the original compiler's constant
+//     (compiler_real: 48 bits, a tenth 4.1e-14 high per place) is one unit more, 0.0256
+//     above (064420012 026522557); fortran/runtime/README.md.
 //   F output: t = |x| * 10^d + 0.5; hi = FIX(t / 10^6); lo = FIX(t - FLOAT(hi)*10^6)
 //     (lo >= 10^6 -> lo -= 10^6, hi += 1); the digits of hi and lo (6 digits), the point
 //     inserted d digits from the right, at least one digit before it, '-' if x < 0,

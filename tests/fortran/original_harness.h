@@ -59,7 +59,7 @@ inline const char* kOriginalDriver =
     "C     DRIVER: NAMES THE LIBRARY ROUTINES SO THAT THE LOADER BRINGS THEM IN\n"
     "      X=1.5\n      Y=2.3\n      I=3\n"
     "      Z=EXP(X)\n      Z=ALOG(X)\n      Z=SQRT(X)\n      Z=SIN(X)\n      Z=COS(X)\n"
-    "      Z=ATAN(X)\n      Z=X**Y\n      Z=ABS(X)\n      CALL SUB(X,Y,I)\n      STOP\n      END\n"
+    "      Z=ATAN(X)\n      Z=X**Y\n      Z=ABS(X)\n      I=IABS(I)\n      CALL SUB(X,Y,I)\n      STOP\n      END\n"
     "      SUBROUTINE SUB(A,B,J)\n      A=B\n      RETURN\n      END\n";
 
 // The machine comes before the PopDriver that drives its CPU.

@@ -228,7 +228,8 @@ class OriginalLibrary : public Original {
     if (IsSkipped()) return;
     if (ours_in_original_.empty()) {
       std::vector<loader::ObjectUnit> units;
-      for (const char* f : {"mathsqrt.s", "mathexp.s", "mathlog.s", "mathsin.s", "mathatan.s", "mathpow.s"})
+      for (const char* f : {"mathsqrt.s", "mathexp.s", "mathlog.s", "mathsin.s", "mathatan.s", "mathpow.s", "mathabs.s",
+                            "mathiabs.s"})
         units.push_back(test::assemble_unit(f));
       ours_in_original_ = original_->link_ours(units, 010000);
     }
@@ -312,6 +313,44 @@ TEST_F(OriginalLibrary, FunctionsAreIdenticalAndAsFast) {
     std::printf("%-5s %6zu identical   median 920 time per call 1965 %5.0f  ours %5.0f cycles  ratio %.3f\n", f.name,
                 theirs.size(), t, o, o / t);
     EXPECT_NEAR(o / t, 1.0, 0.03) << f.name;
+  }
+}
+
+// ABS and IABS take a real or an integer (ABS floats an integer, IABS fixes a real toward
+// zero): 100,000 arguments each, half of each type, with 0, +-1, -2^23, +-(2^23 - 1),
+// reals beyond the integer range, fractions and negatives among them.
+TEST_F(OriginalLibrary, AbsAndIabsAreIdenticalAndAsFast) {
+  std::mt19937_64 g(19650703);
+  Gen words(19650704);
+  const std::int32_t ints[] = {0, 1, -1, -8388608, 8388607, -8388607, 2, -2};
+  const Real39 reals[] = {Real39(), Real39(1.0), Real39(-1.0), Real39(-8388608.0), Real39(8388607.5), Real39(-8388607.5),
+                          Real39(8388608.0), Real39(-8388609.0), Real39(1e9), Real39(-1e9), Real39(0.5), Real39(-0.5),
+                          Real39(-0.999), Real39(2.5), Real39(-2.5), Real39(-7.5), make(-(std::int64_t{1} << 38), 0),
+                          make(-(std::int64_t{1} << 38), 24), make(-(std::int64_t{1} << 38), 255), make(1ll << 37, -256)};
+  for (const char* f : {"ABS", "IABS"}) {
+    std::vector<double> theirs, ours;
+    auto one = [&](const PopDriver::Arg& a) {
+      compare(f, {a}, theirs, ours, a.real ? abs(a.r) : Real39(), a.real && std::string(f) == "ABS");
+    };
+    for (const std::int32_t i : ints) {
+      one(PopDriver::integer(i));
+      if (HasFatalFailure()) return;
+    }
+    for (const Real39 x : reals) {
+      one(PopDriver::real(x));
+      if (HasFatalFailure()) return;
+    }
+    for (int i = 0; i < 50000; ++i) {
+      one(PopDriver::integer(to_signed(words.word())));
+      if (HasFatalFailure()) return;
+      const Real39 x = i % 4 == 0 ? spread(g, -256, 255, true) : i % 4 == 1 ? spread(g, -4, 30, true) : words.real();
+      one(PopDriver::real(x));
+      if (HasFatalFailure()) return;
+    }
+    const double t = median(theirs), o = median(ours);
+    std::printf("%-5s %6zu identical   median 920 time per call 1965 %5.0f  ours %5.0f cycles  ratio %.3f\n", f,
+                theirs.size(), t, o, o / t);
+    EXPECT_NEAR(o / t, 1.0, 0.03) << f;
   }
 }
 
