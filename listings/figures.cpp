@@ -58,41 +58,42 @@ struct Spec {
   double x_per_inch, y_per_inch;
   const char* scale;
   const char* why_not;  // Run::None
+  render::Axis x, y;    // names, units; per_inch and zero from x_per_inch, y_per_inch, origin_y
 };
 
 // Memo App. E, "FIGURE E1" ... "FIGURE E12" (l. 1548-1753 of the OCR). The scales are the
 // captions' (E5-E10) or, where the memo gives none, what the cards give.
 const Spec kSpecs[] = {
     {"E1", "Delivery Pressure Build-up", Run::Start, {7, 3, 9, 10, 8}, 1, "plotter", 0, 0, 0.1, 200,
-     "x .1 s/in (X), y 200 psi/in (PD); TIMEPLOT, scale cards CS(3) = 200, CS(7) = .1", nullptr},
+     "x .1 s/in (X), y 200 psi/in (PD); TIMEPLOT, scale cards CS(3) = 200, CS(7) = .1", nullptr, {"time X", "s"}, {"diesel pressure P_d", "psi"}},
     // E2, E4: W_del, W_mean (1898-1899, "3/") and the RPM (235) are not in C(1)..C(11),
     // the only variables the D-A block (380-403) can put on a channel, so the memo's
     // author plotted them from the typeouts; so do we, from the emulated typewriter's.
     {"E2", "Exhaust Receiver Mass Flow Rates", Run::Typed, {7, 3, 3, 2, 8}, 2, "typewriter", 0, 0, 1, 0,
-     "x engine cycle, y lb/s: W_del and W_mean as typed in the \"3/\" line (FORMAT 551)", nullptr},
+     "x engine cycle, y lb/s: W_del and W_mean as typed in the \"3/\" line (FORMAT 551)", nullptr, {"engine cycle", ""}, {"mass flow rates W_del, W_mean", "lb/s"}},
     {"E3", "Piston Displacement During Starting (no caption in the OCR; this project's choice)", Run::StartStroke,
      {7, 8, 9, 10, 8}, 1, "plotter", 0, 0, 0.1, 0.5,
-     "x .1 s/in (X), y .5 in/in (Y(1)); TIMEPLOT, scale cards CS(7) = .1, CS(8) = .5", nullptr},
+     "x .1 s/in (X), y .5 in/in (Y(1)); TIMEPLOT, scale cards CS(7) = .1, CS(8) = .5", nullptr, {"time X", "s"}, {"stroke Y(1)", "in"}},
     {"E4", "Engine Speed", Run::Typed, {7, 3, 3, 2, 8}, 2, "typewriter", 0, 0, 1, 0,
-     "x engine cycle, y RPM as typed at every ODP (statement 235, FORMAT 570)", nullptr},
+     "x engine cycle, y RPM as typed at every ODP (statement 235, FORMAT 570)", nullptr, {"engine cycle", ""}, {"engine speed", "RPM"}},
     {"E5", "Phase Plane Plot of Engine Starting (Scale: 400 in./sec. per inch)", Run::Start, {7, 3, 9, 10, 8}, 1,
-     "oscilloscope", 4, 5, 1, 400, "x 1 in/in (Y(1), channel 6), y 400 in/s per in (Y(2), channel 4)", nullptr},
+     "oscilloscope", 4, 5, 1, 400, "x 1 in/in (Y(1), channel 6), y 400 in/s per in (Y(2), channel 4)", nullptr, {"stroke Y(1)", "in"}, {"piston velocity Y(2)", "in/s"}},
     {"E6", "Phase Plane Plot Limit Cycle (Scale: 400 in./sec. per inch)", Run::Steady, {7, 3, 9, 10, 8}, 1,
-     "oscilloscope", 4, 5, 1, 400, "x 1 in/in (Y(1), channel 6), y 400 in/s per in (Y(2), channel 4)", nullptr},
+     "oscilloscope", 4, 5, 1, 400, "x 1 in/in (Y(1), channel 6), y 400 in/s per in (Y(2), channel 4)", nullptr, {"stroke Y(1)", "in"}, {"piston velocity Y(2)", "in/s"}},
     {"E7", "Diesel Pressure (P_d) vs. Stroke (Scale: 200 p.s.i. per inch)", Run::Steady, {7, 3, 3, 2, 8}, 1,
-     "oscilloscope", 4, 0, 1, 200, "x 1 in/in (Y(1), channel 6), y 200 psi/in (PD, channel 4)", nullptr},
+     "oscilloscope", 4, 0, 1, 200, "x 1 in/in (Y(1), channel 6), y 200 psi/in (PD, channel 4)", nullptr, {"stroke Y(1)", "in"}, {"diesel pressure P_d", "psi"}},
     {"E8", "Compressor Pressure (P_c) vs. Stroke (Scale: 20 p.s.i. per inch)", Run::Steady, {7, 3, 3, 2, 8}, 1,
-     "oscilloscope", 5, 0, 1, 20, "x 1 in/in (Y(1), channel 6), y 20 psi/in (PC, channel 5)", nullptr},
+     "oscilloscope", 5, 0, 1, 20, "x 1 in/in (Y(1), channel 6), y 20 psi/in (PC, channel 5)", nullptr, {"stroke Y(1)", "in"}, {"compressor pressure P_c", "psi"}},
     {"E9", "Bounce Pressure (P_b) Variation (Scale: 100 p.s.i. per inch)", Run::Steady, {7, 3, 1, 11, 8}, 1,
-     "oscilloscope", 4, 0, 1, 100, "x 1 in/in (Y(1), channel 6), y 100 psi/in (PB, channel 4)", nullptr},
+     "oscilloscope", 4, 0, 1, 100, "x 1 in/in (Y(1), channel 6), y 100 psi/in (PB, channel 4)", nullptr, {"stroke Y(1)", "in"}, {"bounce pressure P_b", "psi"}},
     {"E10", "Acceleration vs. Stroke (Scale: 50,000 in./sec.^2 per inch)", Run::Steady, {7, 3, 1, 11, 8}, 1,
      "oscilloscope", 5, 5, 1, 50000, "x 1 in/in (Y(1), channel 6), y 50,000 in/s^2 per in (Z(2), channel 5)",
-     nullptr},
+     nullptr, {"stroke Y(1)", "in"}, {"piston acceleration Z(2)", "in/s^2"}},
     {"E11", "Piston Displacement vs. Time, steady state (no caption in the OCR; this project's choice; "
      "TIME (Scale: .01 sec. per inch))", Run::SteadyStrip, {7, 8, 9, 10, 8}, 1, "plotter", 0, 0, 0.01, 0.5,
-     "x .01 s/in (X), y .5 in/in (Y(1)); TIMEPLOT, scale cards CS(7) = .01, CS(8) = .5", nullptr},
+     "x .01 s/in (X), y .5 in/in (Y(1)); TIMEPLOT, scale cards CS(7) = .01, CS(8) = .5", nullptr, {"time X from the strip's left edge", "s"}, {"stroke Y(1)", "in"}},
     {"E12", "Delivery Pressure (P_d) During Inner Dead Point Starting", Run::Idp, {7, 3, 3, 2, 8}, 2, "plotter", 0,
-     0, 0.01, 200, "x .01 s/in (X, channel 1), y 200 psi/in (PD, channel 2); the deck's CS", nullptr},
+     0, 0.01, 200, "x .01 s/in (X, channel 1), y 200 psi/in (PD, channel 2); the deck's CS", nullptr, {"time X", "s"}, {"diesel pressure P_d", "psi"}},
 };
 
 // ------------------------------------------------------------------ the cards
@@ -269,6 +270,37 @@ const Spec& spec(const std::string& n) {
   throw std::logic_error(n);
 }
 
+// The plotter's and the tube's axes are scaled by the inch of paper; a typewriter
+// figure's chart has its own.
+FigureLegend legend(const Spec& s) {
+  const bool inches = std::string(s.device) != "typewriter";
+  FigureLegend l;
+  l.number = s.number, l.caption = s.caption;
+  l.memo_caption = l.caption.find("no caption in the OCR") == std::string::npos;
+  l.x = {s.x.name, s.x.unit, inches ? s.x_per_inch : 0, 0};
+  l.y = {s.y.name, s.y.unit, inches ? s.y_per_inch : 0, inches ? s.origin_y : 0};
+  return l;
+}
+
+// figure-En-annotated.png: the emulated picture inside a margin with the caption, the
+// axes and how it was made.
+void annotate(FigureResult& f, const fs::path& dir) {
+  const FigureLegend l = legend(spec(f.number));
+  render::Annotation a;
+  a.title = "Figure " + f.number;
+  a.caption = f.caption;
+  a.x = l.x, a.y = l.y;
+  a.notes = {"Drawn by the emulated SDS 920's " + f.device + " (" + f.file +
+                 ", its pixels unchanged inside the frame); engine cycles " + std::to_string(f.first_cycle) + "-" +
+                 std::to_string(f.last_cycle) + "; output mode " + std::to_string(f.mo) + ", K1..K5 " + k_text(f.k) +
+                 ".",
+             "Scale: " + f.scale + "."};
+  f.annotated = "figure-" + f.number + "-annotated.png";
+  std::string e;
+  if (!render::annotate_picture((dir / f.file).string(), a, (dir / f.annotated).string(), e, &f.annotated_at))
+    throw std::runtime_error(e);
+}
+
 // ------------------------------------------------------------------ making them
 // What the runs share: the options, the program, the decks as read, the figures asked
 // for (filled in as they are made) and the progress lines.
@@ -298,6 +330,7 @@ struct Figures {
   // A figure is made: its run's typewriter paper beside the decks, a progress line.
   void finish(FigureResult& f, FigureRun& run, const Clock::time_point t) const {
     std::ofstream(o.out / "decks" / (f.number + "-typewriter.txt")) << run.session().paper();
+    annotate(f, o.out);
     f.made = true;
     f.emulated_s = run.m().cpu().seconds();
     f.host_s = std::chrono::duration<double>(Clock::now() - t).count();
@@ -550,7 +583,7 @@ std::string figures_md(const FiguresOptions& o, const std::vector<FigureResult>&
       md << "not made: " << f.why_not << ".\n";
       continue;
     }
-    md << "`" << f.file << "`, " << f.device << "; MO " << f.mo << ", K1..K5 " << k_text(f.k) << " ("
+    md << "`" << f.file << "` (annotated: `" << f.annotated << "`), " << f.device << "; MO " << f.mo << ", K1..K5 " << k_text(f.k) << " ("
        << variable(f.k[0]) << ", " << variable(f.k[1]) << ", " << variable(f.k[2]) << ", " << variable(f.k[3])
        << ", " << variable(f.k[4]) << "); engine cycles " << f.first_cycle << "-" << f.last_cycle << "; " << f.scale
        << "; " << f.how << "; 920 time " << static_cast<long>(f.emulated_s) << " s, host " << std::fixed
@@ -566,6 +599,12 @@ std::string figures_md(const FiguresOptions& o, const std::vector<FigureResult>&
 std::vector<std::string> figure_numbers() {
   std::vector<std::string> v;
   for (const Spec& s : kSpecs) v.push_back(s.number);
+  return v;
+}
+
+std::vector<FigureLegend> figure_legends() {
+  std::vector<FigureLegend> v;
+  for (const Spec& s : kSpecs) v.push_back(legend(s));
   return v;
 }
 

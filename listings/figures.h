@@ -53,6 +53,7 @@
 #include <vector>
 
 #include "emulator/io/dac.h"
+#include "render/annotate.h"
 
 namespace sds::listings {
 
@@ -73,7 +74,9 @@ struct FigureResult {
   std::string caption;  // the memo's (or ours, for E3 and E11)
   bool made = false;
   std::string why_not;  // when !made
-  std::string file;     // "figure-E7.png"
+  std::string file;     // "figure-E7.png": the emulated picture as the device made it
+  std::string annotated;        // "figure-E7-annotated.png": the same pixels, caption and axes around them
+  render::Origin annotated_at;  // where file's pixels sit in annotated
   std::string device;   // "plotter", "oscilloscope" or "typewriter" (E2, E4: typed values)
   int mo = 0;           // output mode
   int k[5] = {0, 0, 0, 0, 0};  // K1..K5
@@ -99,7 +102,19 @@ struct FiguresResult {
 // The memo's figure numbers E1..E12 (E3, E11 included: captions ours).
 std::vector<std::string> figure_numbers();
 
-// Runs the emulated 920 for the figures asked for; writes them and figures.md into
+// What a figure's annotated picture says: the memo's caption (App. E; ours for E3 and
+// E11) and its axes, what the D-A scaling SC = C·.5/CS with 1.0 = 10 in makes of an inch
+// of paper or tube (NOTES.md P5, P7). E2 and E4 are charts of typed values with axes of
+// their own: their axes carry names, no scale.
+struct FigureLegend {
+  std::string number, caption;
+  bool memo_caption = true;  // false: E3, E11 (the memo's OCR has none)
+  render::Axis x, y;
+};
+std::vector<FigureLegend> figure_legends();
+
+// Runs the emulated 920 for the figures asked for; writes them (figure-E*.png as the
+// device drew them, figure-E*-annotated.png with caption and axes) and figures.md into
 // o.out. An unknown figure in o.only gives ok = false and the message, and runs nothing.
 FiguresResult make_figures(const FiguresOptions& o);
 

@@ -24,6 +24,9 @@ TEST(FiguresSlow, AllOfAppendixE) {
     ASSERT_TRUE(f.made) << f.number << ": " << f.why_not;
     ++made;
     EXPECT_GT(ink_pixels(o.out / f.file, f.device == "oscilloscope"), 1000) << f.number;
+    const Annotated a = compare_annotated(o.out, f);  // the same pixels, caption and axes around
+    EXPECT_EQ(a.differing, 0) << f.number;
+    EXPECT_GT(a.margin_ink, 3000) << f.number;
     if (f.device == "typewriter") continue;  // (cycle, value) pairs, not inches
     const Box b = box(f);
     {

@@ -9,10 +9,13 @@
 // so extents are compared within 1 %.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "render/pictures.h"
+#include "tests/common/shared.h"
 #include "tests/listings/figures_test_util.h"
 
 using namespace figures_test;
@@ -54,6 +57,11 @@ TEST(Figures, MassFlowAndEngineSpeedFromTheTypewriter) {
   for (const auto& st : e2.ink)
     for (const auto& p : st) EXPECT_GT(p.y, 0.0);
   for (const char* f : {"figure-E2.png", "figure-E4.png"}) EXPECT_GT(ink_pixels(o.out / f, false), 500) << f;
+  for (const FigureResult* f : {&e2, &e4}) {  // the chart inside the caption's margin, unchanged
+    const Annotated a = compare_annotated(o.out, *f);
+    EXPECT_EQ(a.differing, 0) << f->number;
+    EXPECT_GT(a.margin_ink, 1000) << f->number;
+  }
   std::ifstream md(o.out / "figures.md");
   std::stringstream ss;
   ss << md.rdbuf();
@@ -95,6 +103,13 @@ TEST(Figures, DieselAndCompressorPressureAgainstStrokeOnTheTube) {
   EXPECT_NEAR(b8.y1 * e8.y_per_inch, pchi, 0.01 * pchi);
   EXPECT_NEAR(b8.y0 * e8.y_per_inch, pclo, 0.01 * pchi);
   EXPECT_GT(pdhi, 3 * pchi);  // the two traces are different channels (4 and 5)
+  // The annotated pictures hold the tube's pixels unchanged, with caption and axes around.
+  for (const FigureResult* f : {&e7, &e8}) {
+    EXPECT_EQ(f->annotated, "figure-" + f->number + "-annotated.png");
+    const Annotated a = compare_annotated(o.out, *f);
+    EXPECT_EQ(a.differing, 0) << f->annotated;
+    EXPECT_GT(a.margin_ink, 5000) << f->annotated;
+  }
   EXPECT_TRUE(fs::exists(o.out / "decks" / "steady-parameters.dat"));
 }
 
@@ -132,6 +147,89 @@ TEST(Figures, DeliveryPressureStripChartOfTheStart) {
   EXPECT_NEAR(last_x * f.x_per_inch, t1, 0.003);
   EXPECT_NEAR(top * f.y_per_inch, pdhi, 0.01 * pdhi);
   EXPECT_NEAR(pdhi, 1500.0, 1.0);
+  const Annotated a = compare_annotated(o.out, f);
+  EXPECT_EQ(a.differing, 0);
+  EXPECT_GT(a.margin_ink, 5000);
+  std::ifstream md(o.out / "figures.md");
+  std::stringstream ss;
+  ss << md.rdbuf();
+  EXPECT_NE(ss.str().find("(annotated: `figure-E1-annotated.png`)"), std::string::npos) << ss.str();
+}
+
+// The captions the annotated pictures carry are the memo's (App. E, "FIGURE En" and the
+// lines under it), word for word; E3 and E11, which have none in the OCR, say so.
+TEST(Figures, AnnotationCaptionsAreTheMemos) {
+  SDS_REQUIRE_SHARED("seed/000_2a5ec637940c26d5.txt");
+  std::ifstream in(sds::test::shared_path("seed/000_2a5ec637940c26d5.txt"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string memo = ss.str();
+  // Without blanks, line ends and parentheses: the OCR breaks the captions over lines.
+  auto squeeze = [](std::string t) {
+    std::string o;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t.compare(i, 2, "^2") == 0) o += "\u00b2", ++i;  // in./sec.^2: the OCR's superscript two
+      else if (!std::isspace(static_cast<unsigned char>(t[i])) && t[i] != '(' && t[i] != ')') o += t[i];
+    }
+    return o;
+  };
+  const auto legends = sds::listings::figure_legends();
+  ASSERT_EQ(legends.size(), 12u);
+  int memo_captions = 0;
+  for (const auto& l : legends) {
+    if (!l.memo_caption) {
+      EXPECT_NE(l.caption.find("no caption in the OCR"), std::string::npos) << l.number;
+      EXPECT_EQ(memo.find("FIGURE " + l.number + "\n"), std::string::npos) << l.number;
+      continue;
+    }
+    ++memo_captions;
+    const std::size_t at = memo.find("FIGURE " + l.number + "\n");
+    ASSERT_NE(at, std::string::npos) << l.number;
+    const std::size_t end = memo.find("FIGURE ", at + 7);
+    const std::string block = squeeze(memo.substr(at, end == std::string::npos ? std::string::npos : end - at));
+    EXPECT_NE(block.find(squeeze(l.caption)), std::string::npos) << l.number << ": " << l.caption;
+  }
+  EXPECT_EQ(memo_captions, 10);
+}
+
+// The axes' scale is what the D-A scaling makes of an inch (NOTES.md P7): where the memo's
+// caption gives a scale ("Scale: 200 p.s.i. per inch") it is the vertical axis's.
+TEST(Figures, AnnotationScalesAreTheCaptions) {
+  for (const auto& l : sds::listings::figure_legends()) {
+    EXPECT_FALSE(l.x.name.empty()) << l.number;
+    EXPECT_FALSE(l.y.name.empty()) << l.number;
+    if (l.number == "E2" || l.number == "E4") {  // charts of typed values, axes of their own
+      EXPECT_EQ(l.y.per_inch, 0.0);
+      continue;
+    }
+    EXPECT_GT(l.x.per_inch, 0.0) << l.number;
+    EXPECT_GT(l.y.per_inch, 0.0) << l.number;
+    const std::size_t s = l.caption.find("Scale: ");
+    if (s == std::string::npos || l.number == "E11") continue;  // E11's is the time axis's
+    std::string n;
+    for (std::size_t i = s + 7; i < l.caption.size() && (std::isdigit(static_cast<unsigned char>(l.caption[i])) ||
+                                                        l.caption[i] == ',' || l.caption[i] == '.');
+         ++i)
+      if (l.caption[i] != ',') n += l.caption[i];
+    EXPECT_DOUBLE_EQ(l.y.per_inch, std::stod(n)) << l.number;
+  }
+}
+
+// An annotation needs the emulated picture: a missing one, or an annotated path that
+// cannot be written, is an error naming the file.
+TEST(Figures, AnnotationErrorsNameTheFile) {
+  const fs::path d = scratch("annotate-errors");
+  fs::create_directories(d);
+  sds::render::Annotation a;
+  a.caption = "x";
+  std::string e;
+  EXPECT_FALSE(sds::render::annotate_picture((d / "absent.png").string(), a, (d / "out.png").string(), e));
+  EXPECT_NE(e.find("absent.png: cannot read picture"), std::string::npos) << e;
+  std::string e2;
+  ASSERT_TRUE(sds::render::write_plot({{{0, 0}, {1, 1}}}, (d / "p.png").string(), e2)) << e2;
+  EXPECT_FALSE(sds::render::annotate_picture((d / "p.png").string(), a, (d / "no" / "such" / "out.png").string(), e));
+  EXPECT_NE(e.find("out.png: cannot write picture"), std::string::npos) << e;
+  EXPECT_TRUE(sds::render::annotate_picture((d / "p.png").string(), a, "/dev/full", e) == false);
 }
 
 

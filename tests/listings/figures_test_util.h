@@ -84,6 +84,48 @@ inline std::vector<sds::model::StepSample> native(int first, int last) {
   return v;
 }
 
+// The annotated picture (figure-En-annotated.png) against the emulated one (figure-En.png):
+// how many of the emulated pixels differ from the annotated picture's at f.annotated_at
+// (-1: a file unreadable or too small), and how many pixels of the margin are not the
+// margin's colour (the caption, the ticks, the axis names).
+struct Annotated {
+  long differing = -1;
+  long margin_ink = 0;
+};
+inline Annotated compare_annotated(const fs::path& dir, const FigureResult& f) {
+  Annotated r;
+  cairo_surface_t* e = cairo_image_surface_create_from_png((dir / f.file).string().c_str());
+  cairo_surface_t* a = cairo_image_surface_create_from_png((dir / f.annotated).string().c_str());
+  if (cairo_surface_status(e) == CAIRO_STATUS_SUCCESS && cairo_surface_status(a) == CAIRO_STATUS_SUCCESS) {
+    cairo_surface_flush(e), cairo_surface_flush(a);
+    const int ew = cairo_image_surface_get_width(e), eh = cairo_image_surface_get_height(e);
+    const int aw = cairo_image_surface_get_width(a), ah = cairo_image_surface_get_height(a);
+    const int ox = f.annotated_at.x, oy = f.annotated_at.y;
+    if (ox >= 0 && oy >= 0 && ox + ew <= aw && oy + eh <= ah) {
+      const int es = cairo_image_surface_get_stride(e), as = cairo_image_surface_get_stride(a);
+      const unsigned char* ed = cairo_image_surface_get_data(e);
+      const unsigned char* ad = cairo_image_surface_get_data(a);
+      r.differing = 0;
+      for (int y = 0; y < eh; ++y)
+        for (int x = 0; x < ew; ++x)
+          for (int c = 0; c < 3; ++c)  // B G R (the fourth byte is unused in RGB24)
+            if (ed[y * es + 4 * x + c] != ad[(y + oy) * as + 4 * (x + ox) + c]) {
+              ++r.differing;
+              break;
+            }
+      const unsigned char* bg = ad;  // the upper left corner is margin
+      for (int y = 0; y < ah; ++y)
+        for (int x = 0; x < aw; ++x) {
+          if (x >= ox && x < ox + ew && y >= oy && y < oy + eh) continue;
+          const unsigned char* p = ad + y * as + 4 * x;
+          if (p[0] != bg[0] || p[1] != bg[1] || p[2] != bg[2]) ++r.margin_ink;
+        }
+    }
+  }
+  cairo_surface_destroy(e), cairo_surface_destroy(a);
+  return r;
+}
+
 template <class F>
 std::pair<double, double> range(const std::vector<sds::model::StepSample>& v, F f) {
   double lo = 1e300, hi = -1e300;
