@@ -1,10 +1,15 @@
-// cmd_sim.cpp — `sds920 sim [SCRIPT [ARGS...]] [--strict]`: the operator's console
-// (emulator/console.h), with the host's terminal as its keyboard (app/terminal.h).
+// cmd_sim.cpp — `sds920 sim [SCRIPT [ARGS...]] [--strict] [--max-seconds S]
+// [--max-instructions N]`: the operator's console (emulator/console.h), with the host's
+// terminal as its keyboard (app/terminal.h).
 // As SIMH, a bad command does not change the exit status (0) unless --strict; a
-// script that cannot be read exits 2.
+// script that cannot be read exits 2. A script's runs have go's limits (app/run_limits.h)
+// on the whole session: the limit's stop ends every later run at once, the message names
+// the limit, P and the 920 time, and the exit status is 1. At the interactive console
+// the user stops the machine (^E, ^C), so the limits apply only when given.
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/run_limits.h"
 #include "app/terminal.h"
 #include "emulator/machine.h"
 #include "toolchain/console_load.h"
@@ -17,11 +22,14 @@ void add_sim_command(CLI::App& app) {
   static std::vector<std::string> args;
   static std::string model = "920";
   static bool strict = false;
+  static double max_seconds = kDefaultMaxSeconds;
+  static std::uint64_t max_instructions = kDefaultMaxInstructions;
   cmd->add_option("script", script, "SIMH command script (.sim), run as `do SCRIPT ARGS...`");
   cmd->add_option("args", args, "the script's %1..%9");
   cmd->add_option("--cpu", model, "CPU model before the script runs")->check(CLI::IsMember({"920", "930"}));
   cmd->add_flag("--strict", strict, "exit 1 if any command failed (SIMH exits 0)");
-  cmd->callback([] {
+  add_run_limits(cmd, max_seconds, max_instructions);
+  cmd->callback([cmd] {
     // The whole machine: CPU, W buffer and peripherals (emulator/machine.h).
     Machine machine(std::cout, std::cerr, model == "930" ? CpuConfig::sds930() : CpuConfig::sds920());
     Console& console = machine.console();
@@ -29,6 +37,8 @@ void add_sim_command(CLI::App& app) {
     HostKeyboard keyboard(script.empty());
     if (keyboard.usable()) console.set_keyboard(&keyboard);
     console.set_shell(host_shell);
+    if (!script.empty() || cmd->count("--max-seconds") || cmd->count("--max-instructions"))
+      machine.set_limits({max_seconds, max_instructions});
     int status = 0;
     if (script.empty()) {
       console.execute("show version");
@@ -38,6 +48,10 @@ void add_sim_command(CLI::App& app) {
     }
     machine.finish();
     exit_status() = status == 2 || (strict && status != 0) ? status : 0;
+    if (!machine.limit_reached().empty()) {
+      std::cerr << "sds920 sim: " << machine.limit_message() << "\n";
+      if (exit_status() == 0) exit_status() = 1;
+    }
   });
 }
 

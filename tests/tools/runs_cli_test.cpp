@@ -139,6 +139,31 @@ TEST(RunsCli, APauseInALoopMeetsTheRepeatLimit) {
   EXPECT_LE(count(r.err, "PAUSE 3"), 102);
 }
 
+// `sim` runs a script under go's limits: the same defaults, the same message.
+TEST(RunsCli, SimScriptHasGosLimits) {
+  const fs::path d = dir("sim_limits");
+  write(d, "loop.sim", "d 100 000100100\ngo 100\nex p\necho after the limit\ngo 100\n");  // 100: BRU 100
+  Ran s = sds920(d, {"sim", "loop.sim", "--max-seconds", "2"});
+  EXPECT_EQ(s.status, 1) << s.err;
+  EXPECT_NE(s.err.find("sds920 sim: limit max-seconds (2 s of 920 time) reached at P 00100; 920 time 2.0"),
+            std::string::npos) << s.err;
+  EXPECT_NE(s.out.find("after the limit"), std::string::npos) << s.out;  // the script goes on; runs do not
+  Ran i = sds920(d, {"sim", "loop.sim", "--max-instructions", "100000", "--max-seconds", "0"});
+  EXPECT_EQ(i.status, 1) << i.err;
+  EXPECT_NE(i.err.find("limit max-instructions (100000 instructions) reached at P 00100; 920 time 0.8"),
+            std::string::npos) << i.err;
+  EXPECT_NE(i.err.find("100000 instructions\n"), std::string::npos) << i.err;  // no run after the limit
+  Ran def = sds920(d, {"sim", "loop.sim"});
+  EXPECT_EQ(def.status, 1) << def.err;
+  EXPECT_NE(def.err.find("limit max-instructions (1000000000 instructions)"), std::string::npos) << def.err;
+  EXPECT_LT(def.host_s, 60) << "the default limits let a runaway run long";
+  // A script that stops by itself is not touched by them.
+  write(d, "halt.sim", "d 100 0\ngo 100\n");  // 100: HLT
+  Ran h = sds920(d, {"sim", "halt.sim", "--max-instructions", "10"});
+  EXPECT_EQ(h.status, 0) << h.err;
+  EXPECT_EQ(h.err.find("limit"), std::string::npos) << h.err;
+}
+
 // ------------------------------------------------------------------- go's streams
 
 TEST(RunsCli, PrinterAndTypewriterShareStdoutInTheOrderPrinted) {
