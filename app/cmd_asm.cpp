@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "app/commands.h"
+#include "app/loader_files.h"
 #include "loader/assembler.h"
 #include "loader/sds_binary.h"
 
@@ -29,11 +30,7 @@ void add_asm_command(CLI::App& app) {
     std::stringstream ss;
     ss << in.rdbuf();
     auto r = loader::assemble(ss.str(), input);
-    if (!listing.empty()) {
-      std::ofstream l(listing, std::ios::binary);
-      l << r.listing;
-      if (!l) std::cerr << listing << ": cannot write\n";
-    }
+    if (!listing.empty() && !write_output(listing, r.listing)) exit_status() = 1;
     if (!r.ok()) {
       std::cerr << r.errors() << r.diagnostics.size() << (r.diagnostics.size() == 1 ? " error" : " errors")
                 << " in " << input << "; no object written\n";
@@ -46,12 +43,7 @@ void add_asm_command(CLI::App& app) {
       auto slash = input.rfind('/');
       out = (dot != std::string::npos && (slash == std::string::npos || dot > slash) ? input.substr(0, dot) : input) + ".rel";
     }
-    std::ofstream o(out, std::ios::binary);
-    o << loader::write_object(*r.unit);
-    if (!o) {
-      std::cerr << out << ": cannot write\n";
-      exit_status() = 1;
-    }
+    if (!write_output(out, loader::write_object(*r.unit))) exit_status() = 1;
     if (!deck.empty()) {
       const auto b = loader::write_standard_binary(*r.unit);
       for (const std::string& e : b.errors) std::cerr << input << ": " << e << "\n";
@@ -60,12 +52,7 @@ void add_asm_command(CLI::App& app) {
         exit_status() = 1;
         return;
       }
-      std::ofstream d(deck, std::ios::binary);
-      d.write(reinterpret_cast<const char*>(b.bytes.data()), static_cast<std::streamsize>(b.bytes.size()));
-      if (!d) {
-        std::cerr << deck << ": cannot write\n";
-        exit_status() = 1;
-      }
+      if (!write_bytes(deck, b.bytes.data(), b.bytes.size())) exit_status() = 1;
     }
   });
 }

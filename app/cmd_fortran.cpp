@@ -37,12 +37,7 @@
 namespace sds::app {
 namespace {
 
-bool write_text(const std::string& path, const std::string& text) {
-  std::ofstream o(path, std::ios::binary);
-  o << text;
-  if (!o) std::cerr << path << ": cannot write\n";
-  return static_cast<bool>(o);
-}
+bool write_text(const std::string& path, const std::string& text) { return write_output(path, text); }
 
 // The original compiler on the emulated 920.
 void run_digitek(const std::string& input, const std::string& source, const std::string& decks_option,
@@ -61,10 +56,7 @@ void run_digitek(const std::string& input, const std::string& source, const std:
   }
   if (!listing.empty() && !write_text(listing, c.typed)) exit_status() = 1;
   else if (listing.empty()) std::cout << c.typed;
-  if (!deck.empty() && !write_bytes(deck, c.deck.data(), c.deck.size())) {
-    std::cerr << deck << ": cannot write\n";
-    exit_status() = 1;
-  }
+  if (!deck.empty() && !write_bytes(deck, c.deck.data(), c.deck.size())) exit_status() = 1;
   int marked = 0;
   for (const auto& u : c.units) marked += u.syntax_error;
   std::cerr << input << ": " << c.units.size() << " unit" << (c.units.size() == 1 ? "" : "s") << " compiled by the "
@@ -128,14 +120,7 @@ void add_fortran_command(CLI::App& app) {
       return;
     }
     auto r = sds::fortran::compile(ss.str(), input);
-    if (!listing.empty()) {
-      std::ofstream l(listing, std::ios::binary);
-      l << r.listing;
-      if (!l) {
-        std::cerr << listing << ": cannot write\n";
-        exit_status() = 1;
-      }
-    }
+    if (!listing.empty() && !write_text(listing, r.listing)) exit_status() = 1;
     if (!r.ok()) {
       std::cerr << r.diagnostics.format();
       std::cerr << r.diagnostics.count() << " error" << (r.diagnostics.count() == 1 ? "" : "s")
@@ -171,7 +156,6 @@ void add_fortran_command(CLI::App& app) {
       for (const auto& u : r.units) units.push_back(u.deck);
       const auto cards = loader::punch_digitek_deck(units);
       if (!write_bytes(deck, cards.data(), cards.size())) {
-        std::cerr << deck << ": cannot write\n";
         exit_status() = 1;
         return;
       }

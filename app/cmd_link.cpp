@@ -37,18 +37,14 @@ void link_digitek(const std::vector<std::string>& inputs, const std::string& dec
     objects.push_back(std::move(*b));
   }
   const auto l = toolchain::digitek_load(decks.dir, objects);
+  bool written = true;
   if (map == "-") std::cout << l.typed;
-  else if (!map.empty()) std::ofstream(map, std::ios::binary) << l.typed;
+  else if (!map.empty()) written = write_output(map, l.typed);
   if (!l.ok) {
     std::cerr << "sds920 link --digitek: " << l.error << "\n";
     return;
   }
-  std::ofstream o(output, std::ios::binary);
-  o << loader::write_image(l.image);
-  if (!o) {
-    std::cerr << output << ": cannot write\n";
-    return;
-  }
+  if (!write_output(output, loader::write_image(l.image)) || !written) return;
   exit_status() = 0;
 }
 
@@ -101,17 +97,9 @@ void add_link_command(CLI::App& app) {
       for (const Diagnostic& d : r.diagnostics) std::cerr << "link: " << d.str();
       return;
     }
-    std::ofstream o(output, std::ios::binary);
-    o << loader::write_image(r.image);
-    if (!o) {
-      std::cerr << output << ": cannot write\n";
-      return;
-    }
+    if (!write_output(output, loader::write_image(r.image))) return;
     if (map == "-") std::cout << r.map;
-    else if (!map.empty()) {
-      std::ofstream m(map, std::ios::binary);
-      m << r.map;
-    }
+    else if (!map.empty() && !write_output(map, r.map)) return;
     for (auto [path, punched] : {std::pair{tape, &loader::punch_tape}, std::pair{deck, &loader::punch_deck}}) {
       if (path.empty()) continue;
       auto p = punched(r.image);
@@ -119,10 +107,7 @@ void add_link_command(CLI::App& app) {
         std::cerr << path << ": " << p.error << "\n";
         return;
       }
-      if (!write_bytes(path, p.bytes.data(), p.bytes.size())) {
-        std::cerr << path << ": cannot write\n";
-        return;
-      }
+      if (!write_bytes(path, p.bytes.data(), p.bytes.size())) return;
     }
     exit_status() = 0;
   });

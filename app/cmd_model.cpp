@@ -13,8 +13,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -49,6 +51,25 @@ void add_common(CLI::App* c, ModelArgs& a) {
   c->add_option("--csv", a.csv, "write the per-cycle values to this CSV file");
 }
 
+// Writes `path` through `write`; a directory, a path that cannot be created or a full
+// disk (/dev/full) throws ModelError naming the file, never a truncated file taken for
+// success.
+template <class F>
+void write_csv(const std::string& path, F write, const char* what = "the CSV file") {
+  const auto fail = [&](const char* why) {
+    throw sds::model::ModelError(path + ": cannot write " + what + " (" + why + ")");
+  };
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) fail("it is a directory");
+  errno = 0;
+  std::ofstream f(path);
+  if (!f) fail(errno ? std::strerror(errno) : "cannot create it");
+  write(f);
+  errno = 0;
+  f.close();
+  if (!f) fail(errno ? std::strerror(errno) : "write failed");
+}
+
 std::string deck_file(const ModelArgs& a) {
   return a.deck.empty() ? (data_root() / "model" / "data" / "appendix-e.deck").string() : a.deck;
 }
@@ -76,9 +97,7 @@ int run_start(const ModelArgs& a, bool idp) {
   }
   double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.csv.empty()) {
-    std::ofstream f(a.csv);
-    if (!f) throw ModelError(a.csv + ": cannot write the CSV file");
-    write_cycles_csv(f, r.cycles);
+    write_csv(a.csv, [&](std::ostream& f) { write_cycles_csv(f, r.cycles); });
   }
   if (!a.plots.empty()) {
     auto files = write_figures(a.plots, r.cycles, trace, idp);
@@ -198,9 +217,7 @@ int run_limit(const LimitArgs& a) {
     SweepResult r;
     r.integrator = so.limit.integrator;
     r.points.push_back(pt);
-    std::ofstream f(a.csv);
-    if (!f) throw ModelError(a.csv + ": cannot write the CSV file");
-    write_sweep_csv(f, r);
+    write_csv(a.csv, [&](std::ostream& f) { write_sweep_csv(f, r); });
   }
   return lc.converged ? 0 : 2;
 }
@@ -284,9 +301,7 @@ std::vector<EmulatedPoint> run_emulated(const sds::model::SweepResult& r, int n,
     const Deck& d = r.points[k].deck;
     const std::string cards = (std::filesystem::path(dir) / ("point-" + std::to_string(k) + ".dat")).string();
     {
-      std::ofstream f(cards);
-      f << emulated_cards(d);
-      if (!f) throw ModelError(cards + ": cannot write the deck");
+      write_csv(cards, [&](std::ostream& f) { f << emulated_cards(d); }, "the deck");
     }
     sds::listings::ReproduceOptions o;
     o.mode = "odp";
@@ -371,18 +386,14 @@ int run_sweep_command(const SweepArgs& a) {
   if (!a.quiet) so.progress = [&bar](size_t d, size_t t) { bar(d, t); };
   SweepResult r = run_sweep(deck, so);
   {
-    std::ofstream f(a.csv);
-    if (!f) throw ModelError(a.csv + ": cannot write the CSV file");
-    write_sweep_csv(f, r);
+    write_csv(a.csv, [&](std::ostream& f) { write_sweep_csv(f, r); });
   }
   if (a.emulated > 0) {
     const std::filesystem::path csv(a.csv);
     const std::string stem = (csv.parent_path() / csv.stem()).string();
     auto pts = run_emulated(r, a.emulated, a.emulated_cycles, stem + "-emulated-decks");
     {
-      std::ofstream f(stem + "-emulated.csv");
-      if (!f) throw ModelError(stem + "-emulated.csv: cannot write the CSV file");
-      write_emulated_csv(f, r, pts);
+      write_csv(stem + "-emulated.csv", [&](std::ostream& f) { write_emulated_csv(f, r, pts); });
     }
     // The largest differences, emulated 920 minus native model at the same cycle, and
     // emulated 920 minus the limit cycle (which adds how far the start still is from it).
@@ -462,9 +473,7 @@ void add_model_command(CLI::App& app) {
       const int n = cmp_a.cycles ? cmp_a.cycles : 400;
       auto e = cmp_a.float39 ? float39_difference_per_cycle(deck, n) : pmc_error_per_cycle(deck, n);
       if (!cmp_a.csv.empty()) {
-        std::ofstream f(cmp_a.csv);
-        if (!f) throw ModelError(cmp_a.csv + ": cannot write the CSV file");
-        write_errors_csv(f, e);
+        write_csv(cmp_a.csv, [&](std::ostream& f) { write_errors_csv(f, e); });
       } else {
         write_errors_csv(std::cout, e);
       }

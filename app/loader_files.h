@@ -12,15 +12,18 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "loader/digitek_deck.h"
 #include "emulator/text.h"
 #include "loader/object.h"
 #include "loader/sds_binary.h"
+#include "toolchain/files.h"
 
 namespace sds::app {
 
@@ -30,10 +33,15 @@ inline std::optional<std::vector<std::uint8_t>> read_bytes(const std::string& pa
   return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
+// Writes a whole output file; on failure (a full disk, /dev/full, a directory, a path
+// that cannot be created) prints "PATH: cannot write (reason)" and returns false.
+inline bool write_output(const std::string& path, std::string_view data) {
+  const std::string e = toolchain::write_file(path, data);
+  if (!e.empty()) std::cerr << e << "\n";
+  return e.empty();
+}
 inline bool write_bytes(const std::string& path, const void* data, std::size_t n) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(n));
-  return static_cast<bool>(out);
+  return write_output(path, std::string_view(static_cast<const char*>(data), n));
 }
 
 // Our object text, an SDS standard binary deck or the Digitek FORTRAN compiler's object

@@ -3,7 +3,12 @@
 // SIGINT and SIGTERM are the host's stop request (emulator/host_stop.h): the run in
 // progress stops, every output is completed up to that moment, and the command exits
 // with 128 + the signal. A second one of the same signal ends the process at once.
+// Standard output is an output file like the others: a command whose stdout could not
+// be written (a full disk, /dev/full) says so and exits 1.
+#include <cerrno>
 #include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include "app/commands.h"
@@ -77,6 +82,13 @@ int main(int argc, char** argv) {
     std::cerr << "sds920: stopped by " << (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "a stop request")
               << "; what was produced until then is written\n";
     return 128 + sig;
+  }
+  errno = 0;
+  std::cout.flush();
+  const bool lost = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout);
+  if (lost && sds::app::exit_status() == 0) {  // (a failed command has said why already)
+    std::cerr << "sds920: standard output: cannot write (" << (errno ? std::strerror(errno) : "write failed") << ")\n";
+    return 1;
   }
   return sds::app::exit_status();
 }

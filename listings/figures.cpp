@@ -25,6 +25,7 @@
 #include "model/plots.h"
 #include "render/pictures.h"
 #include "toolchain/build_program.h"
+#include "toolchain/files.h"
 
 namespace fs = std::filesystem;
 
@@ -108,6 +109,11 @@ std::string field8(double v) {
   throw std::runtime_error("scale factor " + std::to_string(v) + " does not fit an F8.2 field");
 }
 
+// A whole file, or the error naming it (a full disk, a directory, a missing folder).
+void write_text(const fs::path& p, const std::string& text) {
+  if (std::string e = toolchain::write_file(p, text); !e.empty()) throw std::runtime_error(e);
+}
+
 std::vector<std::string> read_cards(const fs::path& p) {
   std::ifstream f(p);
   if (!f) throw std::runtime_error("cannot read " + p.string());
@@ -120,9 +126,9 @@ std::vector<std::string> read_cards(const fs::path& p) {
 }
 
 void write_cards(const fs::path& p, const std::vector<std::string>& cards) {
-  std::ofstream f(p);
-  for (const std::string& c : cards) f << c << '\n';
-  if (!f) throw std::runtime_error("cannot write " + p.string());
+  std::string text;
+  for (const std::string& c : cards) text += c + '\n';
+  write_text(p, text);
 }
 
 // The scale-factor cards with CS(i) = v for the given (i, v).
@@ -329,7 +335,7 @@ struct Figures {
 
   // A figure is made: its run's typewriter paper beside the decks, a progress line.
   void finish(FigureResult& f, FigureRun& run, const Clock::time_point t) const {
-    std::ofstream(o.out / "decks" / (f.number + "-typewriter.txt")) << run.session().paper();
+    write_text(o.out / "decks" / (f.number + "-typewriter.txt"), run.session().paper());
     annotate(f, o.out);
     f.made = true;
     f.emulated_s = run.m().cpu().seconds();
@@ -625,7 +631,9 @@ FiguresResult make_figures(const FiguresOptions& o) {
     if (o.start_cycles < 1 || o.settle_cycles < 1 || o.record_cycles < 1)
       throw std::invalid_argument("cycle counts must be at least 1");
     Figures fs_(o, o.root.empty() ? fs::path(".") : o.root);
-    fs::create_directories(o.out / "decks");
+    std::error_code ec;
+    fs::create_directories(o.out / "decks", ec);
+    if (ec) throw std::runtime_error(o.out.string() + ": cannot make the folder (" + ec.message() + ")");
 
     std::set<Run> runs;
     for (const Spec& s : kSpecs) {
@@ -661,7 +669,7 @@ FiguresResult make_figures(const FiguresOptions& o) {
 
     for (const std::string& n : all)
       if (fs_.made.count(n)) r.figures.push_back(fs_.made[n]);
-    std::ofstream(o.out / "figures.md") << figures_md(o, r.figures, std::chrono::duration<double>(Clock::now() - t0).count());
+    write_text(o.out / "figures.md", figures_md(o, r.figures, std::chrono::duration<double>(Clock::now() - t0).count()));
     r.ok = true;
   } catch (const std::exception& e) {
     r.message = e.what();

@@ -231,6 +231,63 @@ TEST(RunsCli, ADirectoryOrAnUnwritablePathIsAnError) {
   }
 }
 
+// Every output option of every subcommand (asm, link, fortran, model): /dev/full, a
+// folder, a path in a folder that does not exist. Each gives a message naming the path
+// and a non-zero exit, never a success with a truncated or missing file.
+TEST(RunsCli, EveryOutputOptionOfEverySubcommandReportsAnUnwritablePath) {
+  const fs::path d = dir("every_output");
+  for (const char* s : {"demo.s", "twice.s"}) fs::copy_file(fs::path(SDS_SOURCE_DIR) / "examples" / s, d / s);
+  write(d, "hello.f", kHello);
+  ASSERT_EQ(sds920(d, {"asm", "demo.s", "-o", "demo.rel"}).status, 0);
+  ASSERT_EQ(sds920(d, {"asm", "twice.s", "-o", "twice.rel"}).status, 0);
+  fs::create_directories(d / "sub");
+  const std::vector<std::vector<std::string>> commands = {
+      {"asm", "demo.s", "-o", "@"},
+      {"asm", "demo.s", "-o", "x.rel", "--listing", "@"},
+      {"asm", "demo.s", "-o", "x.rel", "--deck", "@"},
+      {"link", "demo.rel", "twice.rel", "-o", "@"},
+      {"link", "demo.rel", "twice.rel", "-o", "x.img", "--map", "@"},
+      {"link", "demo.rel", "twice.rel", "-o", "x.img", "--tape", "@"},
+      {"link", "demo.rel", "twice.rel", "-o", "x.img", "--deck", "@"},
+      {"fortran", "hello.f", "-o", "@"},
+      {"fortran", "hello.f", "-o", "x.s", "--listing", "@"},
+      {"fortran", "hello.f", "-o", "x.s", "--deck", "@"},
+      {"model", "odp", "--cycles", "2", "--csv", "@"},
+      {"model", "idp", "--csv", "@"},
+      {"model", "compare", "--cycles", "2", "--csv", "@"},
+      {"model", "limit", "--csv", "@"},
+      {"model", "sweep", "--param", "F1=60:70:2", "--csv", "@"},
+  };
+  for (const auto& c : commands) {
+    for (const std::string& path : {std::string("/dev/full"), (d / "sub").string(), (d / "no" / "such" / "x").string()}) {
+      std::vector<std::string> args = c;
+      std::string shown;
+      for (std::string& a : args) {
+        if (a == "@") a = path;
+        shown += a + " ";
+      }
+      Ran r = sds920(d, args);
+      EXPECT_NE(r.status, 0) << shown;
+      EXPECT_NE(r.err.find(path + ": cannot write"), std::string::npos) << shown << ": " << r.err;
+    }
+  }
+  // Standard output is an output too.
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"disasm", "demo.rel"}, {"link", "demo.rel", "twice.rel", "-o", "y.img", "--map", "-"},
+           {"model", "odp", "--cycles", "2"}, {"asm", "demo.s", "-o", "y.rel", "--listing", "/dev/stdout"}}) {
+    Ran r = sds920(d, args, "/dev/full");
+    EXPECT_NE(r.status, 0) << args[0];
+    EXPECT_NE(r.err.find("cannot write (No space left on device)"), std::string::npos) << args[0] << ": " << r.err;
+  }
+  // The figures' and the reproduction's folders.
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"figures", "--only", "E7", "--out", "/dev/full"}, {"reproduce", "idp", "--out", "/dev/full"}}) {
+    Ran r = sds920(d, args);
+    EXPECT_EQ(r.status, 1) << args[0];
+    EXPECT_NE(r.err.find("/dev/full: cannot make the folder"), std::string::npos) << args[0] << ": " << r.err;
+  }
+}
+
 // SIGTERM while `go` prints: the printer file ends with a whole line, the lines are the
 // program's in order, and the status says the signal.
 TEST(RunsCli, SigtermDuringGoLeavesCompleteFiles) {
