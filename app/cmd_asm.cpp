@@ -10,6 +10,7 @@
 #include "app/loader_files.h"
 #include "loader/assembler.h"
 #include "loader/sds_binary.h"
+#include "emulator/input_file.h"
 
 namespace sds::app {
 
@@ -27,9 +28,13 @@ void add_asm_command(CLI::App& app) {
       exit_status() = 1;
       return;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
-    auto r = loader::assemble(ss.str(), input);
+    std::string source, error;
+    if (!read_limited(in, input, kMaxSourceBytes, "source", source, error)) {
+      std::cerr << error << "\n";
+      exit_status() = 1;
+      return;
+    }
+    auto r = loader::assemble(source, input);
     if (!listing.empty() && !write_output(listing, r.listing)) exit_status() = 1;
     if (!r.ok()) {
       std::cerr << r.errors() << r.diagnostics.size() << (r.diagnostics.size() == 1 ? " error" : " errors")

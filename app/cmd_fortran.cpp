@@ -27,6 +27,7 @@
 #include "app/commands.h"
 #include "app/data_paths.h"
 #include "app/loader_files.h"
+#include "emulator/input_file.h"
 #include "fortran/compiler.h"
 #include "loader/assembler.h"
 #include "loader/digitek_deck.h"
@@ -103,10 +104,14 @@ void add_fortran_command(CLI::App& app) {
       exit_status() = 1;
       return;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
+    std::string source, error;
+    if (!read_limited(in, input, kMaxSourceBytes, "source", source, error)) {
+      std::cerr << error << "\n";
+      exit_status() = 1;
+      return;
+    }
     if (compare) {
-      run_compare(input, ss.str(), decks);
+      run_compare(input, source, decks);
       return;
     }
     if (digitek) {
@@ -116,10 +121,10 @@ void add_fortran_command(CLI::App& app) {
         exit_status() = 1;
         return;
       }
-      run_digitek(input, ss.str(), decks, listing, deck);
+      run_digitek(input, source, decks, listing, deck);
       return;
     }
-    auto r = sds::fortran::compile(ss.str(), input);
+    auto r = sds::fortran::compile(source, input);
     if (!listing.empty() && !write_text(listing, r.listing)) exit_status() = 1;
     if (!r.ok()) {
       std::cerr << r.diagnostics.format();

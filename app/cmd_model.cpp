@@ -86,6 +86,11 @@ int run_start(const ModelArgs& a, bool idp) {
   o.echo = typeouts ? &std::cout : nullptr;
   o.integrator = a.integrator == "adaptive" ? Integrator::kAdaptive : Integrator::kPmc;
   Trace trace;
+  // The figures keep every integration step (some 65 kB a cycle): bounded (docs/LIMITS.md).
+  constexpr int kMaxPlotCycles = 2000;
+  if (!a.plots.empty() && o.cycles > kMaxPlotCycles)
+    throw ModelError("--plots draws at most " + std::to_string(kMaxPlotCycles) +
+                     " cycles (the limit kMaxPlotCycles, docs/LIMITS.md); --cycles " + std::to_string(o.cycles));
   if (!a.plots.empty()) o.on_step = trace.recorder();
   auto t0 = std::chrono::steady_clock::now();
   RunResult r;

@@ -24,13 +24,19 @@
 #include "loader/object.h"
 #include "loader/sds_binary.h"
 #include "toolchain/files.h"
+#include "emulator/input_file.h"
 
 namespace sds::app {
 
 inline std::optional<std::vector<std::uint8_t>> read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string data, error;
+  if (!read_limited(in, path, kMaxDeckBytes, "object file, deck or image", data, error)) {
+    std::cerr << error << "\n";
+    return std::nullopt;
+  }
+  return std::vector<std::uint8_t>(data.begin(), data.end());
 }
 
 // Writes a whole output file; on failure (a full disk, /dev/full, a directory, a path

@@ -16,6 +16,7 @@
 #include "emulator/text.h"
 #include "emulator/io/charset.h"
 #include "emulator/snapshot.h"
+#include "emulator/input_file.h"
 
 #ifndef SDS920_VERSION
 #define SDS920_VERSION "0"
@@ -899,7 +900,17 @@ int Console::run_file(const std::string& path, const Words& args, bool verbose) 
   const std::string where = where_;
   const unsigned failures = failures_;
   std::string line;
-  for (int n = 1; !exited_ && std::getline(in, line); ++n) {
+  for (int n = 1; !exited_; ++n) {
+    const LineRead got = read_line_limited(in, line);
+    if (got == LineRead::End) break;
+    if (got == LineRead::TooLong) {
+      err_ << path << ":" << n << ": line longer than " << kMaxLineBytes << " characters (the limit kMaxLineBytes, "
+           << "docs/LIMITS.md); the rest of " << path << " is not run\n";
+      ++failures_;
+      where_ = where;
+      --do_depth_;
+      return 3;
+    }
     // %0 the file, %1..%9 its arguments (missing ones empty), as SIMH's do.
     std::string l;
     for (std::size_t i = 0; i < line.size(); ++i) {
@@ -926,13 +937,16 @@ std::string Console::cmd_do(const Words&) {
   Words w = split_words(text);
   if (w.empty()) return "Too few arguments";
   if (do_depth_ >= kMaxDoDepth) return "Nested DO command limit exceeded";
-  if (run_file(w[0], Words(w.begin() + 1, w.end()), (s & sw('V')) != 0) == 2) return "File open error";
+  const int r = run_file(w[0], Words(w.begin() + 1, w.end()), (s & sw('V')) != 0);
+  if (r == 2) return "File open error";
+  if (r == 3) return "Line too long";
   return {};
 }
 
 int Console::run_script(const std::string& path, const std::vector<std::string>& args) {
-  const int r = run_file(path, args, false);
+  int r = run_file(path, args, false);
   if (r == 2) err_ << path << ": cannot open script\n";
+  if (r == 3) r = 2;  // (said why)
   err_.flush();
   return r;
 }
@@ -942,7 +956,14 @@ int Console::run_interactive(std::istream& in) {
   std::string line;
   while (!exited_) {
     out_ << "sim> " << std::flush;
-    if (!std::getline(in, line)) break;
+    const LineRead got = read_line_limited(in, line);
+    if (got == LineRead::End) break;
+    if (got == LineRead::TooLong) {
+      err_ << "a line longer than " << kMaxLineBytes << " characters (the limit kMaxLineBytes, docs/LIMITS.md): "
+           << "the console stops reading\n";
+      ++failures_;
+      break;
+    }
     if (log_.is_open()) log_ << line << '\n';  // the log shows what was typed, as SIMH's
     execute(line);
   }
@@ -961,7 +982,8 @@ std::string Console::cmd_restore(const Words& w) {
   if (w.size() != 2) return w.size() < 2 ? "Too few arguments" : "Too many arguments";
   std::ifstream in(w[1], std::ios::binary);
   if (!in) return "File open error";
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text, error;
+  if (!read_limited(in, w[1], kMaxSourceBytes, "saved state", text, error)) return error;
   if (std::string e = restore_state(text, w[1], cpu_); !e.empty()) return e;
   cpu_.forget_breakpoint_stop();
   for (auto& f : reset_hooks_) f();  // the devices are not saved: W disconnected, all idle

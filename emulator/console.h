@@ -150,6 +150,7 @@ class Console {
   std::string parse_items(const std::string& list, bool registers, std::vector<Item>& items) const;
   std::string parse_value(const std::string& text, unsigned switches, bool is_register, int bits, Word& v) const;
   std::string format_value(Word v, unsigned switches, bool is_register, int bits) const;
+  // 0, 1 (a bad line), 2 (cannot open), 3 (a line beyond kMaxLineBytes: the rest not run).
   int run_file(const std::string& path, const Words& args, bool verbose);
   Stop run_sliced(std::uint64_t max_instructions);
   Stop run_once(std::uint64_t max_instructions, Cycle cycle_limit);

@@ -16,6 +16,7 @@
 #include "emulator/host_stop.h"
 #include "emulator/pause.h"
 #include "emulator/text.h"
+#include "emulator/input_file.h"
 
 namespace sds {
 namespace {
@@ -76,10 +77,10 @@ std::string paper_key(const Operator::Block& b) { return (b.kind == Operator::Bl
 std::string Operator::load(const std::string& path) {
   std::ifstream in(path);
   if (!in) return path + ": cannot open operator procedure";
-  std::stringstream ss;
-  ss << in.rdbuf();
+  std::string text, error;
+  if (!read_limited(in, path, kMaxSourceBytes, "operator procedure", text, error)) return error;
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parse(ss.str(), path, dir.empty() ? "." : dir);
+  return parse(text, path, dir.empty() ? "." : dir);
 }
 
 // ${NAME} replaced by the parameter's value.

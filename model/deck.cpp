@@ -15,6 +15,7 @@
 
 #include "model/number.h"
 #include "model/typeout.h"
+#include "emulator/input_file.h"
 
 namespace sds::model {
 namespace {
@@ -143,9 +144,9 @@ Deck parse_deck(const std::string& text, const std::string& where) {
 Deck read_deck_file(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw ModelError(path + ":0: cannot open the deck file");
-  std::ostringstream ss;
-  ss << f.rdbuf();
-  return parse_deck(ss.str(), path);
+  std::string text, error;
+  if (!read_limited(f, path, kMaxSourceBytes, "model deck", text, error)) throw ModelError(error);
+  return parse_deck(text, path);
 }
 
 Deck appendix_e_deck() {

@@ -1,5 +1,6 @@
 // console_load.cpp — see console_load.h.
 #include "toolchain/console_load.h"
+#include "emulator/input_file.h"
 
 #include <fstream>
 #include <iterator>
@@ -9,7 +10,9 @@ namespace sds::loader {
 ImageReadResult read_image_file(const std::string& path, std::size_t memory_for_tape) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return {std::nullopt, path + ": cannot open"};
-  std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string data, error;
+  if (!read_limited(in, path, kMaxDeckBytes, "memory image or tape", data, error)) return {std::nullopt, error};
+  const std::vector<std::uint8_t> bytes(data.begin(), data.end());
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   if (looks_like_image(text)) return read_image(text, path);
   auto r = read_tape(bytes, path, memory_for_tape);

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "emulator/machine.h"
+#include "emulator/input_file.h"
 #include "emulator/operator.h"
 #include "toolchain/build_program.h"
 #include "toolchain/locate.h"
@@ -74,8 +75,12 @@ GoResult go(const GoOptions& o, std::ostream& out, std::ostream& err) {
         if (!keys_file) throw std::runtime_error(o.keyboard + ": cannot read the keyboard's lines");
         keys = &keys_file;
       }
-      op.on_keyboard([keys](std::string& line) {
-        if (!std::getline(*keys, line)) return false;
+      op.on_keyboard([keys, &err, name = o.keyboard](std::string& line) {
+        const LineRead got = read_line_limited(*keys, line);
+        if (got == LineRead::TooLong)
+          err << name << ": a keyboard line longer than " << kMaxLineBytes << " characters (the limit "
+              << "kMaxLineBytes, docs/LIMITS.md): no more lines are typed\n";
+        if (got != LineRead::Ok) return false;
         if (!line.empty() && line.back() == '\r') line.pop_back();
         return true;
       });

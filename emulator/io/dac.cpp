@@ -35,6 +35,7 @@ std::string shortest(double v) {
 
 void Plotter::clear() {
   strokes_.clear();
+  points_ = 0;
   pos_ = target_ = {0, 0};
   t_ = 0;
   down_ = pen_pending_ = false;
@@ -60,7 +61,7 @@ void Plotter::step_to(double t) {
 void Plotter::mark() {
   if (!down_ || strokes_.empty()) return;
   auto& st = strokes_.back();
-  if (st.empty() || st.back().x != pos_.x || st.back().y != pos_.y) st.push_back(pos_);
+  if (st.empty() || st.back().x != pos_.x || st.back().y != pos_.y) st.push_back(pos_), ++points_;
 }
 
 void Plotter::advance(double t) {
@@ -68,7 +69,7 @@ void Plotter::advance(double t) {
     step_to(pen_at_);
     pen_pending_ = false;
     mark();  // where the pen lifts
-    if (pen_next_ && !down_) strokes_.push_back({pos_});
+    if (pen_next_ && !down_) strokes_.push_back({pos_}), ++points_;
     down_ = pen_next_;
   }
   step_to(t);
@@ -152,6 +153,12 @@ IoStatus DaConverter::test(Word inst, unsigned, Cycle now, bool& skip) {
 IoStatus DaConverter::pot(Word value, Cycle now) {
   if (channel_ < 1 || channel_ > 6) return IoStatus::error("POT: no D-A channel alerted");
   if (now < settled_[static_cast<std::size_t>(channel_)]) return IoStatus::wait(settled_[static_cast<std::size_t>(channel_)]);
+  if (samples_.size() >= kMaxDaSamples)
+    return IoStatus::error("DAC: " + std::to_string(kMaxDaSamples) +
+                           " D-A samples kept in this run, the limit (kMaxDaSamples, docs/LIMITS.md)");
+  if (plotter_.points() >= kMaxPlotPoints)
+    return IoStatus::error("DAC: " + std::to_string(kMaxPlotPoints) +
+                           " points of ink on the plotter's paper, the limit (kMaxPlotPoints, docs/LIMITS.md)");
   const double fr = fraction(value), t = seconds(now);
   volts_[static_cast<std::size_t>(channel_)] = 10.0 * fr;
   settled_[static_cast<std::size_t>(channel_)] = now + cycles(settle_seconds);

@@ -46,6 +46,7 @@ class Plotter {
   // Time at which ready() becomes true, given no new commands.
   double ready_time() const;
   const std::vector<std::vector<PlotPoint>>& strokes() const { return strokes_; }
+  std::size_t points() const { return points_; }  // in all strokes
   PlotPoint position() const { return pos_; }
   bool pen_down() const { return down_; }
   void clear();
@@ -63,6 +64,7 @@ class Plotter {
   bool pen_pending_ = false, pen_next_ = false;
   double pen_at_ = 0;
   std::vector<std::vector<PlotPoint>> strokes_;
+  std::size_t points_ = 0;
 };
 
 struct DaSample {
@@ -80,6 +82,12 @@ enum class ScopeMode { Time, XY };
 
 class DaConverter final : public Device {
  public:
+  // What one run may keep for its pictures (docs/LIMITS.md): 4,000,000 samples (128 MB,
+  // some 1,300 engine cycles of the memo's program) and 1,000,000 points of ink on the
+  // plotter's paper (16 MB; a point needs a POT to channel 2). The next POT beyond either stops the machine with an I/O
+  // error naming the limit; what was kept (and the CSV file) is complete up to then.
+  static constexpr std::size_t kMaxDaSamples = 4'000'000;
+  static constexpr std::size_t kMaxPlotPoints = 1'000'000;
   DaConverter() : Device("DAC") {}
   bool has_unit(unsigned u) const override { return u >= 071 && u <= 077; }
   IoStatus connect(unsigned unit, Word inst, Cycle now) override;

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "emulator/io/charset.h"
+#include "emulator/input_file.h"
 
 namespace sds::io {
 
@@ -86,7 +87,9 @@ std::array<Word, 40> card_words(const Card& c) {
 std::vector<Card> read_deck(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error(path + ": cannot open card deck");
-  std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text, error;
+  if (!read_limited(in, path, kMaxDeckBytes, "card deck", text, error)) throw std::runtime_error(error);
+  const std::vector<std::uint8_t> b(text.begin(), text.end());
   if (b.empty()) throw std::runtime_error(path + ": empty card deck");
   // Text deck: printable ASCII lines. A CBN file never holds a newline byte (0x0a has
   // even parity), so a newline plus nothing unprintable means text.
@@ -199,7 +202,9 @@ bool PaperTapeReader::attach(const std::string& path, std::string& error) {
     error = path + ": cannot open paper tape";
     return false;
   }
-  std::vector<std::uint8_t> b((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  if (!read_limited(in, path, kMaxDeckBytes, "paper tape", text, error)) return false;
+  std::vector<std::uint8_t> b(text.begin(), text.end());
   // A text tape (listings/data/*.ptp): printable ASCII lines, one record each. A frame
   // image never holds a newline byte (0x0a has even parity), so a newline and nothing
   // unprintable means text.

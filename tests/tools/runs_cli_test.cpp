@@ -164,6 +164,64 @@ TEST(RunsCli, SimScriptHasGosLimits) {
   EXPECT_EQ(h.err.find("limit"), std::string::npos) << h.err;
 }
 
+// ------------------------------------------------------------------- memory
+
+// An input without an end (/dev/zero) or beyond its size limit is refused with the file,
+// the limit's name and a non-zero exit, before it is held in memory (docs/LIMITS.md).
+TEST(RunsCli, AnInputBeyondItsSizeLimitIsRefused) {
+  const fs::path d = dir("input_limits");
+  write(d, "hello.f", kHello);
+  write(d, "acc.f", "      ACCEPT 10, X\n   10 FORMAT(F8.2)\n      STOP\n      END\n");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"fortran", "/dev/zero", "-o", "z.s"}, "/dev/zero: source larger than 4194304 bytes (the limit kMaxSourceBytes"},
+      {{"asm", "/dev/zero", "-o", "z.rel"}, "/dev/zero: source larger than 4194304 bytes (the limit kMaxSourceBytes"},
+      {{"link", "/dev/zero", "-o", "z.img"}, "larger than 16777216 bytes (the limit kMaxDeckBytes"},
+      {{"disasm", "/dev/zero"}, "larger than 16777216 bytes (the limit kMaxDeckBytes"},
+      {{"run", "/dev/zero"}, "larger than 16777216 bytes (the limit kMaxDeckBytes"},
+      {{"go", "hello.f", "--cards", "/dev/zero"}, "/dev/zero: card deck larger than 16777216 bytes"},
+      {{"go", "hello.f", "--tape-in", "/dev/zero"}, "/dev/zero: paper tape larger than 16777216 bytes"},
+      {{"go", "acc.f", "--keyboard", "/dev/zero"}, "a keyboard line longer than 65536 characters (the limit kMaxLineBytes"},
+      {{"sim", "/dev/zero"}, "/dev/zero:1: line longer than 65536 characters (the limit kMaxLineBytes"},
+      {{"operate", "-p", "/dev/zero"}, "/dev/zero: operator procedure larger than 4194304 bytes"},
+      {{"model", "odp", "--deck", "/dev/zero", "--cycles", "1"}, "/dev/zero: model deck larger than 4194304 bytes"},
+  };
+  for (const Case& c : cases) {
+    Ran r = sds920(d, c.args);
+    EXPECT_NE(r.status, 0) << c.args[0] << ' ' << c.args[1];
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args[0] << ' ' << c.args[1] << ": " << r.err;
+  }
+}
+
+// A program that feeds the D-A converter for ever, with no run limits, stops at the
+// samples (or the plotter's points) kept for the pictures, with the limit named and P.
+TEST(RunsCli, TheDaConvertersMemoryIsBounded) {
+  const fs::path d = dir("da_limits");
+  write(d, "dac.s", "         IDENT DAC\nSTART    EOM   010074\n         POT   V\n         EOM   010076\n"
+                    "         POT   V\n         BRU   START\nV        DATA  01000000\n         END   START\n");
+  write(d, "pen.s", "         IDENT PEN\nSTART    EOM   014077\nLOOP     EOM   010071\n         POT   A\n"
+                    "         EOM   010072\n         POT   A\n         EOM   010071\n         POT   B\n"
+                    "         EOM   010072\n         POT   B\n         BRU   LOOP\nA        DATA  01000000\n"
+                    "B        DATA  02000000\n         END   START\n");
+  for (const char* u : {"dac", "pen"}) {
+    const std::string s = std::string(u) + ".s", rel = std::string(u) + ".rel", img = std::string(u) + ".img";
+    ASSERT_EQ(sds920(d, {"asm", s, "-o", rel}).status, 0) << u;
+    ASSERT_EQ(sds920(d, {"link", rel, "-o", img, "--origin", "200"}).status, 0) << u;
+  }
+  Ran a = sds920(d, {"run", "dac.img", "--max-seconds", "0", "--max-instructions", "0"});
+  EXPECT_EQ(a.status, 1);
+  EXPECT_NE(a.out.find("DAC: 4000000 D-A samples kept in this run, the limit (kMaxDaSamples"), std::string::npos)
+      << a.out;
+  EXPECT_NE(a.out.find("P: 0020"), std::string::npos) << a.out;
+  Ran p = sds920(d, {"run", "pen.img", "--max-seconds", "0", "--max-instructions", "0"});
+  EXPECT_EQ(p.status, 1);
+  EXPECT_NE(p.out.find("DAC: 1000000 points of ink on the plotter's paper, the limit (kMaxPlotPoints"),
+            std::string::npos) << p.out;
+}
+
 // ------------------------------------------------------------------- go's streams
 
 TEST(RunsCli, PrinterAndTypewriterShareStdoutInTheOrderPrinted) {
