@@ -109,6 +109,7 @@ enum Entry : std::uint8_t {
   SDS_CPU_REGISTER_CHANGES(SDS_E_NAMED)
   kRchGeneral,
   SDS_CPU_SYSTEM_EOMS(SDS_E_NAMED)
+  kEntrySksCpu,
   kEntryPop,
   kEntryPopVector,
   kEntryUnassigned,
@@ -230,6 +231,9 @@ Cpu::Decoded Cpu::decode(Word inst) const {
   if (kIsMemory[op]) {
     id += direct ? 0 : (inst & kIndirectBit) ? 2 : 1;  // indexed, general
     operand = inst & kAddrMask;
+  } else if (op == kSKS && ops::is_system(inst) && !(inst & ops::kSksChannelCodes)) {
+    id = kEntrySksCpu;
+    operand = inst & ~ops::kModeMask & kAddrMask;
   } else if (op == kPOP) {
     if (loop_ == Loop::Fused) id = kEntryPopVector;
     operand = op7 & 077;
@@ -656,7 +660,7 @@ Stop Cpu::run_decoded(std::uint64_t budget, Cycle cycle_limit) {
   constexpr bool kDebug = false;          // for SDS_EA
   static const void* const kEntry[] = {
       &&decode, &&wrap, SDS_CPU_OPS(SDS_ENTRY) SDS_CPU_SHIFTS(SDS_ENTRY_SHIFT) &&shift_general,
-      SDS_CPU_REGISTER_CHANGES(SDS_ENTRY_RCH) &&rch_general, SDS_CPU_SYSTEM_EOMS(SDS_ENTRY_EOM) &&pop,
+      SDS_CPU_REGISTER_CHANGES(SDS_ENTRY_RCH) &&rch_general, SDS_CPU_SYSTEM_EOMS(SDS_ENTRY_EOM) &&sks_cpu, &&pop,
       &&pop_vector, &&unassigned};
   static_assert(std::size(kEntry) == kEntryCount);
   entry_labels_ = kEntry;
@@ -664,6 +668,7 @@ Stop Cpu::run_decoded(std::uint64_t budget, Cycle cycle_limit) {
   const Shift* const shifts = cfg_.model == k920 ? kShifts920.data() : kShifts930.data();
   const int indirect_limit = cfg_.indirect_limit;
   const double shift_per_position = cfg_.shift_cycles_per_position;
+  const SksRule sks_rule = cfg_.sks_rule;
   ops::Regs e = run_regs();
   std::size_t p;  // P (a host-word index); 040000 and 040001 stand for 0 and 1 until `wrap`
   Cycle tc, limit = 0;  // the first instruction finds the limit at 0 and sets it
@@ -706,6 +711,10 @@ rch_general:
   ++p;
   SDS_NEXT();
   SDS_CPU_SYSTEM_EOMS(SDS_DECODED_EOM)
+sks_cpu:  // a system SKS that tests only the CPU's signals (OV, interrupts, breakpoint switches)
+  SDS_TICK(SKS);
+  p += 1 + ops::system_sks(e, info_[p].operand, interrupts_enabled_, switches_, sks_rule, false, true);
+  SDS_NEXT();
 pop:
   tc += info_[p].cost;
   SDS_FOLLOW(ops::POP(e, info_[p].operand, SDS_P()));
@@ -827,14 +836,7 @@ void Cpu::record(Word loc, Word inst, const Registers& before, Word ea, Cycle cy
 // CPU decodes them here, with the codes from the ISA table's rows; the bus sees only what
 // belongs to a device or the W buffer channel.
 namespace {
-using ops::kEomCpuCodes, ops::kModeMask, ops::kSystemMode;
-constexpr Word kBpt[5] = {0, isa::code("BPT1") & ~kModeMask, isa::code("BPT2") & ~kModeMask,
-                          isa::code("BPT3") & ~kModeMask, isa::code("BPT4") & ~kModeMask};
-constexpr Word kOvt = isa::code("OVT") & ~kModeMask, kIdt = isa::code("IDT") & ~kModeMask,
-               kIet = isa::code("IET") & ~kModeMask;
-constexpr Word kChannelTests[] = {isa::code("BETW") & ~kModeMask, isa::code("BETY") & ~kModeMask,
-                                  isa::code("BRTW") & ~kModeMask, isa::code("BRTY") & ~kModeMask};
-constexpr bool is_system(Word inst) { return (inst & kModeMask) == kSystemMode && !(inst & kIndexBit); }
+using ops::is_system, ops::kEomCpuCodes, ops::kModeMask, ops::kSystemMode;
 }  // namespace
 
 // EOM: ROV, EIR, DIR, REO act on the CPU; what else a system word asks (AIR, the clock)
@@ -862,23 +864,17 @@ Cpu::Exec Cpu::io_SKS(Word inst, Word, Word loc) {
     return io_wait(st, loc);
   }
   const Word f = inst & ~kModeMask & kAddrMask;
-  bool any = false, all = true;  // some / every tested condition calls for a skip
-  auto tested = [&](bool skip) { any = any || skip, all = all && skip; };
-  for (Word t : kChannelTests) {
+  bool any = false, all = true;  // some / every buffer test calls for a skip
+  for (Word t : ops::kSksChannelTests) {
     if (!(f & t)) continue;
     bool skip = false;
     const IoStatus st = bus_->sks((inst & ~kAddrMask) | kSystemMode | t, cycles_, skip);
     if (st.kind != IoStatus::Done) return io_wait(st, loc);
-    tested(skip);
+    any = any || skip, all = all && skip;
   }
-  const bool ov = r_.ov;
-  if (f & kOvt) tested(!ov), r_.ov = false;  // OVT resets OV in any case
-  if (f & kIdt) tested(!interrupts_enabled_);
-  if (f & kIet) tested(interrupts_enabled_);
-  for (int n = 1; n <= 4; ++n)
-    if (f & kBpt[n]) tested(!breakpoint_switch(n));
-  const bool skip = cfg_.sks_rule == SksRule::Simh ? ((f & kOvt) ? !ov : any) : all;
-  if (skip) r_.p = (r_.p + 1) & kAddrMask;
+  ops::Regs e = run_regs();
+  if (ops::system_sks(e, f, interrupts_enabled_, switches_, cfg_.sks_rule, any, all)) r_.p = (r_.p + 1) & kAddrMask;
+  r_.ov = e.ov;
   return Exec::Next;
 }
 

@@ -273,6 +273,34 @@ SDS_OP void system_eom(Regs& e, bool& interrupts_enabled, Word f) {
   if ((f & isa::code("REO") & ~kModeMask) && (((e.x >> 9) ^ (e.x >> 8)) & 1)) e.ov = true;  // X bits 14, 15 differ
 }
 
+// ---- System SKS words (sds920.md §7.2): the CPU's signals, in a mode-2 word's address bits --
+
+// A word without the index bit (the 930's channel bit) in system mode.
+SDS_OP constexpr bool is_system(Word inst) { return (inst & kModeMask) == kSystemMode && !(inst & kIndexBit); }
+constexpr Word kSksOvt = isa::code("OVT") & ~kModeMask, kSksIdt = isa::code("IDT") & ~kModeMask,
+               kSksIet = isa::code("IET") & ~kModeMask;
+constexpr Word kSksBpt[5] = {0, isa::code("BPT1") & ~kModeMask, isa::code("BPT2") & ~kModeMask,
+                             isa::code("BPT3") & ~kModeMask, isa::code("BPT4") & ~kModeMask};
+// The W/Y buffer tests, which only the bus can answer.
+constexpr Word kSksChannelTests[] = {isa::code("BETW") & ~kModeMask, isa::code("BETY") & ~kModeMask,
+                                     isa::code("BRTW") & ~kModeMask, isa::code("BRTY") & ~kModeMask};
+constexpr Word kSksChannelCodes = kSksChannelTests[0] | kSksChannelTests[1] | kSksChannelTests[2] | kSksChannelTests[3];
+
+// Whether a system SKS with test bits `f` skips, given what its buffer tests answered (`any`:
+// some calls for a skip, `all`: every one does; true, true when it has none), and the CPU's
+// signals: OV (which OVT resets in any case), the interrupt enable, the breakpoint switches
+// (bit n-1: switch n). CpuConfig::sks_rule combines them (cpu.h SksRule).
+SDS_OP bool system_sks(Regs& e, Word f, bool interrupts_enabled, unsigned switches, SksRule rule, bool any, bool all) {
+  auto tested = [&](bool skip) { any = any || skip, all = all && skip; };
+  const bool ov = e.ov;
+  if (f & kSksOvt) tested(!ov), e.ov = false;
+  if (f & kSksIdt) tested(!interrupts_enabled);
+  if (f & kSksIet) tested(interrupts_enabled);
+  for (int n = 1; n <= 4; ++n)
+    if (f & kSksBpt[n]) tested(!((switches >> (n - 1)) & 1));
+  return rule == SksRule::Simh ? ((f & kSksOvt) ? !ov : any) : all;
+}
+
 }  // namespace sds::ops
 
 // ---- The handler list ----------------------------------------------------------------------
@@ -299,7 +327,8 @@ SDS_OP void system_eom(Regs& e, bool& interrupts_enabled, Word f) {
 // opcode 046): the pre-decoded loop gives each its own handler, its body folded from the
 // row's word.
 #define SDS_CPU_SHIFTS(X) X(RSH) X(RCY) X(LRSH) X(LSH) X(NOD) X(LCY) X(NODC)
-// Named system words the pre-decoded loop runs in line (the rest go out through io_EOM).
+// Named system words the pre-decoded loop runs in line (the rest go out through io_EOM; a
+// system SKS without buffer tests runs in line too, sks_cpu).
 #define SDS_CPU_SYSTEM_EOMS(X) X(ROV)
 #define SDS_CPU_REGISTER_CHANGES(X)                                                          \
   X(CLA) X(CLB) X(CLR) X(CAB) X(ABC) X(CBA) X(BAC) X(XAB) X(CBX) X(CXB) X(XXB) X(STE) X(LDE) \

@@ -195,6 +195,28 @@ TEST(LoopVariants, OutsideWritesAndWrapAround) {
   same_on_every_variant(setup, drive, 20);
 }
 
+// System SKS words that test only the CPU's signals run in line in the pre-decoded loops: an
+// OVT that skips over 37777, a breakpoint switch the console turns between runs, a word that
+// tests several signals under both SKS rules.
+TEST(LoopVariants, SystemSkipsOnTheCpusSignals) {
+  for (SksRule rule : {SksRule::AllClear, SksRule::Simh}) {
+    CpuConfig cfg = CpuConfig::sds920();
+    cfg.sks_rule = rule;
+    const Program setup = [](Cpu& cpu) {
+      put(cpu, 037775, {"LDA 200", "ROV", "OVT"});  // no overflow: skips 0, on at 1
+      put(cpu, 0, {"HLT", "MIN 201", "BPT1", "MIN 202", "ADD 203", "SKS 20401", "MIN 204", "BRU 37775"});
+      cpu.memory().write(0200, 037777777);
+      cpu.memory().write(0203, 037777777);  // ADD overflows: OV set for the combined test
+      cpu.regs().p = 037775;
+    };
+    auto drive = [](Cpu& cpu, int i) {
+      cpu.set_breakpoint_switch(1, i % 3 == 1);
+      return cpu.run(5 + i % 4);
+    };
+    same_on_every_variant(setup, drive, 30, cfg);
+  }
+}
+
 // Random programs of the non-I/O instructions (indexed, indirect, POPs with vectors, EXU,
 // shifts, register changes, system SKS/EOM), with stores into the code itself, run in slices
 // of instructions and of cycles: every variant the same after every slice.
@@ -221,7 +243,7 @@ TEST(LoopVariants, RandomProgramsInSlices) {
       } else if (pick < 17) {
         w = (046 << 15) | any(01777);
       } else if (pick < 19) {
-        w = kSks2 | (std::array<Word, 6>{01, 040, 0100, 0200, 0400, 0741}[any(6)]);
+        w = kSks2 | (std::array<Word, 9>{01, 02, 04, 07, 040, 0100, 0200, 0400, 0741}[any(9)]);
       } else if (pick < 21) {
         w = isa::find(any(2) ? "ROV" : "EIR")->word;
       } else if (pick < 23) {
