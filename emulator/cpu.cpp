@@ -107,6 +107,8 @@ enum Entry : std::uint8_t {
   SDS_CPU_SHIFTS(SDS_E_NAMED)
   kShiftGeneral,
   SDS_CPU_REGISTER_CHANGES(SDS_E_NAMED)
+#define SDS_E_WORD(W) kRchWord##W,
+  SDS_CPU_REGISTER_CHANGE_WORDS(SDS_E_WORD)
   kRchGeneral,
   SDS_CPU_SYSTEM_EOMS(SDS_E_NAMED)
   kEntrySksCpu,
@@ -176,6 +178,7 @@ constexpr std::array<Entry, isa::kTable.size()> kNamedEntry = [] {
 #undef SDS_OF_Io
 #undef SDS_OF_Memory
 #undef SDS_OF
+#undef SDS_E_WORD
 #undef SDS_E_NAMED
 #undef SDS_E_Register
 #undef SDS_E_Shift
@@ -183,6 +186,14 @@ constexpr std::array<Entry, isa::kTable.size()> kNamedEntry = [] {
 #undef SDS_E_Io
 #undef SDS_E_Memory
 #undef SDS_E
+
+// The register-change words with their own entries (cpu_ops.h), and those entries.
+#define SDS_WORD(W) W,
+constexpr Word kRchWords[] = {SDS_CPU_REGISTER_CHANGE_WORDS(SDS_WORD)};
+#undef SDS_WORD
+#define SDS_WORD(W) kRchWord##W,
+constexpr Entry kRchWordEntries[] = {SDS_CPU_REGISTER_CHANGE_WORDS(SDS_WORD)};
+#undef SDS_WORD
 
 // The rows whose cycles CpuConfig may change (mul_cycles, div_cycles, shift_cycles): their
 // handlers charge the entry's cycles, every other one the ISA table's.
@@ -242,6 +253,8 @@ Cpu::Decoded Cpu::decode(Word inst) const {
     const Entry named = row ? kNamedEntry[static_cast<std::size_t>(row - isa::kTable.data())] : kEntryDecode;
     if (op == kRCH || op == kEOM) {
       if (named) id = named;
+      for (std::size_t i = 0; op == kRCH && !named && i < std::size(kRchWords); ++i)
+        if (inst == kRchWords[i]) id = kRchWordEntries[i];
     } else {
       const unsigned count = inst & ops::kShiftCountMask;
       const double per = cfg_.shift_cycles_per_position;
@@ -640,6 +653,11 @@ out:
   ops::register_change(e, isa::row(#R).word);     \
   ++p;                                           \
   SDS_NEXT();
+#define SDS_DECODED_RCH_WORD(W)                   \
+  rch_word_##W : SDS_TICK(RCH);                   \
+  ops::register_change(e, W);                     \
+  ++p;                                            \
+  SDS_NEXT();
 #define SDS_DECODED_EOM(S)                                                          \
   sys_##S : SDS_TICK(EOM);                                                          \
   ops::system_eom(e, interrupts_enabled_, isa::code(#S) & ~ops::kModeMask);         \
@@ -653,6 +671,7 @@ out:
 #define SDS_ENTRY_Register(M)
 #define SDS_ENTRY_SHIFT(S) &&shift_##S,
 #define SDS_ENTRY_RCH(R) &&rch_##R,
+#define SDS_ENTRY_RCH_WORD(W) &&rch_word_##W,
 #define SDS_ENTRY_EOM(S) &&sys_##S,
 
 Stop Cpu::run_decoded(std::uint64_t budget, Cycle cycle_limit) {
@@ -660,7 +679,7 @@ Stop Cpu::run_decoded(std::uint64_t budget, Cycle cycle_limit) {
   constexpr bool kDebug = false;          // for SDS_EA
   static const void* const kEntry[] = {
       &&decode, &&wrap, SDS_CPU_OPS(SDS_ENTRY) SDS_CPU_SHIFTS(SDS_ENTRY_SHIFT) &&shift_general,
-      SDS_CPU_REGISTER_CHANGES(SDS_ENTRY_RCH) &&rch_general, SDS_CPU_SYSTEM_EOMS(SDS_ENTRY_EOM) &&sks_cpu, &&pop,
+      SDS_CPU_REGISTER_CHANGES(SDS_ENTRY_RCH) SDS_CPU_REGISTER_CHANGE_WORDS(SDS_ENTRY_RCH_WORD) &&rch_general, SDS_CPU_SYSTEM_EOMS(SDS_ENTRY_EOM) &&sks_cpu, &&pop,
       &&pop_vector, &&unassigned};
   static_assert(std::size(kEntry) == kEntryCount);
   entry_labels_ = kEntry;
@@ -705,6 +724,7 @@ shift_general: {  // indexed, indirect, invalid, or with a per-position cost too
   SDS_NEXT();
 }
   SDS_CPU_REGISTER_CHANGES(SDS_DECODED_RCH)
+  SDS_CPU_REGISTER_CHANGE_WORDS(SDS_DECODED_RCH_WORD)
 rch_general:
   SDS_TICK(RCH);
   ops::register_change(e, e.read(SDS_P()));
@@ -781,6 +801,7 @@ out:
 }
 
 #undef SDS_ENTRY_EOM
+#undef SDS_ENTRY_RCH_WORD
 #undef SDS_ENTRY_RCH
 #undef SDS_ENTRY_SHIFT
 #undef SDS_ENTRY_Register
@@ -790,6 +811,7 @@ out:
 #undef SDS_ENTRY_Memory
 #undef SDS_ENTRY
 #undef SDS_DECODED_EOM
+#undef SDS_DECODED_RCH_WORD
 #undef SDS_DECODED_RCH
 #undef SDS_DECODED_SHIFT
 #undef SDS_DECODED_Register

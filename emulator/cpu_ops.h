@@ -13,6 +13,7 @@
 // them to memory); semantics and sources as in cpu.h, ../shared/reference/sds920.md §4.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 
 #include "emulator/arith.h"
@@ -231,7 +232,17 @@ SDS_OP void normalize(Regs& e, unsigned n, std::uint64_t fill) {
   set_ab(e, v);
   e.x = (e.x - done) & kWordMask;
 }
-SDS_OP void NOD(Regs& e, unsigned n) { normalize(e, n, 0); }
+// NOD in one step: it shifts while bits 0 and 1 of AB agree, that is up to the first pair of
+// neighbouring bits that differ, counted from the top (bit j of `differ`: AB bits j and j-1,
+// bit 0: AB bit 47 against the zero shifted in); AB = 0 shifts all n times.
+SDS_OP void NOD(Regs& e, unsigned n) {
+  const std::uint64_t v = ab(e);
+  const std::uint64_t differ = (v ^ (v << 1)) & kAbMask;
+  const unsigned agree = differ ? static_cast<unsigned>(std::countl_zero(differ << 16)) : n;
+  const unsigned done = agree < n ? agree : n;
+  set_ab(e, done >= 48 ? 0 : (v << done) & kAbMask);
+  e.x = (e.x - done) & kWordMask;
+}
 SDS_OP void NODC(Regs& e, unsigned n) { normalize(e, n, 1); }
 
 // The sub-operation (address bits 10-12) of a shift word, and whether it names a row.
@@ -333,3 +344,9 @@ SDS_OP bool system_sks(Regs& e, Word f, bool interrupts_enabled, unsigned switch
 #define SDS_CPU_REGISTER_CHANGES(X)                                                          \
   X(CLA) X(CLB) X(CLR) X(CAB) X(ABC) X(CBA) X(BAC) X(XAB) X(CBX) X(CXB) X(XXB) X(STE) X(LDE) \
   X(XEE) X(CXA) X(CAX) X(XXA) X(CNA) X(CLX)
+// Register-change words that are no named row but that the FORTRAN run-time executes often
+// (measured in `reproduce odp`: 04600022 clears B after copying it to X, 04600501 puts A's
+// exponent in X and clears A, ...): each gets its own handler too, its body folded from the
+// word, instead of the general one's tests of every micro-operation bit.
+#define SDS_CPU_REGISTER_CHANGE_WORDS(X) \
+  X(04600022) X(04600222) X(04600501) X(04600401) X(24600140) X(04600061) X(04600102) X(04600450) X(04600101) X(04600202)

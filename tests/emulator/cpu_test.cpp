@@ -1,6 +1,8 @@
 // Every instruction, with the edge cases of ../shared/reference/sds920.md.
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include "emulator/cpu.h"
 #include "emulator/disasm.h"
 #include "emulator/isa.h"
@@ -348,6 +350,32 @@ TEST_F(CpuFixture, Shifts) {  // examples of sds920.md §4.8 (EXP t4, t8)
   one("NOD 60");
   EXPECT_EQ(r.a, 020000000u);
   EXPECT_EQ(r.x, 077777752u);
+}
+
+// NOD against the manual's rule done one shift at a time: shift AB left while its bits 0 and
+// 1 agree, at most the count, X down by the shifts (zero, -1, one bit anywhere, counts 0-777,
+// random words; every loop of the CPU).
+TEST_F(CpuFixture, NormalizeAsShiftByShift) {
+  std::mt19937 rng(920);
+  for (int i = 0; i < 3000; ++i) {
+    std::uint64_t v = i < 96 ? (i % 2 ? std::uint64_t{1} << (i / 2) : ~(std::uint64_t{1} << (i / 2))) : rng();
+    v = i % 97 == 0 ? 0 : i % 89 == 0 ? ~std::uint64_t{0} : (v << 24 ^ rng());
+    v &= (std::uint64_t{1} << 48) - 1;
+    const unsigned n = i % 7 == 0 ? rng() % 01000 : rng() % 060;
+    std::uint64_t want = v;
+    unsigned done = 0;
+    while (done < n && !(((want >> 47) ^ (want >> 46)) & 1)) want = (want << 1) & ((std::uint64_t{1} << 48) - 1), ++done;
+    for (Cpu::Loop loop : {Cpu::Loop::Plain, Cpu::Loop::Fused}) {
+      cpu.set_loop(loop);
+      r.a = static_cast<Word>(v >> 24), r.b = static_cast<Word>(v & kWordMask), r.x = 0100;
+      put(0100, isa::find("NOD")->word | n);
+      r.p = 0100;
+      cpu.run(1);
+      ASSERT_EQ(r.a, static_cast<Word>(want >> 24)) << octal(v >> 24) << ' ' << octal(v & kWordMask) << " NOD " << n;
+      ASSERT_EQ(r.b, static_cast<Word>(want & kWordMask)) << octal(v >> 24) << ' ' << octal(v & kWordMask) << " NOD " << n;
+      ASSERT_EQ(r.x, (0100 - done) & kWordMask) << octal(v >> 24) << ' ' << octal(v & kWordMask) << " NOD " << n;
+    }
+  }
 }
 
 TEST_F(CpuFixture, MultiplyAndDivide) {

@@ -242,6 +242,7 @@ TEST(LoopVariants, RandomProgramsInSlices) {
         if (any(4) == 0) w |= kIndexBit;
       } else if (pick < 17) {
         w = (046 << 15) | any(01777);
+        if (any(3) == 0) w = std::array<Word, 4>{04600022, 04600501, 24600140, 04600450}[any(4)];  // own entries
       } else if (pick < 19) {
         w = kSks2 | (std::array<Word, 9>{01, 02, 04, 07, 040, 0100, 0200, 0400, 0741}[any(9)]);
       } else if (pick < 21) {
