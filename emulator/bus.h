@@ -57,6 +57,11 @@ class IoBus {
   // POT / PIN: 24 bits in parallel to / from the alerted device.
   virtual IoStatus pot(Word value, Cycle now) = 0;
   virtual IoStatus pin(Word& value, Cycle now) = 0;
+  // The first cycle after `now` at which the bus, left alone (no I/O instruction), changes:
+  // until then every buffer test of a system SKS answers as it did at `now` and advances
+  // nothing, so the CPU may run a loop that only polls such a test up to that cycle at
+  // once (Cpu, run_decoded). The default, `now`, promises nothing.
+  virtual Cycle quiet_until(Cycle now) const { return now; }
   // The CPU's memory cycle in microseconds: told when the bus is attached and whenever the
   // CPU is configured, for devices timed in seconds.
   virtual void set_cycle_time(double cycle_us) { (void)cycle_us; }

@@ -617,6 +617,24 @@ out:
   if constexpr (configured_cycles(#M)) tc += info_[p].cost;                         \
   else tc += (Cycle{isa::row(#M).cycles} << kCountBits) | 1
 // The handlers of each kind of SDS_CPU_OPS entry, and of the named rows.
+// After a system SKS of buffer tests only that did not skip, followed by a BRU back to it
+// (the run-time's `BRTW; BRU *-1` waiting for the typewriter): the iterations of the two
+// whose test would ask the bus before it changes (IoBus::quiet_until) and that start before
+// the limit, at once: the same clock and count as running them, none of them different.
+#define SDS_POLLS(at)                                                                        \
+  do {                                                                                       \
+    if (p != std::size_t{at} + 1 || handler_[p] != bru_entry || info_[p].operand != (at) ||  \
+        !ops::is_system(inst) ||                                                             \
+        (inst & ~ops::kModeMask & kAddrMask & ~ops::kSksChannelCodes))                       \
+      break;                                                                                 \
+    constexpr Cycle kBru = (Cycle{isa::row("BRU").cycles} << kCountBits) | 1;               \
+    constexpr Cycle kSks = (Cycle{isa::row("SKS").cycles} << kCountBits) | 1;               \
+    constexpr Cycle kCycles = isa::row("BRU").cycles + isa::row("SKS").cycles;               \
+    const Cycle now_ = tc >> kCountBits, quiet_ = bus_->quiet_until(now_);                   \
+    if (quiet_ <= now_ + kCycles || limit <= tc + kBru) break;                               \
+    const Cycle n_ = std::min((quiet_ - now_ - 1) / kCycles, (limit - tc - kBru - 1) / (kBru + kSks) + 1); \
+    tc += n_ * (kBru + kSks);                                                                \
+  } while (0)
 #define SDS_DECODED(M, KIND) SDS_DECODED_##KIND(M)
 #define SDS_DECODED_Memory(M)                                                 \
   direct_##M : SDS_TICK(M);                                                   \
@@ -638,6 +656,7 @@ out:
     if constexpr (isa::row(#M).form == Form::Memory) SDS_EA();              \
     ++p;                                                                   \
     SDS_SLOW(io_##M(inst, ea, loc));                                        \
+    if constexpr (std::string_view(#M) == "SKS") SDS_POLLS(loc);            \
     SDS_NEXT();                                                             \
   }
 #define SDS_DECODED_Special(M)
@@ -820,6 +839,7 @@ out:
 #undef SDS_DECODED_Io
 #undef SDS_DECODED_Memory
 #undef SDS_DECODED
+#undef SDS_POLLS
 #undef SDS_TICK
 #undef SDS_LEVEL
 #undef SDS_COUNT

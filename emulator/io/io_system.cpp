@@ -140,6 +140,15 @@ void IoSystem::advance(Cycle now) {
   }
 }
 
+Cycle IoSystem::quiet_until(Cycle now) const {
+  constexpr Cycle kNever = ~Cycle{0};
+  if (held_) return now;
+  if (!dev_) return kNever;
+  if (!connected_output()) return now;
+  if (w_.count == 0) return w_.top_pending ? now : kNever;
+  return std::max({dev_->output_ready(), room_since_, now});
+}
+
 Cycle IoSystem::drain_output(Cycle now) {
   advance(now);
   Cycle t = now;

@@ -122,6 +122,9 @@ class IoSystem final : public IoBus {
   IoStatus pot(Word value, Cycle now) override;
   IoStatus pin(Word& value, Cycle now) override;
   void set_cycle_time(double cycle_us) override { cycle_us_ = cycle_us; }
+  // After advance(now): the next output transfer of W, or never (no device on W, or output
+  // with W empty); `now` while held or on input (the input device decides).
+  Cycle quiet_until(Cycle now) const override;
 
   // Bring the channel and every device up to cycle `now`.
   void advance(Cycle now);

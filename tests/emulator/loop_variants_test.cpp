@@ -217,6 +217,55 @@ TEST(LoopVariants, SystemSkipsOnTheCpusSignals) {
   }
 }
 
+// A bus whose W buffer is busy for 1234 cycles after each EOM, and says so (quiet_until).
+struct PollBus final : IoBus {
+  Cycle busy_until = 0;
+  int asked = 0;  // buffer tests asked
+  IoStatus eom(Word, Cycle now) override {
+    busy_until = now + 1234;
+    return IoStatus::done();
+  }
+  IoStatus sks(Word inst, Cycle now, bool& skip) override {
+    ++asked;
+    skip = (inst & kAddrMask) == (isa::code("BRTW") & kAddrMask) ? now >= busy_until : true;
+    return IoStatus::done();
+  }
+  IoStatus to_buffer(Channel, Word, Cycle) override { return IoStatus::error("MIW"); }
+  IoStatus from_buffer(Channel, Word&, Cycle) override { return IoStatus::error("WIM"); }
+  IoStatus pot(Word, Cycle) override { return IoStatus::error("POT"); }
+  IoStatus pin(Word&, Cycle) override { return IoStatus::error("PIN"); }
+  Cycle quiet_until(Cycle now) const override { return now < busy_until ? busy_until : ~Cycle{0}; }
+};
+
+// Loops that poll the W buffer (`BRTW; BRU *-1`, a word of two buffer tests, and one that
+// also tests OV, which the loops must not run at once), in slices of instructions and of
+// cycles: every variant the same after every slice, and the pre-decoded ones ask the bus
+// less often.
+TEST(LoopVariants, PollingLoopsRunAtOnce) {
+  std::vector<std::string> reference;
+  int asked_plain = 0;
+  for (Variant v : kVariants) {
+    Cpu cpu;
+    PollBus bus;
+    cpu.attach(&bus);
+    select(cpu, v);
+    put(cpu, 0100, {"EOM 1041", "BRTW", "BRU 101", "MIN 201", "EOM 1041", "SKS 21010", "BRU 105", "EOM 1041",
+                    "SKS 21001", "BRU 110", "SKR 202", "BRU 100", "HLT"});
+    cpu.memory().write(0202, 3);
+    cpu.regs().p = 0100;
+    for (int i = 0; i < 200; ++i) {
+      const Stop s = i % 2 ? cpu.run(1 + (i * 37) % 901) : cpu.run(UINT64_MAX, cpu.cycles() + 1 + (i * 13) % 997);
+      const std::string st = state(cpu, s);
+      if (v == kVariants[0]) reference.push_back(st);
+      else ASSERT_EQ(st, reference[i]) << name(v) << " loop, slice " << i;
+    }
+    EXPECT_EQ(cpu.memory().read(0201), 4u);  // the program ran to its HLT
+    if (v == Variant::Plain) asked_plain = bus.asked;
+    if (v == Variant::Decoded || v == Variant::Fused) EXPECT_LT(bus.asked, asked_plain / 2) << name(v);
+    else EXPECT_EQ(bus.asked, asked_plain) << name(v);
+  }
+}
+
 // Random programs of the non-I/O instructions (indexed, indirect, POPs with vectors, EXU,
 // shifts, register changes, system SKS/EOM), with stores into the code itself, run in slices
 // of instructions and of cycles: every variant the same after every slice.

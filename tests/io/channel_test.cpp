@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "emulator/machine.h"
 
@@ -41,6 +43,42 @@ TEST(Channel, TypewriterTypesAtTwelveAndAHalfCharactersASecond) {
   // disconnects and the SKS loop ends.
   EXPECT_NEAR(r.m.cpu().seconds(), 0.560, 0.0005);
   EXPECT_EQ(r.m.io().w().unit, 0u);
+}
+
+// Two typeouts like the one above, on every run loop and in slices of cycles: the pre-decoded loops run the SKS loop's iterations up to the next character at
+// once (IoBus::quiet_until), with the same clock, count and typing as the plain loop.
+TEST(Channel, WaitingForTheTypewriterTakesTheSameTimeOnEveryLoop) {
+  std::vector<std::string> reference;
+  for (Cpu::Loop loop : {Cpu::Loop::Plain, Cpu::Loop::Decoded, Cpu::Loop::Fused}) {
+    Rig r;
+    r.m.cpu().set_loop(loop);
+    r.d("170 EOM 2641");  // two typeouts of a word each, waiting for each to end
+    r.d("171 MIW 310");
+    r.d("172 EOM 14000");
+    r.d("173 SKS 21000");
+    r.d("174 BRU 173");
+    r.d("175 EOM 2641");
+    r.d("176 MIW 311");
+    r.d("177 EOM 14000");
+    r.d("200 SKS 21000");
+    r.d("201 BRU 200");
+    r.d("202 HLT");
+    r.d("310 30254343");
+    r.d("311 46005260");
+    r.m.cpu().regs().p = 0170;
+    std::vector<std::string> states;
+    for (int i = 0; i < 400; ++i) {
+      const Stop s = r.m.cpu().run(UINT64_MAX, r.m.cpu().cycles() + 1 + (i * 97) % 1999);
+      states.push_back(std::to_string(r.m.cpu().cycles()) + " " + std::to_string(r.m.cpu().instructions()) + " P " +
+                       octal(r.m.cpu().regs().p, 5) + " " + r.m.typewriter().printed());
+      if (s.reason == StopReason::Halt) break;
+      ASSERT_EQ(s.reason, StopReason::CycleLimit) << s.message;
+    }
+    EXPECT_EQ(r.m.typewriter().printed().substr(0, 4), "HELL");
+    EXPECT_EQ(r.m.cpu().regs().p, 0203u);
+    if (reference.empty()) reference = states;
+    else EXPECT_EQ(states, reference) << static_cast<int>(loop);
+  }
 }
 
 TEST(Channel, TypewriterSpeedIsASetting) {
