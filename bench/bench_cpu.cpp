@@ -2,7 +2,10 @@
 // (bench_add.sim, bench_muldiv.sim), cycle accounting on. items_per_second = instructions.
 // BM_PopLoop is shaped like the FORTRAN run-time's floating-point POPs that dominate
 // `sds920 reproduce` (fortran/runtime/fp.s: LDP, STD, an add): POP, vector BRU, EAX* 0
-// through the mark, indexed operands, RCH, shifts and BRR 0 back.
+// through the mark, indexed operands, RCH, shifts and BRR 0 back. BM_TypewriterWait is the
+// run-time's wait for the typewriter (`BRTW; BRU *-1`) on a bus busy for 1000 cycles after
+// each EOM, as W is while the typewriter types a character: the pre-decoded loops run its
+// iterations up to the bus's next change at once (IoBus::quiet_until).
 //
 // Each loop runs on each technique of cpu.h (Cpu::Loop), side by side in one run:
 //   loop:0  plain    the threaded plain loop: fetch and decode every instruction;
@@ -12,6 +15,7 @@
 //   loop:3  debug    the plain loop with history on (breakpoints, history, profiler).
 #include <benchmark/benchmark.h>
 
+#include "emulator/bus.h"
 #include "emulator/cpu.h"
 #include "emulator/disasm.h"
 
@@ -96,6 +100,42 @@ void BM_PopLoop(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(total));
 }
 
+// W busy for 1000 cycles (80 characters a second on the 920) after each EOM.
+struct BusyBus final : sds::IoBus {
+  sds::Cycle busy_until = 0;
+  sds::IoStatus eom(sds::Word, sds::Cycle now) override {
+    busy_until = now + 1000;
+    return sds::IoStatus::done();
+  }
+  sds::IoStatus sks(sds::Word, sds::Cycle now, bool& skip) override {
+    skip = now >= busy_until;
+    return sds::IoStatus::done();
+  }
+  sds::IoStatus to_buffer(sds::Channel, sds::Word, sds::Cycle) override { return sds::IoStatus::error("MIW"); }
+  sds::IoStatus from_buffer(sds::Channel, sds::Word&, sds::Cycle) override { return sds::IoStatus::error("WIM"); }
+  sds::IoStatus pot(sds::Word, sds::Cycle) override { return sds::IoStatus::error("POT"); }
+  sds::IoStatus pin(sds::Word&, sds::Cycle) override { return sds::IoStatus::error("PIN"); }
+  sds::Cycle quiet_until(sds::Cycle now) const override { return now < busy_until ? busy_until : ~sds::Cycle{0}; }
+};
+
+void BM_TypewriterWait(benchmark::State& state) {
+  sds::Cpu cpu;
+  BusyBus bus;
+  cpu.attach(&bus);
+  choose_loop(cpu, state);
+  const char* prog[] = {"LDX 200", "EOM 1041", "BRTW", "BRU 102", "BRX 101", "HLT"};
+  for (sds::Word i = 0; i < 6; ++i) cpu.memory().write(0100 + i, *sds::assemble_instruction(prog[i]).word);
+  cpu.memory().write(0200, 077777000);  // -512 characters
+  std::uint64_t total = 0;
+  for (auto _ : state) {
+    cpu.regs().p = 0100;
+    const std::uint64_t before = cpu.instructions();
+    benchmark::DoNotOptimize(cpu.run());
+    total += cpu.instructions() - before;
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(total));
+}
+
 void BM_AddLoop(benchmark::State& s) { run(s, "LDA 201", "ADD 202", "STA 201"); }
 void BM_MulDivLoop(benchmark::State& s) { run(s, "LDA 204", "MUL 205", "DIV 205"); }
 
@@ -104,4 +144,5 @@ void BM_MulDivLoop(benchmark::State& s) { run(s, "LDA 204", "MUL 205", "DIV 205"
 BENCHMARK(BM_AddLoop)->ArgName("loop")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MulDivLoop)->ArgName("loop")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PopLoop)->ArgName("loop")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TypewriterWait)->ArgName("loop")->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -168,7 +168,9 @@ class Cpu {
   //   Plain    fetch and decode every instruction from core: the reference;
   //   Decoded  run pre-decoded instructions, one per core word, decoded when first reached
   //            and again after any write to that word (CoreMemory's shadow), with direct
-  //            and indexed addresses resolved in the entry;
+  //            and indexed addresses resolved in the entry, and a loop that polls a
+  //            buffer test (`BRTW; BRU *-1`) run up to the bus's next change at once
+  //            (IoBus::quiet_until);
   //   Fused    Decoded, and a POP runs its vector word's BRU in the same step (the
   //            superinstruction of every FORTRAN run-time call): the default.
   enum class Loop : std::uint8_t { Plain, Decoded, Fused };
