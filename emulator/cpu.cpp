@@ -107,8 +107,11 @@ enum Entry : std::uint8_t {
   SDS_CPU_SHIFTS(SDS_E_NAMED)
   kShiftGeneral,
   SDS_CPU_REGISTER_CHANGES(SDS_E_NAMED)
+#define SDS_E_WORD(W) kRchWord##W,
+  SDS_CPU_REGISTER_CHANGE_WORDS(SDS_E_WORD)
   kRchGeneral,
   SDS_CPU_SYSTEM_EOMS(SDS_E_NAMED)
+  kEntrySksCpu,
   kEntryPop,
   kEntryPopVector,
   kEntryUnassigned,
@@ -175,6 +178,7 @@ constexpr std::array<Entry, isa::kTable.size()> kNamedEntry = [] {
 #undef SDS_OF_Io
 #undef SDS_OF_Memory
 #undef SDS_OF
+#undef SDS_E_WORD
 #undef SDS_E_NAMED
 #undef SDS_E_Register
 #undef SDS_E_Shift
@@ -182,6 +186,14 @@ constexpr std::array<Entry, isa::kTable.size()> kNamedEntry = [] {
 #undef SDS_E_Io
 #undef SDS_E_Memory
 #undef SDS_E
+
+// The register-change words with their own entries (cpu_ops.h), and those entries.
+#define SDS_WORD(W) W,
+constexpr Word kRchWords[] = {SDS_CPU_REGISTER_CHANGE_WORDS(SDS_WORD)};
+#undef SDS_WORD
+#define SDS_WORD(W) kRchWord##W,
+constexpr Entry kRchWordEntries[] = {SDS_CPU_REGISTER_CHANGE_WORDS(SDS_WORD)};
+#undef SDS_WORD
 
 // The rows whose cycles CpuConfig may change (mul_cycles, div_cycles, shift_cycles): their
 // handlers charge the entry's cycles, every other one the ISA table's.
@@ -230,6 +242,9 @@ Cpu::Decoded Cpu::decode(Word inst) const {
   if (kIsMemory[op]) {
     id += direct ? 0 : (inst & kIndirectBit) ? 2 : 1;  // indexed, general
     operand = inst & kAddrMask;
+  } else if (op == kSKS && ops::is_system(inst) && !(inst & ops::kSksChannelCodes)) {
+    id = kEntrySksCpu;
+    operand = inst & ~ops::kModeMask & kAddrMask;
   } else if (op == kPOP) {
     if (loop_ == Loop::Fused) id = kEntryPopVector;
     operand = op7 & 077;
@@ -238,6 +253,8 @@ Cpu::Decoded Cpu::decode(Word inst) const {
     const Entry named = row ? kNamedEntry[static_cast<std::size_t>(row - isa::kTable.data())] : kEntryDecode;
     if (op == kRCH || op == kEOM) {
       if (named) id = named;
+      for (std::size_t i = 0; op == kRCH && !named && i < std::size(kRchWords); ++i)
+        if (inst == kRchWords[i]) id = kRchWordEntries[i];
     } else {
       const unsigned count = inst & ops::kShiftCountMask;
       const double per = cfg_.shift_cycles_per_position;
@@ -600,6 +617,24 @@ out:
   if constexpr (configured_cycles(#M)) tc += info_[p].cost;                         \
   else tc += (Cycle{isa::row(#M).cycles} << kCountBits) | 1
 // The handlers of each kind of SDS_CPU_OPS entry, and of the named rows.
+// After a system SKS of buffer tests only that did not skip, followed by a BRU back to it
+// (the run-time's `BRTW; BRU *-1` waiting for the typewriter): the iterations of the two
+// whose test would ask the bus before it changes (IoBus::quiet_until) and that start before
+// the limit, at once: the same clock and count as running them, none of them different.
+#define SDS_POLLS(at)                                                                        \
+  do {                                                                                       \
+    if (p != std::size_t{at} + 1 || handler_[p] != bru_entry || info_[p].operand != (at) ||  \
+        !ops::is_system(inst) ||                                                             \
+        (inst & ~ops::kModeMask & kAddrMask & ~ops::kSksChannelCodes))                       \
+      break;                                                                                 \
+    constexpr Cycle kBru = (Cycle{isa::row("BRU").cycles} << kCountBits) | 1;               \
+    constexpr Cycle kSks = (Cycle{isa::row("SKS").cycles} << kCountBits) | 1;               \
+    constexpr Cycle kCycles = isa::row("BRU").cycles + isa::row("SKS").cycles;               \
+    const Cycle now_ = tc >> kCountBits, quiet_ = bus_->quiet_until(now_);                   \
+    if (quiet_ <= now_ + kCycles || limit <= tc + kBru) break;                               \
+    const Cycle n_ = std::min((quiet_ - now_ - 1) / kCycles, (limit - tc - kBru - 1) / (kBru + kSks) + 1); \
+    tc += n_ * (kBru + kSks);                                                                \
+  } while (0)
 #define SDS_DECODED(M, KIND) SDS_DECODED_##KIND(M)
 #define SDS_DECODED_Memory(M)                                                 \
   direct_##M : SDS_TICK(M);                                                   \
@@ -621,6 +656,7 @@ out:
     if constexpr (isa::row(#M).form == Form::Memory) SDS_EA();              \
     ++p;                                                                   \
     SDS_SLOW(io_##M(inst, ea, loc));                                        \
+    if constexpr (std::string_view(#M) == "SKS") SDS_POLLS(loc);            \
     SDS_NEXT();                                                             \
   }
 #define SDS_DECODED_Special(M)
@@ -636,6 +672,11 @@ out:
   ops::register_change(e, isa::row(#R).word);     \
   ++p;                                           \
   SDS_NEXT();
+#define SDS_DECODED_RCH_WORD(W)                   \
+  rch_word_##W : SDS_TICK(RCH);                   \
+  ops::register_change(e, W);                     \
+  ++p;                                            \
+  SDS_NEXT();
 #define SDS_DECODED_EOM(S)                                                          \
   sys_##S : SDS_TICK(EOM);                                                          \
   ops::system_eom(e, interrupts_enabled_, isa::code(#S) & ~ops::kModeMask);         \
@@ -649,6 +690,7 @@ out:
 #define SDS_ENTRY_Register(M)
 #define SDS_ENTRY_SHIFT(S) &&shift_##S,
 #define SDS_ENTRY_RCH(R) &&rch_##R,
+#define SDS_ENTRY_RCH_WORD(W) &&rch_word_##W,
 #define SDS_ENTRY_EOM(S) &&sys_##S,
 
 Stop Cpu::run_decoded(std::uint64_t budget, Cycle cycle_limit) {
@@ -656,7 +698,7 @@ Stop Cpu::run_decoded(std::uint64_t budget, Cycle cycle_limit) {
   constexpr bool kDebug = false;          // for SDS_EA
   static const void* const kEntry[] = {
       &&decode, &&wrap, SDS_CPU_OPS(SDS_ENTRY) SDS_CPU_SHIFTS(SDS_ENTRY_SHIFT) &&shift_general,
-      SDS_CPU_REGISTER_CHANGES(SDS_ENTRY_RCH) &&rch_general, SDS_CPU_SYSTEM_EOMS(SDS_ENTRY_EOM) &&pop,
+      SDS_CPU_REGISTER_CHANGES(SDS_ENTRY_RCH) SDS_CPU_REGISTER_CHANGE_WORDS(SDS_ENTRY_RCH_WORD) &&rch_general, SDS_CPU_SYSTEM_EOMS(SDS_ENTRY_EOM) &&sks_cpu, &&pop,
       &&pop_vector, &&unassigned};
   static_assert(std::size(kEntry) == kEntryCount);
   entry_labels_ = kEntry;
@@ -664,6 +706,7 @@ Stop Cpu::run_decoded(std::uint64_t budget, Cycle cycle_limit) {
   const Shift* const shifts = cfg_.model == k920 ? kShifts920.data() : kShifts930.data();
   const int indirect_limit = cfg_.indirect_limit;
   const double shift_per_position = cfg_.shift_cycles_per_position;
+  const SksRule sks_rule = cfg_.sks_rule;
   ops::Regs e = run_regs();
   std::size_t p;  // P (a host-word index); 040000 and 040001 stand for 0 and 1 until `wrap`
   Cycle tc, limit = 0;  // the first instruction finds the limit at 0 and sets it
@@ -700,12 +743,17 @@ shift_general: {  // indexed, indirect, invalid, or with a per-position cost too
   SDS_NEXT();
 }
   SDS_CPU_REGISTER_CHANGES(SDS_DECODED_RCH)
+  SDS_CPU_REGISTER_CHANGE_WORDS(SDS_DECODED_RCH_WORD)
 rch_general:
   SDS_TICK(RCH);
   ops::register_change(e, e.read(SDS_P()));
   ++p;
   SDS_NEXT();
   SDS_CPU_SYSTEM_EOMS(SDS_DECODED_EOM)
+sks_cpu:  // a system SKS that tests only the CPU's signals (OV, interrupts, breakpoint switches)
+  SDS_TICK(SKS);
+  p += 1 + ops::system_sks(e, info_[p].operand, interrupts_enabled_, switches_, sks_rule, false, true);
+  SDS_NEXT();
 pop:
   tc += info_[p].cost;
   SDS_FOLLOW(ops::POP(e, info_[p].operand, SDS_P()));
@@ -772,6 +820,7 @@ out:
 }
 
 #undef SDS_ENTRY_EOM
+#undef SDS_ENTRY_RCH_WORD
 #undef SDS_ENTRY_RCH
 #undef SDS_ENTRY_SHIFT
 #undef SDS_ENTRY_Register
@@ -781,6 +830,7 @@ out:
 #undef SDS_ENTRY_Memory
 #undef SDS_ENTRY
 #undef SDS_DECODED_EOM
+#undef SDS_DECODED_RCH_WORD
 #undef SDS_DECODED_RCH
 #undef SDS_DECODED_SHIFT
 #undef SDS_DECODED_Register
@@ -789,6 +839,7 @@ out:
 #undef SDS_DECODED_Io
 #undef SDS_DECODED_Memory
 #undef SDS_DECODED
+#undef SDS_POLLS
 #undef SDS_TICK
 #undef SDS_LEVEL
 #undef SDS_COUNT
@@ -827,14 +878,7 @@ void Cpu::record(Word loc, Word inst, const Registers& before, Word ea, Cycle cy
 // CPU decodes them here, with the codes from the ISA table's rows; the bus sees only what
 // belongs to a device or the W buffer channel.
 namespace {
-using ops::kEomCpuCodes, ops::kModeMask, ops::kSystemMode;
-constexpr Word kBpt[5] = {0, isa::code("BPT1") & ~kModeMask, isa::code("BPT2") & ~kModeMask,
-                          isa::code("BPT3") & ~kModeMask, isa::code("BPT4") & ~kModeMask};
-constexpr Word kOvt = isa::code("OVT") & ~kModeMask, kIdt = isa::code("IDT") & ~kModeMask,
-               kIet = isa::code("IET") & ~kModeMask;
-constexpr Word kChannelTests[] = {isa::code("BETW") & ~kModeMask, isa::code("BETY") & ~kModeMask,
-                                  isa::code("BRTW") & ~kModeMask, isa::code("BRTY") & ~kModeMask};
-constexpr bool is_system(Word inst) { return (inst & kModeMask) == kSystemMode && !(inst & kIndexBit); }
+using ops::is_system, ops::kEomCpuCodes, ops::kModeMask, ops::kSystemMode;
 }  // namespace
 
 // EOM: ROV, EIR, DIR, REO act on the CPU; what else a system word asks (AIR, the clock)
@@ -862,23 +906,17 @@ Cpu::Exec Cpu::io_SKS(Word inst, Word, Word loc) {
     return io_wait(st, loc);
   }
   const Word f = inst & ~kModeMask & kAddrMask;
-  bool any = false, all = true;  // some / every tested condition calls for a skip
-  auto tested = [&](bool skip) { any = any || skip, all = all && skip; };
-  for (Word t : kChannelTests) {
+  bool any = false, all = true;  // some / every buffer test calls for a skip
+  for (Word t : ops::kSksChannelTests) {
     if (!(f & t)) continue;
     bool skip = false;
     const IoStatus st = bus_->sks((inst & ~kAddrMask) | kSystemMode | t, cycles_, skip);
     if (st.kind != IoStatus::Done) return io_wait(st, loc);
-    tested(skip);
+    any = any || skip, all = all && skip;
   }
-  const bool ov = r_.ov;
-  if (f & kOvt) tested(!ov), r_.ov = false;  // OVT resets OV in any case
-  if (f & kIdt) tested(!interrupts_enabled_);
-  if (f & kIet) tested(interrupts_enabled_);
-  for (int n = 1; n <= 4; ++n)
-    if (f & kBpt[n]) tested(!breakpoint_switch(n));
-  const bool skip = cfg_.sks_rule == SksRule::Simh ? ((f & kOvt) ? !ov : any) : all;
-  if (skip) r_.p = (r_.p + 1) & kAddrMask;
+  ops::Regs e = run_regs();
+  if (ops::system_sks(e, f, interrupts_enabled_, switches_, cfg_.sks_rule, any, all)) r_.p = (r_.p + 1) & kAddrMask;
+  r_.ov = e.ov;
   return Exec::Next;
 }
 

@@ -195,6 +195,77 @@ TEST(LoopVariants, OutsideWritesAndWrapAround) {
   same_on_every_variant(setup, drive, 20);
 }
 
+// System SKS words that test only the CPU's signals run in line in the pre-decoded loops: an
+// OVT that skips over 37777, a breakpoint switch the console turns between runs, a word that
+// tests several signals under both SKS rules.
+TEST(LoopVariants, SystemSkipsOnTheCpusSignals) {
+  for (SksRule rule : {SksRule::AllClear, SksRule::Simh}) {
+    CpuConfig cfg = CpuConfig::sds920();
+    cfg.sks_rule = rule;
+    const Program setup = [](Cpu& cpu) {
+      put(cpu, 037775, {"LDA 200", "ROV", "OVT"});  // no overflow: skips 0, on at 1
+      put(cpu, 0, {"HLT", "MIN 201", "BPT1", "MIN 202", "ADD 203", "SKS 20401", "MIN 204", "BRU 37775"});
+      cpu.memory().write(0200, 037777777);
+      cpu.memory().write(0203, 037777777);  // ADD overflows: OV set for the combined test
+      cpu.regs().p = 037775;
+    };
+    auto drive = [](Cpu& cpu, int i) {
+      cpu.set_breakpoint_switch(1, i % 3 == 1);
+      return cpu.run(5 + i % 4);
+    };
+    same_on_every_variant(setup, drive, 30, cfg);
+  }
+}
+
+// A bus whose W buffer is busy for 1234 cycles after each EOM, and says so (quiet_until).
+struct PollBus final : IoBus {
+  Cycle busy_until = 0;
+  int asked = 0;  // buffer tests asked
+  IoStatus eom(Word, Cycle now) override {
+    busy_until = now + 1234;
+    return IoStatus::done();
+  }
+  IoStatus sks(Word inst, Cycle now, bool& skip) override {
+    ++asked;
+    skip = (inst & kAddrMask) == (isa::code("BRTW") & kAddrMask) ? now >= busy_until : true;
+    return IoStatus::done();
+  }
+  IoStatus to_buffer(Channel, Word, Cycle) override { return IoStatus::error("MIW"); }
+  IoStatus from_buffer(Channel, Word&, Cycle) override { return IoStatus::error("WIM"); }
+  IoStatus pot(Word, Cycle) override { return IoStatus::error("POT"); }
+  IoStatus pin(Word&, Cycle) override { return IoStatus::error("PIN"); }
+  Cycle quiet_until(Cycle now) const override { return now < busy_until ? busy_until : ~Cycle{0}; }
+};
+
+// Loops that poll the W buffer (`BRTW; BRU *-1`, a word of two buffer tests, and one that
+// also tests OV, which the loops must not run at once), in slices of instructions and of
+// cycles: every variant the same after every slice, and the pre-decoded ones ask the bus
+// less often.
+TEST(LoopVariants, PollingLoopsRunAtOnce) {
+  std::vector<std::string> reference;
+  int asked_plain = 0;
+  for (Variant v : kVariants) {
+    Cpu cpu;
+    PollBus bus;
+    cpu.attach(&bus);
+    select(cpu, v);
+    put(cpu, 0100, {"EOM 1041", "BRTW", "BRU 101", "MIN 201", "EOM 1041", "SKS 21010", "BRU 105", "EOM 1041",
+                    "SKS 21001", "BRU 110", "SKR 202", "BRU 100", "HLT"});
+    cpu.memory().write(0202, 3);
+    cpu.regs().p = 0100;
+    for (int i = 0; i < 200; ++i) {
+      const Stop s = i % 2 ? cpu.run(1 + (i * 37) % 901) : cpu.run(UINT64_MAX, cpu.cycles() + 1 + (i * 13) % 997);
+      const std::string st = state(cpu, s);
+      if (v == kVariants[0]) reference.push_back(st);
+      else ASSERT_EQ(st, reference[i]) << name(v) << " loop, slice " << i;
+    }
+    EXPECT_EQ(cpu.memory().read(0201), 4u);  // the program ran to its HLT
+    if (v == Variant::Plain) asked_plain = bus.asked;
+    if (v == Variant::Decoded || v == Variant::Fused) EXPECT_LT(bus.asked, asked_plain / 2) << name(v);
+    else EXPECT_EQ(bus.asked, asked_plain) << name(v);
+  }
+}
+
 // Random programs of the non-I/O instructions (indexed, indirect, POPs with vectors, EXU,
 // shifts, register changes, system SKS/EOM), with stores into the code itself, run in slices
 // of instructions and of cycles: every variant the same after every slice.
@@ -220,8 +291,9 @@ TEST(LoopVariants, RandomProgramsInSlices) {
         if (any(4) == 0) w |= kIndexBit;
       } else if (pick < 17) {
         w = (046 << 15) | any(01777);
+        if (any(3) == 0) w = std::array<Word, 4>{04600022, 04600501, 24600140, 04600450}[any(4)];  // own entries
       } else if (pick < 19) {
-        w = kSks2 | (std::array<Word, 6>{01, 040, 0100, 0200, 0400, 0741}[any(6)]);
+        w = kSks2 | (std::array<Word, 9>{01, 02, 04, 07, 040, 0100, 0200, 0400, 0741}[any(9)]);
       } else if (pick < 21) {
         w = isa::find(any(2) ? "ROV" : "EIR")->word;
       } else if (pick < 23) {
