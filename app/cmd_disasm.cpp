@@ -1,5 +1,6 @@
-// cmd_disasm.cpp — `sds920 disasm FILE [--cpu 920|930]`: object files, memory images
-// and SDS standard binary card decks, disassembled from the one ISA table (disasm.h).
+// cmd_disasm.cpp — `sds920 disasm FILE [--cpu 920|930]`: object files, memory images,
+// self-loading tapes and decks (what `link` writes) and SDS standard binary card decks,
+// disassembled from the one ISA table (disasm.h).
 //
 //   sds920 disasm demo.rel   ->  "R 00000  07600004 R  LDA 4"
 //   sds920 disasm prog.img   ->  "01000  07600200  LDA 200"
@@ -46,7 +47,7 @@ void print_unit(const loader::ObjectUnit& u, Model model) {
 void add_disasm_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("disasm", "Disassemble an object file, a memory image or a binary card deck");
   static std::string file, model = "920";
-  cmd->add_option("file", file, ".rel object, .img image, .ptp tape or CBN card deck")->required();
+  cmd->add_option("file", file, ".rel object, .img image, .ptp tape, self-loading deck or CBN card deck")->required();
   cmd->add_option("--cpu", model, "decode for this model")->check(CLI::IsMember({"920", "930"}));
   cmd->callback([] {
     const Model m = model == "930" ? k930 : k920;
@@ -65,8 +66,9 @@ void add_disasm_command(CLI::App& app) {
       return;
     }
     const bool tape = file.size() > 4 && file.substr(file.size() - 4) == ".ptp";
-    if (loader::looks_like_image(text) || tape) {
-      auto r = loader::read_image_file(file, 16384);
+    auto deck = bytes->size() % 160 == 0 ? loader::read_deck(*bytes, file, 16384) : loader::ImageReadResult{};
+    if (loader::looks_like_image(text) || tape || deck.image) {
+      auto r = deck.image ? std::move(deck) : loader::read_image_file(file, 16384);
       if (!r.image) {
         std::cerr << r.error << "\n";
         return;

@@ -1,19 +1,25 @@
 // cmd_link.cpp — `sds920 link A.rel B.rel ... [--library DIR|FILE] [--memory 8k]
 // [--origin 02730] -o PROG.img --map MAP.txt [--tape PROG.ptp] [--deck PROG.cbn]`:
 // the linking loader (loader/linker.h). Inputs are our object files or SDS standard
-// binary card decks (CBN); errors name the unit and exit 1 with no image written.
+// binary card decks (CBN), or .s sources (assembled) and .f sources (compiled); errors
+// name the unit and exit 1 with no image written. With a .f input or --fortran, the
+// FORTRAN run-time (fortran/runtime, or --runtime DIR) is linked as `sds920 go` links it
+// (toolchain/build_program.h), so that the image, tape or deck runs the program alone.
 //
 // `sds920 link --digitek A.bo B.bo ... [--decks DIR] -o PROG.img [--map MAP.txt]`: the
 // original FORTRAN loader with the original library and run-time on the emulated 920
 // (toolchain/digitek.h), as its operator ran it: --map gets what it typed (the load map,
 // the label map, MISSING SUBPROGRAMS), -o the memory after loading.
+#include <filesystem>
 #include <fstream>
+#include <string_view>
 #include <iostream>
 
 #include "app/commands.h"
 #include "app/data_paths.h"
 #include "app/loader_files.h"
 #include "loader/linker.h"
+#include "toolchain/build_program.h"
 #include "toolchain/digitek.h"
 
 namespace sds::app {
@@ -57,9 +63,9 @@ void link_digitek(const std::vector<std::string>& inputs, const std::string& dec
 void add_link_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("link", "Link object files and library decks into a memory image");
   static std::vector<std::string> inputs, libraries;
-  static std::string output, map, tape, deck, memory = "8k", origin, start, decks;
-  static bool digitek = false;
-  cmd->add_option("files", inputs, "object files (.rel) or binary card decks, in load order")->required();
+  static std::string output, map, tape, deck, memory = "8k", origin, start, decks, runtime;
+  static bool digitek = false, fortran = false;
+  cmd->add_option("files", inputs, "object files (.rel), binary card decks, .s or .f sources, in load order")->required();
   cmd->add_option("--library", libraries, "library file or directory, searched until closure (repeatable)");
   cmd->add_option("--memory", memory, "installed memory: 4k, 8k, 12k or 16k");
   cmd->add_option("--origin", origin, "octal origin of the first relocatable unit (default: after the resident run-time)");
@@ -68,6 +74,8 @@ void add_link_command(CLI::App& app) {
   cmd->add_option("--map", map, "write the memory map (memo Appendix D layout) here; - for stdout");
   cmd->add_option("--tape", tape, "also punch a self-loading paper tape (SIMH .ptp)");
   cmd->add_option("--deck", deck, "also punch a self-loading binary card deck (SIMH .cbn)");
+  cmd->add_flag("--fortran", fortran, "link the FORTRAN run-time as `go` does (implied by a .f input)");
+  cmd->add_option("--runtime", runtime, "the run-time's folder (default: fortran/runtime of the data root)");
   cmd->add_flag("--digitek", digitek, "load with the original 1965-66 FORTRAN loader, library and run-time on the emulated 920");
   cmd->add_option("--decks", decks, "folder of the original decks (default: $SDS920_DIGITEK_DECKS, ../shared/...)");
   cmd->callback([] {
@@ -78,7 +86,15 @@ void add_link_command(CLI::App& app) {
     }
     std::vector<std::string> errors;
     std::vector<loader::ObjectUnit> units, lib;
-    for (const auto& f : inputs) read_units(f, units, errors);
+    try {
+      std::vector<std::filesystem::path> sources(inputs.begin(), inputs.end());
+      units = toolchain::object_units(sources);
+      for (const auto& f : inputs) fortran = fortran || std::filesystem::path(f).extension() == ".f";
+    } catch (const std::exception& e) {
+      std::cerr << e.what();
+      if (std::string_view(e.what()).ends_with('\n') == false) std::cerr << "\n";
+      return;
+    }
     for (const auto& f : libraries) read_library(f, lib, errors);
     loader::LinkOptions opt;
     auto mem = parse_memory(memory);
@@ -92,11 +108,24 @@ void add_link_command(CLI::App& app) {
       if (auto s = parse_octal(start)) opt.start = *s;
       else errors.push_back("--start " + start + ": expected an octal address");
     }
+    if (fortran && (opt.origin || opt.start)) errors.push_back("--origin and --start do not apply with the FORTRAN run-time");
     if (!errors.empty()) {
       for (const auto& e : errors) std::cerr << e << "\n";
       return;
     }
-    auto r = loader::link(units, lib, opt);
+    loader::LinkResult r;
+    if (fortran) {
+      try {
+        r = toolchain::link_with_runtime(std::move(units), std::move(lib),
+                                         runtime.empty() ? data_root() / "fortran" / "runtime" : std::filesystem::path(runtime),
+                                         opt.memory_words);
+      } catch (const std::exception& e) {
+        std::cerr << e.what();
+        return;
+      }
+    } else {
+      r = loader::link(units, lib, opt);
+    }
     if (!r.ok()) {
       for (const Diagnostic& d : r.diagnostics) std::cerr << "link: " << d.str();
       return;

@@ -20,6 +20,7 @@
 #include "loader/digitek_deck.h"
 #include "emulator/text.h"
 #include "loader/object.h"
+#include "loader/object_file.h"
 #include "loader/sds_binary.h"
 
 namespace sds::app {
@@ -45,31 +46,7 @@ inline void read_units(const std::string& path, std::vector<loader::ObjectUnit>&
     errors.push_back(path + ": cannot open");
     return;
   }
-  const std::string_view text(reinterpret_cast<const char*>(bytes->data()), bytes->size());
-  if (loader::looks_like_object(text)) {
-    auto r = loader::read_objects(text, path);
-    errors.insert(errors.end(), r.errors.begin(), r.errors.end());
-    for (auto& u : r.units) units.push_back(std::move(u));
-    return;
-  }
-  if (bytes->size() % 160 != 0) {
-    errors.push_back(path + ": neither an object file (SDSREL header) nor a CBN binary card deck");
-    return;
-  }
-  if (loader::looks_like_digitek_deck(*bytes)) {  // the original FORTRAN compiler's object deck
-    auto r = loader::read_digitek_deck(*bytes, path);
-    errors.insert(errors.end(), r.errors.begin(), r.errors.end());
-    for (const auto& du : r.units) {
-      auto o = loader::digitek_to_object(du);
-      errors.insert(errors.end(), o.errors.begin(), o.errors.end());
-      units.push_back(std::move(o.unit));
-    }
-    return;
-  }
-  auto d = loader::read_standard_binary(*bytes, path);
-  if (d.records.empty() && d.errors.empty()) d.errors.push_back(path + ": neither an object file nor a binary card deck");
-  errors.insert(errors.end(), d.errors.begin(), d.errors.end());
-  for (auto& u : d.units) units.push_back(std::move(u));
+  loader::read_object_bytes(*bytes, path, units, errors);
 }
 
 // A library: a file, or every regular file of a directory in name order.

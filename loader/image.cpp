@@ -1,6 +1,8 @@
 // image.cpp — see image.h; formats in docs/OBJECT-FORMAT.md.
 #include "loader/image.h"
 
+#include <algorithm>
+#include <array>
 #include <bit>
 #include <charconv>
 #include <sstream>
@@ -133,30 +135,84 @@ Word op(std::string_view mnemonic, Word address = 0) { return isa::find(mnemonic
 
 }  // namespace
 
-Punched punch_tape(const Image& im) {
-  Punched p;
-  auto blocks = im.blocks();
-  if (blocks.empty()) return {{}, "image is empty"};
-  const Word lo = blocks.front().first;
-  const Word hi = blocks.back().first + blocks.back().second - 1;
-  if (lo < 012)
-    return {{}, "the tape bootstrap runs in 00002-00011; the image loads at " + octal(lo, 5)};
-  const Word n = hi - lo + 1;
-  if (lo + n > kAddrMask) return {{}, "the image reaches the top of the address space"};
-  // sds920.md §9.2: the fill reads these eight words into 00002-00011.
-  const Word boot[8] = {
-      op("WIM", 012) | kIndexBit,        // 2: WIM 12,2   next words to 12+X, X = -7..-1
-      op("BRX", 2),                      // 3: BRX 2
-      op("LDX", 011),                    // 4: LDX 11     X = -n
-      op("WIM", lo + n) | kIndexBit,     // 5: WIM a+n,2  program words to a..a+n-1
-      isa::find("BRTW")->word,           // 6: SKS 21000  leave the loop at the end of tape
-      op("BRX", 5),                      // 7: BRX 5
-      im.start ? op("BRU", *im.start) : op("HLT"),  // 10: start, or halt at 00011
-      negate(n),                         // 11: -n
+namespace {
+
+// Runs of words to load: the loaded blocks, joined across gaps shorter than a record's
+// two-word head (the gap then loads as 0).
+std::vector<std::pair<Word, Word>> records_of(const Image& im) {
+  std::vector<std::pair<Word, Word>> r;
+  for (auto [a, n] : im.blocks()) {
+    if (!r.empty() && a - (r.back().first + r.back().second) <= 2) r.back().second = a + n - r.back().first;
+    else r.push_back({a, n});
+  }
+  return r;
+}
+
+// The highest `size` words at or above 00012 that no record touches: where a loader
+// runs while the records are read.
+std::optional<Word> free_run(const Image& im, const std::vector<std::pair<Word, Word>>& records, Word size) {
+  for (Word l = static_cast<Word>(im.memory_words) - size; l >= 012; --l) {
+    bool clear = true;
+    for (auto [a, n] : records)
+      if (a < l + size && l < a + n) {
+        clear = false;
+        break;
+      }
+    if (clear) return l;
+  }
+  return std::nullopt;
+}
+
+constexpr Word kTapeLoaderWords = 10;
+
+// The tape's second-stage loader at L (docs/OBJECT-FORMAT.md §4).
+std::array<Word, kTapeLoaderWords> tape_loader(Word L) {
+  return {
+      op("WIM", L + 3),        // L:   a record's store word (WIM a+n,2) or the end's BRU L+7
+      op("WIM", L + 6),        // L+1: its count -n, or at the end the transfer word
+      op("LDX", L + 6),        // L+2: X = -n
+      0,                       // L+3: executed: stores the record's n words at a .. a+n-1
+      op("BRX", L + 3),        // L+4
+      op("BRU", L),            // L+5: the next record
+      0,                       // L+6: count / transfer
+      isa::find("BRTW")->word, // L+7: SKS 21000: skip when the tape has ended (W not busy)
+      op("BRU", L + 7),        // L+8
+      op("BRU", L + 6),        // L+9: BRU start, or HLT
   };
+}
+
+}  // namespace
+
+Punched punch_tape(const Image& im) {
+  const auto records = records_of(im);
+  if (records.empty()) return {{}, "image is empty"};
+  const auto loader = free_run(im, records, kTapeLoaderWords);
+  if (!loader) return {{}, "no 10 free words for the tape loader"};
+  const Word L = *loader;
+  const auto ld = tape_loader(L);
+  // sds920.md §9.2: the fill reads these eight words into 00002-00011; they read the
+  // loader into L .. L+9 and start it.
+  const Word boot[8] = {
+      op("WIM", 012) | kIndexBit,                    // 2: WIM 12,2   next words to 12+X, X = -7..-1
+      op("BRX", 2),                                  // 3: BRX 2
+      op("LDX", 011),                                // 4: LDX 11     X = -10
+      op("WIM", L + kTapeLoaderWords) | kIndexBit,   // 5: WIM L+10,2 the loader to L .. L+9
+      isa::find("BRTW")->word,                       // 6: SKS 21000  leave the loop at the end of tape
+      op("BRX", 5),                                  // 7: BRX 5
+      op("BRU", L),                                  // 10: the loader
+      negate(kTapeLoaderWords),                      // 11: -10
+  };
+  Punched p;
   p.bytes.assign(10, 0);
   for (Word w : boot) put_word(p.bytes, w);
-  for (Word a = lo; a <= hi; ++a) put_word(p.bytes, im.words[a]);
+  for (Word w : ld) put_word(p.bytes, w);
+  for (auto [a, n] : records) {
+    put_word(p.bytes, op("WIM", a + n) | kIndexBit);
+    put_word(p.bytes, negate(n));
+    for (Word k = 0; k < n; ++k) put_word(p.bytes, im.words[a + k]);
+  }
+  put_word(p.bytes, op("BRU", L + 7));
+  put_word(p.bytes, im.start ? op("BRU", *im.start) : op("HLT"));
   p.bytes.insert(p.bytes.end(), 10, 0);
   return p;
 }
@@ -165,10 +221,9 @@ ImageReadResult read_tape(const std::vector<std::uint8_t>& bytes, const std::str
   ImageReadResult r;
   std::size_t i = 0;
   while (i < bytes.size() && bytes[i] == 0) ++i;  // leader
-  // The words after the leader: the 8 bootstrap words, then as many as word 11 says.
+  // Every word up to the first blank frame.
   std::vector<Word> w;
-  std::size_t want = 8;
-  for (; i + 4 <= bytes.size() && w.size() < want; i += 4) {
+  for (; i + 4 <= bytes.size() && bytes[i] != 0; i += 4) {
     Word v = 0;
     for (int k = 0; k < 4; ++k) {
       const std::uint8_t b = bytes[i + static_cast<std::size_t>(k)];
@@ -179,21 +234,47 @@ ImageReadResult read_tape(const std::vector<std::uint8_t>& bytes, const std::str
       v = (v << 6) | (b & 077);
     }
     w.push_back(v);
-    if (w.size() == 8) want = 8 + (negate(w[7]) & kAddrMask);
   }
   if (w.size() < 8 || w[0] != (op("WIM", 012) | kIndexBit) || w[1] != op("BRX", 2)) {
     r.error = filename + ": not a bootstrap tape (sds920.md §9.2)";
     return r;
   }
-  const Word n = negate(w[7]);
+  const Word n = negate(w[7]) & kAddrMask;
   const Word end = w[3] & kAddrMask;
-  if (n > end || w.size() < 8 + n) {
+  if (n > end || w.size() < 8 + std::size_t{n}) {
     r.error = filename + ": tape shorter than its count word says";
     return r;
   }
   Image im(memory);
-  for (Word k = 0; k < n; ++k) im.set(end - n + k, w[8 + k]);
-  if (opcode_of(w[6]) == isa::find("BRU")->opcode()) im.start = w[6] & kAddrMask;
+  const Word bru = isa::find("BRU")->opcode();
+  const Word L = end - n;
+  const bool two_stage = n == kTapeLoaderWords && w[6] == op("BRU", L) &&
+                         std::equal(w.begin() + 8, w.begin() + 8 + n, tape_loader(L).begin());
+  if (!two_stage) {  // the program itself after the bootstrap (sds920.md §9.2)
+    for (Word k = 0; k < n; ++k) im.set(end - n + k, w[8 + k]);
+    if (opcode_of(w[6]) == bru) im.start = w[6] & kAddrMask;
+    r.image = std::move(im);
+    return r;
+  }
+  for (std::size_t k = 8 + n;;) {
+    if (k + 2 > w.size()) {
+      r.error = filename + ": tape ends inside a record (no end record)";
+      return r;
+    }
+    const Word store = w[k], count = w[k + 1];
+    if (store == op("BRU", L + 7)) {
+      if (opcode_of(count) == bru) im.start = count & kAddrMask;
+      break;
+    }
+    const Word len = negate(count) & kWordMask;
+    const Word to = store & kAddrMask;
+    if ((store & ~kAddrMask) != (op("WIM") | kIndexBit) || len == 0 || len > to || k + 2 + len > w.size()) {
+      r.error = filename + ": bad record at word " + std::to_string(k);
+      return r;
+    }
+    for (Word j = 0; j < len; ++j) im.set(to - len + j, w[k + 2 + j]);
+    k += 2 + len;
+  }
   r.image = std::move(im);
   return r;
 }
@@ -235,6 +316,13 @@ Punched punch_deck(const Image& im) {
   ld[6] = op("BRX", L + 5);
   ld[7] = op("BRU", L);
   ld[010] = negate(kPerCard);
+  // The transfer card: its word 0 (BRU L+11) reads the card's other 39 words, waits until
+  // the reader has let go of W, and starts the program.
+  ld[011] = op("WIM", L + 017);             // the rest of the transfer card, discarded
+  ld[012] = op("BRX", L + 011);
+  ld[013] = isa::find("BRTW")->word;        // SKS 21000: skip when W is no longer busy
+  ld[014] = op("BRU", L + 013);
+  ld[015] = im.start ? op("BRU", *im.start) : op("HLT");
   std::vector<std::array<Word, 40>> cards;
   std::array<Word, 40> boot{};
   boot[0] = op("WIM", 012) | kIndexBit;
@@ -257,7 +345,7 @@ Punched punch_deck(const Image& im) {
     cards.push_back(c);
   }
   std::array<Word, 40> last{};
-  last[0] = im.start ? op("BRU", *im.start) : op("HLT");
+  last[0] = op("BRU", L + 011);
   cards.push_back(last);
   Punched p;
   for (const auto& c : cards) {
@@ -265,6 +353,38 @@ Punched punch_deck(const Image& im) {
     p.bytes.insert(p.bytes.end(), bytes.begin(), bytes.end());
   }
   return p;
+}
+
+ImageReadResult read_deck(const std::vector<std::uint8_t>& bytes, const std::string& filename, std::size_t memory) {
+  ImageReadResult r;
+  auto fail = [&](const std::string& m) {
+    r.image.reset();
+    r.error = filename + ": " + m;
+    return r;
+  };
+  auto cbn = read_cbn(bytes);
+  if (!cbn.error.empty()) return fail(cbn.error);
+  if (cbn.cards.size() < 2) return fail("not a self-loading deck (fewer than two cards)");
+  const CardWords boot = card_words(cbn.cards[0]);
+  if (boot[0] != (op("WIM", 012) | kIndexBit) || boot[1] != op("BRX", 2) || opcode_of(boot[5]) != isa::find("BRU")->opcode())
+    return fail("not a self-loading deck (card 1 is not the card bootstrap)");
+  const Word L = boot[5] & kAddrMask;
+  Image im(memory);
+  for (std::size_t c = 1; c < cbn.cards.size(); ++c) {
+    const CardWords w = card_words(cbn.cards[c]);
+    if (w[0] == op("BRU", L + 011)) {  // the transfer card: the start is the loader's word 15
+      const Word t = boot[8 + 015];
+      if (opcode_of(t) == isa::find("BRU")->opcode()) im.start = t & kAddrMask;
+      r.image = std::move(im);
+      return r;
+    }
+    if ((w[0] & ~kAddrMask) != (op("WIM") | kIndexBit) || (w[0] & kAddrMask) < 39)
+      return fail("card " + std::to_string(c + 1) + " is neither a data card nor the transfer card");
+    const Word a = (w[0] & kAddrMask) - 39;
+    for (Word k = 0; k < 39; ++k)
+      if (a + k < im.memory_words) im.set(a + k, w[k + 1]);
+  }
+  return fail("the deck has no transfer card");
 }
 
 void load_image(const Image& im, Cpu& cpu) {

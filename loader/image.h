@@ -4,15 +4,16 @@
 //   Image im(8192);  im.set(01000, 07600200);  im.start = 01000;
 //   write_image(im)        == "SDSIMG 1\nMEMORY 8192\nSTART 01000\nBLOCK 01000 1\n07600200\nEND\n"
 //   punch_tape(im).bytes   -> SIMH .ptp: 10 blank frames, the 8-word bootstrap of
-//                             sds920.md §9.2, the words 01000..01000, 10 blank frames
+//                             sds920.md §9.2 that reads a 10-word loader, the records
+//                             (01000, 1 word), the end record, 10 blank frames
 //   punch_deck(im).bytes   -> CBN deck: a boot card for the card fill, data cards, a
 //                             transfer card (docs/OBJECT-FORMAT.md §4)
 //   load_image(im, cpu)    -> memory written, cpu.regs().p == 01000
 //
 // The formats are specified in docs/OBJECT-FORMAT.md.
 //
-// Known inaccuracies: the tape bootstrap loads one contiguous block, so an image with
-// words in 00000-00011 (where the bootstrap runs) cannot be punched as tape; the card
+// Known inaccuracies: the loaders stay in core where they ran (10 words for the tape, 14
+// for the deck, in the highest words no record loads, usually COMMON); the card
 // loader's handshake (SKS 012006 before each EOM 03606) follows the Rector loaders
 // (sds-software README §4) but is not checked against a real 920 card reader.
 #pragma once
@@ -62,6 +63,9 @@ ImageReadResult read_tape(const std::vector<std::uint8_t>& bytes, const std::str
                           std::size_t memory = 8192);
 // SIMH CBN card deck that boots through the card fill (sds-software README §3-4).
 Punched punch_deck(const Image& im);
+// Reads back a deck punched by punch_deck (its data cards' unloaded words come back as 0).
+ImageReadResult read_deck(const std::vector<std::uint8_t>& bytes, const std::string& filename,
+                          std::size_t memory = 8192);
 
 // Writes the loaded words into the CPU's memory (resized to the image's) and sets P.
 void load_image(const Image& im, Cpu& cpu);

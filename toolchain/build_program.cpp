@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -10,6 +11,7 @@
 #include "fortran/compiler.h"
 #include "loader/assembler.h"
 #include "loader/image.h"
+#include "loader/object_file.h"
 
 namespace fs = std::filesystem;
 
@@ -32,20 +34,37 @@ loader::ObjectUnit assemble_file(const std::string& text, const std::string& nam
 
 }  // namespace
 
-loader::LinkResult build_program(const std::vector<fs::path>& sources, const fs::path& runtime_dir,
-                                 std::size_t memory_words) {
-  std::vector<loader::ObjectUnit> units, library;
+std::vector<loader::ObjectUnit> object_units(const std::vector<fs::path>& sources) {
+  std::vector<loader::ObjectUnit> units;
   for (const fs::path& p : sources) {
     if (p.extension() == ".s") {
       units.push_back(assemble_file(slurp(p), p.string()));
-      continue;
+    } else if (p.extension() == ".f") {
+      auto c = fortran::compile(slurp(p), p.string());
+      if (!c.ok()) throw std::runtime_error(c.diagnostics.format());
+      for (const fortran::CompiledUnit& u : c.units) units.push_back(assemble_file(u.assembly, p.string() + ".s"));
+    } else {
+      std::ifstream f(p, std::ios::binary);
+      if (!f) throw std::runtime_error(p.string() + ": cannot read");
+      const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+      std::vector<std::string> errors;
+      loader::read_object_bytes(bytes, p.string(), units, errors);
+      if (!errors.empty()) {
+        std::string e;
+        for (const std::string& x : errors) e += x + "\n";
+        throw std::runtime_error(e);
+      }
     }
-    auto c = fortran::compile(slurp(p), p.string());
-    if (!c.ok()) throw std::runtime_error(c.diagnostics.format());
-    for (const fortran::CompiledUnit& u : c.units) units.push_back(assemble_file(u.assembly, p.string() + ".s"));
   }
+  return units;
+}
+
+loader::LinkResult link_with_runtime(std::vector<loader::ObjectUnit> units, std::vector<loader::ObjectUnit> library,
+                                     const fs::path& runtime_dir, std::size_t memory_words) {
   std::vector<std::string> resident = {"stmt.s", "io.s", "fmt.s", "conv.s", "fp.s", "math.s"};
   std::vector<std::string> decks;
+  std::error_code ec;
+  if (!fs::is_directory(runtime_dir, ec)) throw std::runtime_error(runtime_dir.string() + ": no run-time folder");
   for (const auto& e : fs::directory_iterator(runtime_dir)) {
     const std::string n = e.path().filename().string();
     if (n.rfind("math", 0) != 0 || e.path().extension() != ".s" || n == "math.s") continue;
@@ -64,6 +83,11 @@ loader::LinkResult build_program(const std::vector<fs::path>& sources, const fs:
     throw std::runtime_error(e);
   }
   return l;
+}
+
+loader::LinkResult build_program(const std::vector<fs::path>& sources, const fs::path& runtime_dir,
+                                 std::size_t memory_words) {
+  return link_with_runtime(object_units(sources), {}, runtime_dir, memory_words);
 }
 
 void load_program(const loader::LinkResult& l, Machine& m) { loader::load_image(l.image, m.cpu()); }

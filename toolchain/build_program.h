@@ -23,6 +23,16 @@
 namespace sds::toolchain {
 
 // Throws std::runtime_error carrying the located diagnostics of the first unit that fails.
+// .f files are compiled, .s files assembled, anything else read as an object file or a
+// binary card deck (loader/object.h, sds_binary.h, digitek_deck.h).
+std::vector<loader::ObjectUnit> object_units(const std::vector<std::filesystem::path>& sources);
+
+// Units already compiled or assembled, linked with the run-time of runtime_dir as
+// build_program does (the original loader's layout); `library` is searched as well.
+loader::LinkResult link_with_runtime(std::vector<loader::ObjectUnit> units, std::vector<loader::ObjectUnit> library,
+                                     const std::filesystem::path& runtime_dir, std::size_t memory_words = 8192);
+
+// object_units() and link_with_runtime() in one call.
 loader::LinkResult build_program(const std::vector<std::filesystem::path>& sources,
                                  const std::filesystem::path& runtime_dir, std::size_t memory_words = 8192);
 

@@ -12,6 +12,10 @@ ImageReadResult read_image_file(const std::string& path, std::size_t memory_for_
   std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   if (looks_like_image(text)) return read_image(text, path);
+  if (bytes.size() % 160 == 0 && !bytes.empty() && bytes[0] != 0) {  // a card deck starts with a card
+    auto d = read_deck(bytes, path, memory_for_tape);
+    if (d.image) return d;
+  }
   auto r = read_tape(bytes, path, memory_for_tape);
   if (!r.image && bytes.size() >= 4 && bytes[0] != 0)  // a tape starts with blank leader
     r.error = path + ": neither an image (SDSIMG header) nor a bootstrap paper tape";
@@ -24,7 +28,7 @@ void add_load_command(Console& console) {
   console.add_command("load", [&console](std::vector<std::string> args) -> std::string {
     // The console passes the whole command line; keep only the operands.
     if (!args.empty()) args.erase(args.begin());
-    if (args.size() != 1) return "usage: load FILE (an .img image or a bootstrap .ptp tape)";
+    if (args.size() != 1) return "usage: load FILE (an .img image, a bootstrap .ptp tape or a self-loading .cbn deck)";
     Cpu& cpu = console.cpu();
     auto r = read_image_file(args[0], cpu.memory().size());
     if (!r.image) return r.error;

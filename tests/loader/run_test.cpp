@@ -217,18 +217,31 @@ TEST(Tape, PunchedTapeHasTheBootstrapAndReadsBack) {
   auto r = link_demo();
   auto p = punch_tape(r.image);
   ASSERT_TRUE(p.error.empty()) << p.error;
-  // Leader, 8 bootstrap words, the words 01000..last, trailer; odd parity everywhere.
+  // Leader, 8 bootstrap words, the 10-word loader, one record (2 + n words), the end
+  // record (2 words), trailer; odd parity everywhere.
   const Word n = r.first_free - 01000;
-  EXPECT_EQ(p.bytes.size(), 10 + 4 * (8 + n) + 10);
+  EXPECT_EQ(p.bytes.size(), 10 + 4 * (8 + 10 + 2 + n + 2) + 10);
   for (std::size_t i = 10; i + 10 < p.bytes.size(); ++i)
     EXPECT_EQ(__builtin_popcount(p.bytes[i]) % 2, 1) << i;
   auto back = read_tape(p.bytes, "demo.ptp");
   ASSERT_TRUE(back.image) << back.error;
   EXPECT_EQ(back.image->start, 01000u);
   for (Word a = 01000; a < r.first_free; ++a) EXPECT_EQ(back.image->words[a], r.image.words[a]);
+  // Words where the bootstrap runs (00002-00011) and in low memory load too: the
+  // loader runs elsewhere (a FORTRAN program's run-time has words at 00001 and up).
   Image low(8192);
   low.set(1, 00100365);
-  EXPECT_NE(punch_tape(low).error.find("bootstrap runs in 00002-00011"), std::string::npos);
+  low.set(5, 7);
+  low.set(01000, 00000001);
+  low.start = 01000;
+  auto pl = punch_tape(low);
+  ASSERT_TRUE(pl.error.empty()) << pl.error;
+  auto lb = read_tape(pl.bytes, "low.ptp");
+  ASSERT_TRUE(lb.image) << lb.error;
+  EXPECT_EQ(lb.image->words[1], 00100365u);
+  EXPECT_EQ(lb.image->words[5], 7u);
+  EXPECT_EQ(lb.image->words[01000], 1u);
+  EXPECT_EQ(lb.image->start, 01000u);
 }
 
 // The bootstrap itself, on our CPU: the five FILL words (sds920.md §9.1) and a bus that
@@ -334,6 +347,10 @@ class CardReader final : public IoBus {
     return IoStatus::done();
   }
   IoStatus sks(Word inst, Cycle, bool& skip) override {
+    if ((inst & kAddrMask) == 021000) {  // W not busy: no card being read
+      skip = current_ >= cards_.size() || word_ >= 40;
+      return IoStatus::done();
+    }
     if ((inst & kAddrMask) != 012006) return IoStatus::error("SKS");
     skip = true;
     return IoStatus::done();
@@ -347,6 +364,7 @@ class CardReader final : public IoBus {
   IoStatus pot(Word, Cycle) override { return IoStatus::error("POT"); }
   IoStatus pin(Word&, Cycle) override { return IoStatus::error("PIN"); }
   std::size_t cards_read() const { return next_; }
+  std::size_t words_left() const { return current_ < cards_.size() ? 40 - word_ : 0; }
 
  private:
   std::vector<CardWords> cards_;
@@ -372,6 +390,12 @@ TEST(Deck, BootsThroughTheCardFill) {
   expect_demo_result(cpu, cpu.run(100000));
   EXPECT_EQ(reader.cards_read(), cards.size());
   expect_same_memory(cpu, r);
+  // W is free when the program starts: the loader read the transfer card to its end.
+  EXPECT_EQ(reader.words_left(), 0u);
+  auto back = read_deck(p.bytes, "demo.cbn");
+  ASSERT_TRUE(back.image) << back.error;
+  EXPECT_EQ(back.image->start, 01000u);
+  for (Word a = 01000; a < r.first_free; ++a) EXPECT_EQ(back.image->words[a], r.image.words[a]);
 }
 
 // Both punched forms on the project's own devices (emulator/machine.h): `att` + `boot`.

@@ -9,6 +9,10 @@ add_test(NAME layers COMMAND sds_layer_check ${PROJECT_BINARY_DIR}/layers.txt ${
 sds_add_test(test_runs_cli SOURCES runs_cli_test.cpp)
 add_dependencies(test_runs_cli sds920)
 
+# A linked program travels: self-loading tape and deck booted here and on SIMH 3.8-1.
+sds_add_test(test_travel_cli SOURCES travel_cli_test.cpp)
+add_dependencies(test_travel_cli sds920)
+
 # Tested documentation: every command block of README.md and docs/*.md runs in a copy of
 # the repository (tools/doc_test.py), and the checker itself fails where it must.
 find_package(Python3 COMPONENTS Interpreter)
