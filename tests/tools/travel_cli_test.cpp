@@ -42,7 +42,8 @@ const char* kProgram =
 class Travel : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(testing::TempDir()) / "travel_cli";
+    // One folder per test: CTest runs them in parallel.
+    dir_ = fs::path(testing::TempDir()) / ("travel_cli_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     std::ofstream(dir_ / "prog.f") << kProgram;
