@@ -67,7 +67,8 @@ loader::LinkResult link_with_runtime(std::vector<loader::ObjectUnit> units, std:
   if (!fs::is_directory(runtime_dir, ec)) throw std::runtime_error(runtime_dir.string() + ": no run-time folder");
   for (const auto& e : fs::directory_iterator(runtime_dir)) {
     const std::string n = e.path().filename().string();
-    if (n.rfind("math", 0) != 0 || e.path().extension() != ".s" || n == "math.s") continue;
+    const bool deck = n.rfind("math", 0) == 0 || n.rfind("lib", 0) == 0;  // mathsqrt.s, libexit.s
+    if (!deck || e.path().extension() != ".s" || n == "math.s") continue;
     (slurp(e.path()).find("AORG") != std::string::npos ? resident : decks).push_back(n);
   }
   std::sort(decks.begin(), decks.end());

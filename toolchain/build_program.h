@@ -9,7 +9,7 @@
 // FORTRAN units go through the compiler (fortran/compiler.h), .s files through the
 // assembler, then the run-time: the resident units of the run-time folder (stmt io fmt
 // conv fp math, and every math*.s with absolute words, such as 230SYS) always, the other
-// math*.s decks as a library searched for what the program calls. Used by `sds920 go`
+// math*.s and lib*.s decks as a library searched for what the program calls. Used by `sds920 go`
 // (toolchain/go.h) and by the reproduction (listings/).
 #pragma once
 

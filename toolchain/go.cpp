@@ -103,7 +103,10 @@ GoResult go(const GoOptions& o, std::ostream& out, std::ostream& err) {
       const bool limit = op.ending() == Operator::Ending::Limit || op.ending() == Operator::Ending::RunLimit;
       r.error = limit ? op.why_ended() + " (before STOP)" : m.console().stop_message(last) + ", " + m.where(last.p) + clock;
     }
-    r.ended = stopped ? "STOP" : !m.limit_reached().empty() ? "limit " + m.limit_reached() : m.console().stop_message(last);
+    // CALL EXIT (fortran/runtime/libexit.s): *EXIT* typed, then SYSINI's halt.
+    const bool exited = !stopped && last.reason == StopReason::Halt && op.ending() == Operator::Ending::Stopped &&
+                        r.typed.find("*EXIT*") != std::string::npos;
+    r.ended = stopped ? "STOP" : exited ? "CALL EXIT" : !m.limit_reached().empty() ? "limit " + m.limit_reached() : m.console().stop_message(last);
     r.status = r.ok ? 0 : 1;
   } catch (const std::exception& e) {
     r.error = e.what();

@@ -73,3 +73,54 @@ TEST(Go, AMissingFileIsAnError) {
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("no-such.f: cannot read"), std::string::npos) << r.error;
 }
+
+// CALL EXIT ends the run as STOP does (the 1965-66 library's EXIT: *EXIT*, then location 1).
+TEST(Go, CallExitEndsTheRun) {
+  auto src = write_temp("go_exit.f", "      TYPE 10\n   10 FORMAT (5H EXIT)\n      CALL EXIT\n      TYPE 10\n      END\n");
+  std::ostringstream tty, err;
+  GoResult r = go(options({src}), tty, err);
+  ASSERT_TRUE(r.ok) << r.error << err.str();
+  EXPECT_EQ(r.status, 0);
+  EXPECT_EQ(r.ended, "CALL EXIT");
+  EXPECT_EQ(r.typed.find("EXIT"), 1u) << r.typed;
+  EXPECT_NE(r.typed.find("*EXIT*\r\n"), std::string::npos) << r.typed;
+  EXPECT_EQ(r.typed.find(" EXIT", 2), std::string::npos) << r.typed;  // the second TYPE never runs
+}
+
+// The run-time's error messages (docs/RUNTIME.md): the library's go on, the run-time's
+// own halt (and `go` ends there with status 1, the message typed).
+TEST(Go, RunTimeErrorCodesAreTyped) {
+  struct Case {
+    const char* code;
+    const char* body;
+    bool halts;
+    const char* keyboard;
+  };
+  const Case cases[] = {
+      {"ERR SQRT", "      X = SQRTF(-4.0)\n", false, nullptr},
+      {"ERR LOG ", "      X = ALOGF(-1.0)\n", false, nullptr},
+      {"ERR EXP ", "      X = EXPF(200.0)\n", false, nullptr},
+      {"ERR N**F", "      Y = -2.0\n      X = Y**0.5\n", false, nullptr},
+      {"ERR CGTO", "      N = 7\n      GO TO (1, 2), N\n    1 CONTINUE\n    2 CONTINUE\n", true, nullptr},
+      {"ERR MTAP", "      READ INPUT TAPE 3, 10, X\n   10 FORMAT (F8.2)\n", true, nullptr},
+      {"ERR LCRD", "      READ 10, X\n   10 FORMAT (F8.2)\n", true, nullptr},
+      {"ERR EIOL", "      X = 1.0\n      TYPE 10, X\n   10 FORMAT (3H NO)\n", true, nullptr},
+      {"ERR ICHR", "      ACCEPT 10, I\n   10 FORMAT (I5)\n", true, "  1X2"},
+  };
+  for (const Case& c : cases) {
+    auto src = write_temp("go_err.f", std::string(c.body) + "      STOP\n      END\n");
+    GoOptions o = options({src});
+    if (c.keyboard) o.keyboard = write_temp("go_err.keys", std::string(c.keyboard) + "\n").string();
+    o.max_instructions = 5'000'000;
+    std::ostringstream tty, err;
+    GoResult r = go(o, tty, err);
+    EXPECT_NE(r.typed.find(c.code), std::string::npos) << c.code << ": " << r.typed << r.error;
+    if (c.halts) {
+      EXPECT_EQ(r.status, 1) << c.code << ": " << r.typed;
+      EXPECT_EQ(r.typed.find("*STOP*"), std::string::npos) << c.code << ": " << r.typed;
+    } else {
+      EXPECT_EQ(r.status, 0) << c.code << ": " << r.error;
+      EXPECT_NE(r.typed.find("*STOP*"), std::string::npos) << c.code << ": " << r.typed;
+    }
+  }
+}
