@@ -1,6 +1,7 @@
 // cmd_go.cpp — `sds920 go PROG.f [more .f or .s] ...`: compile, link with the run-time,
 // run (toolchain/go.h). The typewriter and PRINT's printer go to stdout, in the order
-// printed, unless files are named for them; the 920 time used is reported at the end.
+// printed, unless files are named for them; the 920 time used is reported at the end,
+// and with --time-statement N that of statement N.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -31,6 +32,9 @@ void add_go_command(CLI::App& app) {
   cmd->add_option("--map", map, "write the memory map here");
   cmd->add_option("--cpu", o.model, "920 or 930")->check(CLI::IsMember({"920", "930"}));
   cmd->add_option("--runtime", o.runtime_dir, "the run-time's folder (default: fortran/runtime of the data root)");
+  cmd->add_option("--time-statement", o.time_statement,
+                  "report the 920 time of the statement labelled N, run-time calls included (per execution and in all)")
+      ->check(CLI::Range(1, 99999));
   add_run_limits(cmd, o.max_seconds, o.max_instructions);
   cmd->callback([] {
     exit_status() = 1;
@@ -54,6 +58,10 @@ void add_go_command(CLI::App& app) {
     else
       std::fprintf(stderr, "[go: %s; 920 time %.3f s, %llu instructions]\n", r.ended.c_str(), r.emulated_s,
                    static_cast<unsigned long long>(r.instructions));
+    if (!r.timed_where.empty())
+      std::fprintf(stderr, "[go: %s ran %llu times, %.1f us of 920 time each, %.1f us in all]\n", r.timed_where.c_str(),
+                   static_cast<unsigned long long>(r.timed_count), r.timed_count ? r.timed_us / r.timed_count : 0.0,
+                   r.timed_us);
     exit_status() = r.status;
   });
 }

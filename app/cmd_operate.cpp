@@ -16,6 +16,7 @@
 #include "emulator/operator.h"
 #include "listings/session.h"
 #include "toolchain/build_program.h"
+#include "toolchain/console_load.h"
 
 namespace sds::app {
 
@@ -69,6 +70,7 @@ void add_operate_command(CLI::App& app) {
       exit_status() = 2;
       return;
     }
+    loader::add_load_command(m.console());  // `load FILE` in SETUP.sim, as in `sds920 sim`
     if (!setup.empty() && m.console().run_script(setup) != 0) {
       exit_status() = 2;
       return;

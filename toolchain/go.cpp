@@ -10,6 +10,8 @@
 
 #include "emulator/machine.h"
 #include "emulator/operator.h"
+#include "emulator/profile.h"
+#include "fortran/runtime_abi.h"
 #include "toolchain/build_program.h"
 #include "toolchain/locate.h"
 
@@ -32,6 +34,31 @@ bool stop_halt(const loader::LinkResult& l, Machine& m, const Stop& s) {
   return hlt > it->second && hlt < it->second + 16 && m.cpu().memory().read(hlt) == 0;
 }
 
+// The profiler's regions for --time-statement N; returns statement N's region (0: not
+// found), its first word in `at`, the unit's name in `where`.
+int statement_regions(const loader::LinkResult& l, int n, Profiler& prof, std::size_t memory, Word& at, std::string& where) {
+  prof.add_region("run-time", 0, static_cast<Word>(memory - 1), Profiler::kLeaf);
+  auto is_statement = [](const std::string& name) {
+    return name.size() > 3 && name.compare(0, 3, "ZZL") == 0 && name.find_first_not_of("0123456789", 3) == std::string::npos;
+  };
+  int found = 0;
+  for (const loader::PlacedUnit& u : l.units) {
+    bool fortran = false;
+    for (const auto& [label, a] : u.labels) fortran = fortran || is_statement(label);
+    if (!fortran || !u.size) continue;
+    prof.add_region(u.name, u.origin, u.origin + u.size - 1, Profiler::kProgram);
+    const auto it = u.labels.find("ZZL" + std::to_string(n));
+    if (found || it == u.labels.end()) continue;
+    Word end = u.origin + u.size;
+    for (const auto& [label, a] : u.labels)
+      if (is_statement(label) && a > it->second && a < end) end = a;
+    at = it->second;
+    where = (u.name == fortran::abi::kMainName ? std::string("MAIN") : u.name) + ", statement " + std::to_string(n);
+    found = prof.add_region(where, at, end - 1, Profiler::kProgram);
+  }
+  return found;
+}
+
 }  // namespace
 
 GoResult go(const GoOptions& o, std::ostream& out, std::ostream& err) {
@@ -44,6 +71,15 @@ GoResult go(const GoOptions& o, std::ostream& out, std::ostream& err) {
     load_program(l, m);
     m.set_locator(locator(l));
     m.set_limits({o.max_seconds, o.max_instructions});
+    Profiler prof;
+    Word timed_at = 0;
+    int timed = 0;
+    if (o.time_statement > 0) {
+      timed = statement_regions(l, o.time_statement, prof, o.memory_words, timed_at, r.timed_where);
+      if (!timed) throw std::runtime_error("--time-statement " + std::to_string(o.time_statement) +
+                                           ": no statement labelled " + std::to_string(o.time_statement) + " in the program");
+      m.cpu().set_profiler(&prof);
+    }
     auto attach = [&](const std::string& dev, const std::string& file) {
       if (!file.empty() && !m.console().execute("att " + dev + " " + file))
         throw std::runtime_error("cannot attach " + file + " to " + dev);
@@ -89,6 +125,15 @@ GoResult go(const GoOptions& o, std::ostream& out, std::ostream& err) {
     r.emulated_s = m.cpu().seconds();
     r.instructions = m.cpu().instructions();
     r.typed = m.typewriter().printed();
+    if (timed) {
+      Cycle c = 0;
+      const int regions = static_cast<int>(prof.regions().size());
+      for (int f = 0; f < regions; ++f)
+        for (int g = 0; g < regions; ++g) c += prof.cycles(timed, f, g);
+      r.timed_count = prof.at(timed_at).count;
+      r.timed_us = static_cast<double>(c) * m.cpu().config().cycle_us;
+      m.cpu().set_profiler(nullptr);
+    }
     m.console().execute("det all");
     m.finish();
     char clock[96];

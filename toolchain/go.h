@@ -18,6 +18,12 @@
 // Any other stop (a run-time error halt) ends the run with status 1, and so do the
 // limits: max_seconds of 920 time and max_instructions (docs/OPERATOR.md, "Limits"),
 // whose message names the limit, P, the unit and statement, and the 920 time.
+//
+// time_statement: the run is profiled (emulator/profile.h; the 920 time is the same, the
+// host is slower). Statement N's code runs from its label ZZLn to the next statement
+// label of its unit, so unlabelled statements after it count with it. Every FORTRAN
+// unit is a program region, the rest of core (run-time, library, POP vector) leaves: a
+// call from statement N is charged to it until a FORTRAN unit's code runs again.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +46,10 @@ struct GoOptions {
   // seconds, comes first for a runaway.
   double max_seconds = 4 * 3600;
   std::uint64_t max_instructions = 1'000'000'000;
+  // Time the statement labelled N of the first unit that has it (0: none): the 920 time
+  // from each arrival at its first word until the program reaches another statement
+  // label of a FORTRAN unit, run-time and library calls included (GoResult::timed_*).
+  int time_statement = 0;
 };
 
 struct GoResult {
@@ -51,6 +61,11 @@ struct GoResult {
   std::string ended;  // how the run ended: "STOP", "limit max-seconds ...", a stop message
   double emulated_s = 0;
   std::uint64_t instructions = 0;
+  // --time-statement N: where statement N is ("MAIN, statement N"), how often it ran,
+  // and its 920 time in all (µs).
+  std::string timed_where;
+  std::uint64_t timed_count = 0;
+  double timed_us = 0;
 };
 
 GoResult go(const GoOptions& o, std::ostream& out, std::ostream& err);

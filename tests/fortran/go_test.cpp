@@ -124,3 +124,32 @@ TEST(Go, RunTimeErrorCodesAreTyped) {
     }
   }
 }
+
+// --time-statement N: the profiled time of statement N equals what the statement adds to
+// the whole run (the same program with the statement left out), and counts its passes.
+TEST(Go, TimeStatementIsWhatTheStatementAddsToTheRun) {
+  const std::string head = "      X = 1.5\n      Y = 2.3\n      DO 20 I = 1, 50\n";
+  const std::string tail = "   20 CONTINUE\n      STOP\n      END\n";
+  for (const char* statement : {"Z = X + Y", "Z = SQRTF(X)", "Z = X**Y"}) {
+    auto with = write_temp("go_time.f", head + "   10 " + statement + "\n" + tail);
+    GoOptions o = options({with});
+    o.time_statement = 10;
+    std::ostringstream tty, err;
+    GoResult r = go(o, tty, err);
+    ASSERT_TRUE(r.ok) << r.error << err.str();
+    EXPECT_EQ(r.timed_where, "MAIN, statement 10");
+    EXPECT_EQ(r.timed_count, 50u);
+    auto without = write_temp("go_time0.f", head + "   10 CONTINUE\n" + tail);
+    std::ostringstream tty0, err0;
+    GoResult r0 = go(options({without}), tty0, err0);
+    ASSERT_TRUE(r0.ok) << r0.error;
+    EXPECT_NEAR(r.timed_us, (r.emulated_s - r0.emulated_s) * 1e6, 1.0) << statement;
+    EXPECT_GT(r.timed_us / 50, 100.0) << statement;
+  }
+  GoOptions o = options({write_temp("go_time1.f", head + "   10 CONTINUE\n" + tail)});
+  o.time_statement = 77;
+  std::ostringstream tty, err;
+  GoResult r = go(o, tty, err);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.error.find("no statement labelled 77"), std::string::npos) << r.error;
+}

@@ -26,6 +26,13 @@ else()
   message(WARNING "python3 not found: the documentation test (tools/doc_test.py) is not added")
 endif()
 
+# --fast in the interactive operator: paced to the wall clock without it, not with it.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME interactive_fast COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/interactive_fast_test.py
+    $<TARGET_FILE:sds920> ${CMAKE_CURRENT_BINARY_DIR}/interactive_fast)
+  set_tests_properties(interactive_fast PROPERTIES TIMEOUT 300)
+endif()
+
 # The suite without ../shared, as on a user's clone (labelled slow: once, in the Release pass).
 if(Python3_Interpreter_FOUND)
   add_test(NAME user_clone COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/user_clone.py ${PROJECT_BINARY_DIR})
