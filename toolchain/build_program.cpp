@@ -79,8 +79,18 @@ loader::LinkResult link_with_runtime(std::vector<loader::ObjectUnit> units, std:
   opt.original_loader = true;  // the 1966 FORTRAN loader's map (issue 13): main at 03206
   auto l = loader::link(units, library, opt);
   if (!l.ok()) {
+    // IBM 704 FORTRAN II names the SDS library did not have (fortran2.md §3.8), and its own.
+    static const std::pair<const char*, const char*> kIbmNames[] = {
+        {"LOGF", "ALOGF"}, {"XFIXF", "IFIXF"}, {"FIXF", "IFIXF"}, {"XABSF", "IABSF"}, {"XSIGNF", "ISIGNF"}};
     std::string e;
-    for (const Diagnostic& d : l.diagnostics) e += "link: " + d.str();
+    for (const Diagnostic& d : l.diagnostics) {
+      std::string line = d.str();
+      for (auto [ibm, sds] : kIbmNames)
+        if (line.find("undefined external " + std::string(ibm) + " ") != std::string::npos && !line.empty() &&
+            line.back() == '\n')
+          line.insert(line.size() - 1, std::string(" -- an IBM 704 name; the SDS library's is ") + sds);
+      e += "link: " + line;
+    }
     throw std::runtime_error(e);
   }
   return l;

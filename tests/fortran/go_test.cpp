@@ -153,3 +153,29 @@ TEST(Go, TimeStatementIsWhatTheStatementAddsToTheRun) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.error.find("no statement labelled 77"), std::string::npos) << r.error;
 }
+
+// The SDS library's F-suffixed names reach the same routines (fortran2.md §3.8); an IBM
+// 704 name it did not have is refused with the SDS name.
+TEST(Go, FSuffixedNamesAndIbmNames) {
+  auto src = write_temp("go_fnames.f",
+                        "      A = SQRTF(2.0) - SQRT(2.0) + ABSF(-1.0) - ABS(-1.0)\n"
+                        "      A = A + EXPF(1.0) - EXP(1.0)\n"
+                        "      B = ALOGF(2.0) - ALOG(2.0) + ELOGF(2.0) - ELOG(2.0)\n"
+                        "      B = B + SINF(1.0) - SIN(1.0)\n"
+                        "      C = COSF(1.0) - COS(1.0) + ATANF(1.0) - ATAN(1.0)\n"
+                        "      C = C + FLOATF(3) - FLOAT(3)\n"
+                        "      D = SIGNF(1.0,-2.0) - SIGN(1.0,-2.0)\n"
+                        "      I = IABSF(-3) - IABS(-3) + IFIXF(2.5) - IFIX(2.5)\n"
+                        "      I = I + INTF(2.5) - INT(2.5)\n"
+                        "      J = ISIGNF(1,-1) - ISIGN(1,-1) + MODF(7,3) - MOD(7,3)\n"
+                        "      TYPE 10, A, B, C, D, I, J\n   10 FORMAT (4F6.2, 2I3)\n      STOP\n      END\n");
+  std::ostringstream tty, err;
+  GoResult r = go(options({src}), tty, err);
+  ASSERT_TRUE(r.ok) << r.error << err.str();
+  EXPECT_NE(r.typed.find("  0.00  0.00  0.00  0.00  0  0"), std::string::npos) << r.typed;
+  auto ibm = write_temp("go_ibm.f", "      X = LOGF(2.0)\n      STOP\n      END\n");
+  GoResult b = go(options({ibm}), tty, err);
+  EXPECT_EQ(b.status, 1);
+  EXPECT_NE(b.error.find("undefined external LOGF"), std::string::npos) << b.error;
+  EXPECT_NE(b.error.find("the SDS library's is ALOGF"), std::string::npos) << b.error;
+}
