@@ -38,12 +38,12 @@ inline bool write_bytes(const std::string& path, const void* data, std::size_t n
 }
 
 // Our object text, an SDS standard binary deck or the Digitek FORTRAN compiler's object
-// deck; errors are appended.
+// deck; errors are appended (at their file's line or card).
 inline void read_units(const std::string& path, std::vector<loader::ObjectUnit>& units,
-                       std::vector<std::string>& errors) {
+                       std::vector<Diagnostic>& errors) {
   auto bytes = read_bytes(path);
   if (!bytes) {
-    errors.push_back(path + ": cannot open");
+    errors.push_back(Diagnostic{path, {}, "cannot open", "", ""});
     return;
   }
   loader::read_object_bytes(*bytes, path, units, errors);
@@ -51,7 +51,7 @@ inline void read_units(const std::string& path, std::vector<loader::ObjectUnit>&
 
 // A library: a file, or every regular file of a directory in name order.
 inline void read_library(const std::string& path, std::vector<loader::ObjectUnit>& units,
-                         std::vector<std::string>& errors) {
+                         std::vector<Diagnostic>& errors) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     std::vector<std::string> files;

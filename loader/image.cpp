@@ -362,8 +362,12 @@ ImageReadResult read_deck(const std::vector<std::uint8_t>& bytes, const std::str
     r.error = filename + ": " + m;
     return r;
   };
-  auto cbn = read_cbn(bytes);
-  if (!cbn.error.empty()) return fail(cbn.error);
+  auto cbn = read_cbn(bytes, filename);
+  if (!cbn.ok()) {
+    r.error = cbn.errors.front().str();
+    if (!r.error.empty() && r.error.back() == '\n') r.error.pop_back();
+    return r;
+  }
   if (cbn.cards.size() < 2) return fail("not a self-loading deck (fewer than two cards)");
   const CardWords boot = card_words(cbn.cards[0]);
   if (boot[0] != (op("WIM", 012) | kIndexBit) || boot[1] != op("BRX", 2) || opcode_of(boot[5]) != isa::find("BRU")->opcode())

@@ -9,7 +9,7 @@
 namespace sds::loader {
 
 void read_object_bytes(const std::vector<std::uint8_t>& bytes, const std::string& path, std::vector<ObjectUnit>& units,
-                       std::vector<std::string>& errors) {
+                       std::vector<Diagnostic>& errors) {
   const std::string_view text(reinterpret_cast<const char*>(bytes.data()), bytes.size());
   if (looks_like_object(text)) {
     auto r = read_objects(text, path);
@@ -18,7 +18,7 @@ void read_object_bytes(const std::vector<std::uint8_t>& bytes, const std::string
     return;
   }
   if (bytes.size() % 160 != 0) {
-    errors.push_back(path + ": neither an object file (SDSREL header) nor a CBN binary card deck");
+    errors.push_back(Diagnostic{path, {}, "neither an object file (SDSREL header) nor a CBN binary card deck", "", ""});
     return;
   }
   if (looks_like_digitek_deck(bytes)) {  // the original FORTRAN compiler's object deck
@@ -32,7 +32,8 @@ void read_object_bytes(const std::vector<std::uint8_t>& bytes, const std::string
     return;
   }
   auto d = read_standard_binary(bytes, path);
-  if (d.records.empty() && d.errors.empty()) d.errors.push_back(path + ": neither an object file nor a binary card deck");
+  if (d.records.empty() && d.errors.empty())
+    d.errors.push_back(Diagnostic{path, {}, "neither an object file nor a binary card deck", "", ""});
   errors.insert(errors.end(), d.errors.begin(), d.errors.end());
   for (auto& u : d.units) units.push_back(std::move(u));
 }

@@ -2,7 +2,7 @@
 // our object text (SDSREL), the original Digitek compiler's object deck, or an SDS
 // standard binary card deck (CBN).
 //
-//   std::vector<ObjectUnit> units;  std::vector<std::string> errors;
+//   std::vector<ObjectUnit> units;  std::vector<Diagnostic> errors;
 //   read_object_bytes(bytes_of("flib_corrected"), "flib_corrected", units, errors);  // 55 units
 //   read_object_bytes(bytes_of("demo.rel"), "demo.rel", units, errors);              // 1 unit
 //
@@ -14,12 +14,13 @@
 #include <string>
 #include <vector>
 
+#include "emulator/diagnostic.h"
 #include "loader/object.h"
 
 namespace sds::loader {
 
-// Appends the file's units to `units` and its errors ("file: message") to `errors`.
+// Appends the file's units to `units` and its errors (each at its file, line or card) to `errors`.
 void read_object_bytes(const std::vector<std::uint8_t>& bytes, const std::string& path, std::vector<ObjectUnit>& units,
-                       std::vector<std::string>& errors);
+                       std::vector<Diagnostic>& errors);
 
 }  // namespace sds::loader

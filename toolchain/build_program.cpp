@@ -47,11 +47,11 @@ std::vector<loader::ObjectUnit> object_units(const std::vector<fs::path>& source
       std::ifstream f(p, std::ios::binary);
       if (!f) throw std::runtime_error(p.string() + ": cannot read");
       const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-      std::vector<std::string> errors;
+      std::vector<Diagnostic> errors;
       loader::read_object_bytes(bytes, p.string(), units, errors);
       if (!errors.empty()) {
         std::string e;
-        for (const std::string& x : errors) e += x + "\n";
+        for (const Diagnostic& x : errors) e += x.str();
         throw std::runtime_error(e);
       }
     }

@@ -56,7 +56,7 @@ Batch compare_generated(const fs::path& decks, std::uint64_t seed, int count) {
     auto where = [&](int i) { return "seed " + std::to_string(seed) + " program " + std::to_string(i) + ":\n"; };
     if (!theirs.ok || !their_deck.errors.empty()) {
       b.failures.push_back(where(from) + "the original compiler's run failed: " + theirs.error +
-                           (their_deck.errors.empty() ? "" : their_deck.errors[0]));
+                           (their_deck.errors.empty() ? "" : their_deck.errors[0].str()));
       continue;
     }
     std::size_t u = 0;
@@ -130,9 +130,6 @@ TEST(DigitekGenerated, FixedSeed) {
 // And a new seed each day, printed (SDS920_GENERATOR_SEED=n reruns it as FixedSeed): the
 // UTC day number, so that every run of one day (the Release and the sanitizer pass, CI,
 // a rerun) compiles the same programs and a failure is reproduced by the next run.
-// Known difference (about 1 unit in 2,000): a function or CALL argument holding `**`
-// gets one 2-word temporary more than in the original (seed 30 program 49, seed 202
-// program 6).
 TEST(DigitekGenerated, NewSeedEachDay) {
   NEED_DECKS();
   const std::uint64_t seed = static_cast<std::uint64_t>(std::time(nullptr)) / 86400;
