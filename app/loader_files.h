@@ -12,9 +12,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "loader/digitek_deck.h"
@@ -22,19 +24,31 @@
 #include "loader/object.h"
 #include "loader/object_file.h"
 #include "loader/sds_binary.h"
+#include "toolchain/files.h"
+#include "emulator/input_file.h"
 
 namespace sds::app {
 
 inline std::optional<std::vector<std::uint8_t>> read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;
-  return std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string data, error;
+  if (!read_limited(in, path, kMaxDeckBytes, "object file, deck or image", data, error)) {
+    std::cerr << error << "\n";
+    return std::nullopt;
+  }
+  return std::vector<std::uint8_t>(data.begin(), data.end());
 }
 
+// Writes a whole output file; on failure (a full disk, /dev/full, a directory, a path
+// that cannot be created) prints "PATH: cannot write (reason)" and returns false.
+inline bool write_output(const std::string& path, std::string_view data) {
+  const std::string e = toolchain::write_file(path, data);
+  if (!e.empty()) std::cerr << e << "\n";
+  return e.empty();
+}
 inline bool write_bytes(const std::string& path, const void* data, std::size_t n) {
-  std::ofstream out(path, std::ios::binary);
-  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(n));
-  return static_cast<bool>(out);
+  return write_output(path, std::string_view(static_cast<const char*>(data), n));
 }
 
 // Our object text, an SDS standard binary deck or the Digitek FORTRAN compiler's object
