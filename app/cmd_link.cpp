@@ -83,9 +83,15 @@ void add_link_command(CLI::App& app) {
     std::vector<Diagnostic> errors;
     std::vector<loader::ObjectUnit> units, lib;
     try {
-      std::vector<std::filesystem::path> sources(inputs.begin(), inputs.end());
-      units = toolchain::object_units(sources);
-      for (const auto& f : inputs) fortran = fortran || std::filesystem::path(f).extension() == ".f";
+      for (const auto& f : inputs) {
+        const auto ext = std::filesystem::path(f).extension();
+        fortran = fortran || ext == ".f";
+        if (ext == ".f" || ext == ".s") {  // compiled or assembled (toolchain/build_program.h)
+          for (auto& u : toolchain::object_units({f})) units.push_back(std::move(u));
+        } else {
+          read_units(f, units, errors);
+        }
+      }
     } catch (const std::exception& e) {
       std::cerr << e.what();
       if (std::string_view(e.what()).ends_with('\n') == false) std::cerr << "\n";
