@@ -9,6 +9,10 @@ add_test(NAME layers COMMAND sds_layer_check ${PROJECT_BINARY_DIR}/layers.txt ${
 sds_add_test(test_runs_cli SOURCES runs_cli_test.cpp)
 add_dependencies(test_runs_cli sds920)
 
+# A linked program travels: self-loading tape and deck booted here and on SIMH 3.8-1.
+sds_add_test(test_travel_cli SOURCES travel_cli_test.cpp)
+add_dependencies(test_travel_cli sds920)
+
 # Tested documentation: every command block of README.md and docs/*.md runs in a copy of
 # the repository (tools/doc_test.py), and the checker itself fails where it must.
 find_package(Python3 COMPONENTS Interpreter)
@@ -20,6 +24,13 @@ if(Python3_Interpreter_FOUND)
     ${PROJECT_SOURCE_DIR} $<TARGET_FILE:sds920>)
 else()
   message(WARNING "python3 not found: the documentation test (tools/doc_test.py) is not added")
+endif()
+
+# --fast in the interactive operator: paced to the wall clock without it, not with it.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME interactive_fast COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/interactive_fast_test.py
+    $<TARGET_FILE:sds920> ${CMAKE_CURRENT_BINARY_DIR}/interactive_fast)
+  set_tests_properties(interactive_fast PROPERTIES TIMEOUT 300)
 endif()
 
 # The suite without ../shared, as on a user's clone (labelled slow: once, in the Release pass).
