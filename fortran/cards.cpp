@@ -77,6 +77,15 @@ Deck read_cards(std::string_view source, Diagnostics& diags) {
         diags.error({lineno, 6}, "continuation card without a statement to continue", card);
         continue;
       }
+      if (static_cast<int>(open->cards.size()) > kMaxContinuationCards) {
+        if (static_cast<int>(open->cards.size()) == kMaxContinuationCards + 1)
+          diags.error({lineno, 6},
+                      "more than " + std::to_string(kMaxContinuationCards) +
+                          " continuation cards in one statement (the original compiler's limit: it types OVERFLOW)",
+                      card);
+        open->cards.push_back({lineno, card});
+        continue;
+      }
       for (std::size_t i = 0; i < body.size(); ++i) {
         open->text += body[i];
         open->pos.push_back({lineno, static_cast<int>(i + 7)});

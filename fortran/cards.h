@@ -10,6 +10,10 @@
 // columns 7-72 the statement; columns 73-80 identification, ignored (the memo's X, T1,
 // VS codes). A TAB in columns 1-6 skips to column 7 (cards typed on a terminal). A unit
 // ends with its END statement; the original compiler read one unit per RUN.
+// A statement has at most kMaxContinuationCards continuation cards: the original compiler
+// marks the eleventh card of a statement and types OVERFLOW (measured with `sds920 fortran
+// --digitek`: 9 continuations compile, 10 do not). The limit also bounds how deeply an
+// expression can nest (10 cards of 66 columns), so the recursive parser's depth.
 //
 // Known inaccuracies: a card with a non-digit in columns 1-5 is an error here; the
 // original's reaction is unknown. Blank cards are listed and otherwise ignored.
@@ -22,6 +26,8 @@
 #include "fortran/diagnostics.h"
 
 namespace sds::fortran {
+
+inline constexpr int kMaxContinuationCards = 9;
 
 struct Card {
   int line = 0;       // line in the source file

@@ -119,6 +119,36 @@ TEST(FortranCards, SplitsUnitsAtEndAndReportsMissingEnd) {
   EXPECT_EQ(d.list()[0].pos.line, 4);
 }
 
+// The original compiler takes 9 continuation cards and types OVERFLOW at the 10th
+// (sds920 fortran --digitek); ours says so at the 10th card's column 6, once.
+TEST(FortranCards, AtMostNineContinuationCards) {
+  auto deck = [](int continuations) {
+    std::string src = "      X = 1.0\n";
+    for (int i = 0; i < continuations; ++i) src += "     1+1.0\n";
+    return src + "      END\n";
+  };
+  Diagnostics ok("c.f");
+  read_cards(deck(9), ok);
+  EXPECT_EQ(ok.count(), 0u);
+  Diagnostics d("c.f");
+  read_cards(deck(30), d);
+  ASSERT_EQ(d.count(), 1u);
+  EXPECT_NE(d.list()[0].message.find("more than 9 continuation cards"), std::string::npos);
+  EXPECT_EQ(d.list()[0].pos.line, 11);
+  EXPECT_EQ(d.list()[0].pos.col, 6);
+}
+
+// Parentheses 4,000 deep on 61 continuation cards: refused at the card limit, not a
+// stack overflow in the recursive parser.
+TEST(FortranCards, DeepNestingStopsAtTheCardLimit) {
+  std::string src = "      X = " + std::string(60, '(') + "\n";
+  for (int i = 0; i < 60; ++i) src += "     1" + std::string(66, '(') + "\n";
+  src += "     11.0\n      END\n";
+  CompileResult r = compile(src, "deep.f");
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.diagnostics.format().find("more than 9 continuation cards"), std::string::npos);
+}
+
 TEST(FortranCards, BadLabelFieldIsLocated) {
   Diagnostics d("c.f");
   read_cards("  1A  X = 1\n      END\n", d);
