@@ -8,10 +8,12 @@
 * 020000000 (+5 V). With n channels DACON takes 2n arguments: n INTEGER
 * channel numbers, then n REAL values (the memo calls it with n = 2, 3, 4, 5).
 * Channel 7 is the plotter pen (unit 077 of the D-A interface): a value >= 0.5
-* lowers the pen (EOM 014077), a smaller one raises it (EOM 012077), and DACON
-* waits until the plotter reports ready (SKS 014077); this is how the FORTRAN
-* subprograms PENUP and PENDOWN reach the pen. Values outside -1..+1 are
-* clipped to the converter's limits (-1 and +1-2**-23).
+* lowers the pen (EOM 014077), a smaller one raises it (EOM 012077); this is
+* how the FORTRAN subprograms PENUP and PENDOWN reach the pen. DACON does not
+* wait for the pen: PENUP and PENDOWN count out its 25 ms themselves (a FORTRAN
+* subprogram's only way to wait, and what their 22 words in the memo's map
+* hold; listings/NOTES.md P3). Values outside -1..+1 are clipped to the
+* converter's limits (-1 and +1-2**-23).
 *
 * Arguments come through the run-time's argument table (fortran2.md 5.3): the
 * number of actuals is (write pointer 015) - (table base 071), one table word
@@ -21,7 +23,7 @@
 * and returns without output.
 *
 * Known inaccuracies: no listing of the lab's DACON survives; the memo's map
-* gives it 67 words, this one is 109 (with its literals). The channel-7 pen is
+* gives it 67 words, this one is 107 (with its literals). The channel-7 pen is
 * this project's reading (the memo's channels skip 3, but nothing says what
 * drove the pen). Counters are kept in memory, not in X, because the POP
 * handlers may use X.
@@ -94,10 +96,8 @@ SEND     LDX   K
          SKG   =017777777
          BRU   PENU
          EOM   014077            pen down
-         BRU   PENW
+         BRU   NEXTV
 PENU     EOM   012077            pen up
-PENW     SKS   014077            wait until the plotter is ready
-         BRU   PENW
          BRU   NEXTV
 DAOUT    ADD   EOMCH             EOM 01007n for channel n
          STA   EOMW

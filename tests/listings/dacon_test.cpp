@@ -1,7 +1,7 @@
 // dacon_test.cpp — listings/dacon.s on the emulated 920, its D-A converter and plotter.
 //
 //   CALL DACON(4,5,6,SC3,SC4,SC5)  -> POTs to channels 4, 5, 6 with FIX(v*2**23)
-//   CALL DACON(7,1.)               -> the pen goes down (PENDOWN), DACON(7,0.) up (PENUP)
+//   CALL DACON(7,1.)               -> EOM 014077, pen down (PENDOWN), DACON(7,0.) up (PENUP)
 //
 // DACON is assembled from listings/ and linked with fortran/runtime's fp.s and stmt.s; the
 // caller is laid out as compiled code does it (XFA/XNA for the channels, FNA for the
@@ -11,6 +11,8 @@
 // paths (ERR DANA, ERR DACH) are not exercised here.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "emulator/machine.h"
@@ -19,6 +21,7 @@
 #include "loader/assembler.h"
 #include "loader/image.h"
 #include "loader/linker.h"
+#include "toolchain/build_program.h"
 #include "tests/fortran/runtime_harness.h"
 
 using sds::Word;
@@ -105,11 +108,45 @@ TEST(Dacon, ClipsAtFullScale) {
   EXPECT_EQ(s[1].word, 040000000u);  // -1
 }
 
+// DACON gives the pen its EOM and returns at once; PENUP and PENDOWN count out the
+// pen's 25 ms themselves (listings/penup.f), so the change is still pending here.
 TEST(Dacon, ChannelSevenIsThePen) {
   DaconRig rig;
+  auto& plotter = rig.m().dac().plotter();
   ASSERT_EQ(rig.call({I(7), F(1.0)}), sds::StopReason::Halt);  // PENDOWN's call
-  EXPECT_TRUE(rig.m().dac().plotter().pen_down());
+  EXPECT_FALSE(plotter.pen_down());
+  plotter.advance(plotter.ready_time());
+  EXPECT_TRUE(plotter.pen_down());
   ASSERT_EQ(rig.call({I(7), F(0.0)}), sds::StopReason::Halt);  // PENUP's call
-  EXPECT_FALSE(rig.m().dac().plotter().pen_down());
+  EXPECT_TRUE(plotter.pen_down());
+  plotter.advance(plotter.ready_time());
+  EXPECT_FALSE(plotter.pen_down());
   EXPECT_TRUE(rig.m().dac().samples().empty());  // the pen is no D-A channel
+}
+
+// PENUP and PENDOWN (listings/penup.f, pendown.f) return only when the pen has settled:
+// their DO loop outlasts the plotter's 25 ms, so what the caller sends next is drawn
+// with the pen where it asked.
+TEST(Dacon, PenupAndPendownReturnWithThePenSettled) {
+  namespace fs = std::filesystem;
+  const fs::path src = fs::path(SDS_SOURCE_DIR);
+  const fs::path main_f = fs::path(testing::TempDir()) / "pen_main.f";
+  std::ofstream(main_f) << "      CALL PENDOWN\n      PAUSE 1\n      CALL PENUP\n      PAUSE 2\n      END\n";
+  const auto l = sds::toolchain::build_program(
+      {main_f, src / "listings/penup.f", src / "listings/pendown.f", src / "listings/dacon.s"},
+      src / "fortran" / "runtime", 8192);
+  ASSERT_TRUE(l.ok());
+  std::ostringstream out, err;
+  sds::Machine m(out, err);
+  m.set_echo_typewriter(false);
+  sds::loader::load_image(l.image, m.cpu());
+  auto& plotter = m.dac().plotter();
+  for (bool down : {true, false}) {
+    const double called = m.cpu().seconds();
+    ASSERT_EQ(m.cpu().run(2000000).reason, sds::StopReason::Halt) << err.str();  // PAUSE
+    const double now = m.cpu().seconds();
+    EXPECT_TRUE(plotter.ready(now)) << (down ? "PENDOWN" : "PENUP") << " returned at " << now;
+    EXPECT_EQ(plotter.pen_down(), down);
+    EXPECT_LT(now - called, 0.040);  // the count is the pen's time, not much more
+  }
 }

@@ -42,7 +42,7 @@ if(TARGET sds920 AND EXISTS "${SDS_DIGITEK_PACK}/decks/fortran/fort")
   add_test(NAME cli_asm_deck_reads_back
     COMMAND sds920 disasm "${out}/dacon.bo")
   set_tests_properties(cli_asm_deck_reads_back PROPERTIES FIXTURES_REQUIRED dacon_deck
-    PASS_REGULAR_EXPRESSION "checksums good.*UNIT DACON .* size 109")
+    PASS_REGULAR_EXPRESSION "checksums good.*UNIT DACON .* size 107")
   add_test(NAME cli_fortran_digitek_missing_decks_say_where
     COMMAND sds920 fortran --digitek "${SDS_DIGITEK_PACK}/decks/fortran/hello.f" --decks /nonexistent)
   set_tests_properties(cli_fortran_digitek_missing_decks_say_where PROPERTIES
