@@ -28,7 +28,9 @@
 * Known inaccuracies: the memo's map gives DMATH1 225 words; this unit is 75
 * (with its literals), because the lab's own (faster) arithmetic is not known
 * and the run-time's POPs are used instead -- FMATH1 is therefore as slow as
-* the FORTRAN statement, not faster. FRICT is taken as given (SIGN would use
+* the FORTRAN statement, not faster. A fixed-point FMATH1 would change typed
+* digits: its value is typed (Z(2), P/ lines) and feeds every integrated one
+* (listings/NOTES.md P9). FRICT is taken as given (SIGN would use
 * ABS(FRICT)); the memo's FRICT = 200 is positive.
 *
          IDENT DMATH1
