@@ -27,6 +27,7 @@
 #include "app/commands.h"
 #include "app/data_paths.h"
 #include "app/loader_files.h"
+#include "emulator/input_file.h"
 #include "fortran/compiler.h"
 #include "loader/assembler.h"
 #include "loader/digitek_deck.h"
@@ -37,12 +38,7 @@
 namespace sds::app {
 namespace {
 
-bool write_text(const std::string& path, const std::string& text) {
-  std::ofstream o(path, std::ios::binary);
-  o << text;
-  if (!o) std::cerr << path << ": cannot write\n";
-  return static_cast<bool>(o);
-}
+bool write_text(const std::string& path, const std::string& text) { return write_output(path, text); }
 
 // The original compiler on the emulated 920.
 void run_digitek(const std::string& input, const std::string& source, const std::string& decks_option,
@@ -61,10 +57,7 @@ void run_digitek(const std::string& input, const std::string& source, const std:
   }
   if (!listing.empty() && !write_text(listing, c.typed)) exit_status() = 1;
   else if (listing.empty()) std::cout << c.typed;
-  if (!deck.empty() && !write_bytes(deck, c.deck.data(), c.deck.size())) {
-    std::cerr << deck << ": cannot write\n";
-    exit_status() = 1;
-  }
+  if (!deck.empty() && !write_bytes(deck, c.deck.data(), c.deck.size())) exit_status() = 1;
   int marked = 0;
   for (const auto& u : c.units) marked += u.syntax_error;
   std::cerr << input << ": " << c.units.size() << " unit" << (c.units.size() == 1 ? "" : "s") << " compiled by the "
@@ -111,10 +104,14 @@ void add_fortran_command(CLI::App& app) {
       exit_status() = 1;
       return;
     }
-    std::stringstream ss;
-    ss << in.rdbuf();
+    std::string source, error;
+    if (!read_limited(in, input, kMaxSourceBytes, "source", source, error)) {
+      std::cerr << error << "\n";
+      exit_status() = 1;
+      return;
+    }
     if (compare) {
-      run_compare(input, ss.str(), decks);
+      run_compare(input, source, decks);
       return;
     }
     if (digitek) {
@@ -124,18 +121,11 @@ void add_fortran_command(CLI::App& app) {
         exit_status() = 1;
         return;
       }
-      run_digitek(input, ss.str(), decks, listing, deck);
+      run_digitek(input, source, decks, listing, deck);
       return;
     }
-    auto r = sds::fortran::compile(ss.str(), input);
-    if (!listing.empty()) {
-      std::ofstream l(listing, std::ios::binary);
-      l << r.listing;
-      if (!l) {
-        std::cerr << listing << ": cannot write\n";
-        exit_status() = 1;
-      }
-    }
+    auto r = sds::fortran::compile(source, input);
+    if (!listing.empty() && !write_text(listing, r.listing)) exit_status() = 1;
     if (!r.ok()) {
       std::cerr << r.diagnostics.format();
       std::cerr << r.diagnostics.count() << " error" << (r.diagnostics.count() == 1 ? "" : "s")
@@ -171,7 +161,6 @@ void add_fortran_command(CLI::App& app) {
       for (const auto& u : r.units) units.push_back(u.deck);
       const auto cards = loader::punch_digitek_deck(units);
       if (!write_bytes(deck, cards.data(), cards.size())) {
-        std::cerr << deck << ": cannot write\n";
         exit_status() = 1;
         return;
       }

@@ -139,6 +139,89 @@ TEST(RunsCli, APauseInALoopMeetsTheRepeatLimit) {
   EXPECT_LE(count(r.err, "PAUSE 3"), 102);
 }
 
+// `sim` runs a script under go's limits: the same defaults, the same message.
+TEST(RunsCli, SimScriptHasGosLimits) {
+  const fs::path d = dir("sim_limits");
+  write(d, "loop.sim", "d 100 000100100\ngo 100\nex p\necho after the limit\ngo 100\n");  // 100: BRU 100
+  Ran s = sds920(d, {"sim", "loop.sim", "--max-seconds", "2"});
+  EXPECT_EQ(s.status, 1) << s.err;
+  EXPECT_NE(s.err.find("sds920 sim: limit max-seconds (2 s of 920 time) reached at P 00100; 920 time 2.0"),
+            std::string::npos) << s.err;
+  EXPECT_NE(s.out.find("after the limit"), std::string::npos) << s.out;  // the script goes on; runs do not
+  Ran i = sds920(d, {"sim", "loop.sim", "--max-instructions", "100000", "--max-seconds", "0"});
+  EXPECT_EQ(i.status, 1) << i.err;
+  EXPECT_NE(i.err.find("limit max-instructions (100000 instructions) reached at P 00100; 920 time 0.8"),
+            std::string::npos) << i.err;
+  EXPECT_NE(i.err.find("100000 instructions\n"), std::string::npos) << i.err;  // no run after the limit
+  Ran def = sds920(d, {"sim", "loop.sim"});
+  EXPECT_EQ(def.status, 1) << def.err;
+  EXPECT_NE(def.err.find("limit max-instructions (1000000000 instructions)"), std::string::npos) << def.err;
+  EXPECT_LT(def.host_s, 60) << "the default limits let a runaway run long";
+  // A script that stops by itself is not touched by them.
+  write(d, "halt.sim", "d 100 0\ngo 100\n");  // 100: HLT
+  Ran h = sds920(d, {"sim", "halt.sim", "--max-instructions", "10"});
+  EXPECT_EQ(h.status, 0) << h.err;
+  EXPECT_EQ(h.err.find("limit"), std::string::npos) << h.err;
+}
+
+// ------------------------------------------------------------------- memory
+
+// An input without an end (/dev/zero) or beyond its size limit is refused with the file,
+// the limit's name and a non-zero exit, before it is held in memory (docs/LIMITS.md).
+TEST(RunsCli, AnInputBeyondItsSizeLimitIsRefused) {
+  const fs::path d = dir("input_limits");
+  write(d, "hello.f", kHello);
+  write(d, "acc.f", "      ACCEPT 10, X\n   10 FORMAT(F8.2)\n      STOP\n      END\n");
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"fortran", "/dev/zero", "-o", "z.s"}, "/dev/zero: source larger than 4194304 bytes (the limit kMaxSourceBytes"},
+      {{"asm", "/dev/zero", "-o", "z.rel"}, "/dev/zero: source larger than 4194304 bytes (the limit kMaxSourceBytes"},
+      {{"link", "/dev/zero", "-o", "z.img"}, "larger than 16777216 bytes (the limit kMaxDeckBytes"},
+      {{"disasm", "/dev/zero"}, "larger than 16777216 bytes (the limit kMaxDeckBytes"},
+      {{"run", "/dev/zero"}, "larger than 16777216 bytes (the limit kMaxDeckBytes"},
+      {{"go", "hello.f", "--cards", "/dev/zero"}, "/dev/zero: card deck larger than 16777216 bytes"},
+      {{"go", "hello.f", "--tape-in", "/dev/zero"}, "/dev/zero: paper tape larger than 16777216 bytes"},
+      {{"go", "acc.f", "--keyboard", "/dev/zero"}, "a keyboard line longer than 65536 characters (the limit kMaxLineBytes"},
+      {{"sim", "/dev/zero"}, "/dev/zero:1: line longer than 65536 characters (the limit kMaxLineBytes"},
+      {{"operate", "-p", "/dev/zero"}, "/dev/zero: operator procedure larger than 4194304 bytes"},
+      {{"model", "odp", "--deck", "/dev/zero", "--cycles", "1"}, "/dev/zero: model deck larger than 4194304 bytes"},
+  };
+  for (const Case& c : cases) {
+    Ran r = sds920(d, c.args);
+    EXPECT_NE(r.status, 0) << c.args[0] << ' ' << c.args[1];
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args[0] << ' ' << c.args[1] << ": " << r.err;
+  }
+}
+
+// A program that feeds the D-A converter for ever, with no run limits, stops at the
+// samples (or the plotter's points) kept for the pictures, with the limit named and P.
+TEST(RunsCli, TheDaConvertersMemoryIsBounded) {
+  const fs::path d = dir("da_limits");
+  write(d, "dac.s", "         IDENT DAC\nSTART    EOM   010074\n         POT   V\n         EOM   010076\n"
+                    "         POT   V\n         BRU   START\nV        DATA  01000000\n         END   START\n");
+  write(d, "pen.s", "         IDENT PEN\nSTART    EOM   014077\nLOOP     EOM   010071\n         POT   A\n"
+                    "         EOM   010072\n         POT   A\n         EOM   010071\n         POT   B\n"
+                    "         EOM   010072\n         POT   B\n         BRU   LOOP\nA        DATA  01000000\n"
+                    "B        DATA  02000000\n         END   START\n");
+  for (const char* u : {"dac", "pen"}) {
+    const std::string s = std::string(u) + ".s", rel = std::string(u) + ".rel", img = std::string(u) + ".img";
+    ASSERT_EQ(sds920(d, {"asm", s, "-o", rel}).status, 0) << u;
+    ASSERT_EQ(sds920(d, {"link", rel, "-o", img, "--origin", "200"}).status, 0) << u;
+  }
+  Ran a = sds920(d, {"run", "dac.img", "--max-seconds", "0", "--max-instructions", "0"});
+  EXPECT_EQ(a.status, 1);
+  EXPECT_NE(a.out.find("DAC: 4000000 D-A samples kept in this run, the limit (kMaxDaSamples"), std::string::npos)
+      << a.out;
+  EXPECT_NE(a.out.find("P: 0020"), std::string::npos) << a.out;
+  Ran p = sds920(d, {"run", "pen.img", "--max-seconds", "0", "--max-instructions", "0"});
+  EXPECT_EQ(p.status, 1);
+  EXPECT_NE(p.out.find("DAC: 1000000 points of ink on the plotter's paper, the limit (kMaxPlotPoints"),
+            std::string::npos) << p.out;
+}
+
 // ------------------------------------------------------------------- go's streams
 
 TEST(RunsCli, PrinterAndTypewriterShareStdoutInTheOrderPrinted) {
@@ -243,6 +326,63 @@ TEST(RunsCli, ADirectoryOrAnUnwritablePathIsAnError) {
       EXPECT_NE(r.status, 0) << opt << ' ' << path;
       EXPECT_NE(r.err.find(path), std::string::npos) << opt << ": " << r.err;
     }
+  }
+}
+
+// Every output option of every subcommand (asm, link, fortran, model): /dev/full, a
+// folder, a path in a folder that does not exist. Each gives a message naming the path
+// and a non-zero exit, never a success with a truncated or missing file.
+TEST(RunsCli, EveryOutputOptionOfEverySubcommandReportsAnUnwritablePath) {
+  const fs::path d = dir("every_output");
+  for (const char* s : {"demo.s", "twice.s"}) fs::copy_file(fs::path(SDS_SOURCE_DIR) / "examples" / s, d / s);
+  write(d, "hello.f", kHello);
+  ASSERT_EQ(sds920(d, {"asm", "demo.s", "-o", "demo.rel"}).status, 0);
+  ASSERT_EQ(sds920(d, {"asm", "twice.s", "-o", "twice.rel"}).status, 0);
+  fs::create_directories(d / "sub");
+  const std::vector<std::vector<std::string>> commands = {
+      {"asm", "demo.s", "-o", "@"},
+      {"asm", "demo.s", "-o", "x.rel", "--listing", "@"},
+      {"asm", "demo.s", "-o", "x.rel", "--deck", "@"},
+      {"link", "demo.rel", "twice.rel", "-o", "@"},
+      {"link", "demo.rel", "twice.rel", "-o", "x.img", "--map", "@"},
+      {"link", "demo.rel", "twice.rel", "-o", "x.img", "--tape", "@"},
+      {"link", "demo.rel", "twice.rel", "-o", "x.img", "--deck", "@"},
+      {"fortran", "hello.f", "-o", "@"},
+      {"fortran", "hello.f", "-o", "x.s", "--listing", "@"},
+      {"fortran", "hello.f", "-o", "x.s", "--deck", "@"},
+      {"model", "odp", "--cycles", "2", "--csv", "@"},
+      {"model", "idp", "--csv", "@"},
+      {"model", "compare", "--cycles", "2", "--csv", "@"},
+      {"model", "limit", "--csv", "@"},
+      {"model", "sweep", "--param", "F1=60:70:2", "--csv", "@"},
+  };
+  for (const auto& c : commands) {
+    for (const std::string& path : {std::string("/dev/full"), (d / "sub").string(), (d / "no" / "such" / "x").string()}) {
+      std::vector<std::string> args = c;
+      std::string shown;
+      for (std::string& a : args) {
+        if (a == "@") a = path;
+        shown += a + " ";
+      }
+      Ran r = sds920(d, args);
+      EXPECT_NE(r.status, 0) << shown;
+      EXPECT_NE(r.err.find(path + ": cannot write"), std::string::npos) << shown << ": " << r.err;
+    }
+  }
+  // Standard output is an output too.
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"disasm", "demo.rel"}, {"link", "demo.rel", "twice.rel", "-o", "y.img", "--map", "-"},
+           {"model", "odp", "--cycles", "2"}, {"asm", "demo.s", "-o", "y.rel", "--listing", "/dev/stdout"}}) {
+    Ran r = sds920(d, args, "/dev/full");
+    EXPECT_NE(r.status, 0) << args[0];
+    EXPECT_NE(r.err.find("cannot write (No space left on device)"), std::string::npos) << args[0] << ": " << r.err;
+  }
+  // The figures' and the reproduction's folders.
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {"figures", "--only", "E7", "--out", "/dev/full"}, {"reproduce", "idp", "--out", "/dev/full"}}) {
+    Ran r = sds920(d, args);
+    EXPECT_EQ(r.status, 1) << args[0];
+    EXPECT_NE(r.err.find("/dev/full: cannot make the folder"), std::string::npos) << args[0] << ": " << r.err;
   }
 }
 
