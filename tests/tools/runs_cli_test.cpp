@@ -413,13 +413,17 @@ TEST(RunsCli, SigtermDuringGoLeavesCompleteFiles) {
   EXPECT_EQ(WEXITSTATUS(status), 128 + SIGTERM);
   const std::string part = slurp(d / "p.txt");
   ASSERT_GT(part.size(), 0u);
-  EXPECT_EQ(part.back(), '\n') << "the printer file stops mid-line";
+  // A line is printed whole when its print operation ends and its line feed comes with
+  // the next spacing command (LinePrinter::disconnect), so the stop may fall between the
+  // two: the last line may lack its '\n', but never its characters.
   std::istringstream in(part);
   int n = 0;
   for (std::string line; std::getline(in, line);) {
-    if (line.find("LINE") == std::string::npos) continue;
+    const auto at = line.find("LINE");
+    if (at == std::string::npos) continue;
     ++n;
-    EXPECT_EQ(std::stoi(line.substr(line.find("LINE") + 4)), n) << line;
+    EXPECT_EQ(line.size() - at, 4u + 1u + 6u) << "the printer file stops mid-line: " << line;  // LINE, blank, I6
+    EXPECT_EQ(std::stoi(line.substr(at + 4)), n) << line;
   }
   EXPECT_GT(n, 100);
   EXPECT_LT(n, 30000);

@@ -10,6 +10,7 @@ Passes when no test fails, at least one test skipped (so the folder really was h
 and every skipped test says why: a GTEST_SKIP naming what is missing.
 """
 import os
+import shutil
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
@@ -17,7 +18,12 @@ import xml.etree.ElementTree as ET
 build = os.path.abspath(sys.argv[1])
 junit = os.path.join(build, "user_clone.xml")
 nowhere = os.path.join(build, "no-shared-here")
-env = dict(os.environ, SDS920_SHARED=nowhere, SDS920_DOCS_WITHOUT_SHARED="1")
+# Its own temporary folder: the outer run's tests, running at the same time, use the same
+# file names under /tmp (testing::TempDir(), temp_directory_path()).
+tmp = os.path.join(build, "user-clone-tmp")
+shutil.rmtree(tmp, ignore_errors=True)
+os.makedirs(tmp)
+env = dict(os.environ, SDS920_SHARED=nowhere, SDS920_DOCS_WITHOUT_SHARED="1", TEST_TMPDIR=tmp, TMPDIR=tmp)
 # Not the web page's tests either: they need no ../shared, and their build folder is the
 # one the outer run's web_site may be building at the same time.
 r = subprocess.run(["ctest", "--test-dir", build, "-j", str(os.cpu_count() or 2), "-LE", "slow|web",
