@@ -102,9 +102,10 @@ TB2      LDA*  TBP
          LDA   =012
          BRM   TBCH
          BRU   TB1
+* (a cyclic shift: LSH would pass a character's bit 040 through the sign and set OV)
 TBCH     DATA  0
          CLB
-         LSH   18
+         LCY   18
          STA   TBW
          MIW   TBW
          BRR   TBCH
@@ -423,63 +424,57 @@ PROLOG   DATA  0
          STA   016
          BRR   PROLOG
 *
-* XSD/FSD slot: slot <- actual address, slot+1 <- address with the index tag; the float
-* flag must match (ERR ARGM); no actual left: ERR ARGN.
+* XSD/FSD (POP words 0100/0101), the callee's dummy: the actual's table word at (016)
+* fills the dummy's two-word slot at the operand address, slot = the table word as it is
+* (its address and REAL flag), slot+1 = the same with the index tag (the word at 077), and
+* 016 steps on. SKM compares only the flag bit (B = 01000000): A holds the flag the dummy
+* wants (0 for XSD), so the MRG that follows leaves the table word in A either way. A flag
+* of the wrong type: ERR ARGM (halting form), and RUN stores the slot all the same. No
+* check that an actual is left (the table word at 016 is taken as it is). Leaves X as it
+* was, A = slot+1, B = 01000000: as the 1963 run-time's FSD/XSD, in the same time.
 XSDP     CLA
          BRU   SDGET
-FSDP     LDA   =01000000
-SDGET    STA   SDFLAG
+FSDP     LDA   0254
+SDGET    LDB   0254
+         STX   SDX
          EAX*  0
-         CXA
-         ETR   =037777
-         STA   SDSLOT
-* an actual left when 015 > 016; else ERR ARGN (location 0 keeps the POP's mark)
-         LDA   015
-         SKG   016
-         BRU   SDNONE
-         LDA*  016
-         MIN   016
-         STA   SDW
-         ETR   =01000000
-         SKE   SDFLAG
+         SKM*  016
          BRU   SDBAD
-         BRU   SDOK
-* the error paths keep the mark in SDMARK across the message typer
-SDNONE   LDA   0
+SDPUT    MRG*  016
+         MIN   016
+         STA   0,2
+         MRG   077
+         STA   1,2
+         LDX   SDX
+         BRR   0
+* A wrong type: ERR ARGM typed (the message typer's going-on form), then the halt at
+* 0415 (ARGHLT), where the 1963 run-time's typer halts for it; RUN goes on. The typer's
+* own POPs overwrite location 0: the mark is kept in SDMARK meanwhile.
+SDBAD    STA   SDA
+         LDA   0
          STA   SDMARK
-         BRM*  0265
-         DATA  'ARGN'
-         BRR   SDMARK
-SDBAD    LDA   0
-         STA   SDMARK
-         BRM*  0265
+         BRM   0401
          DATA  'ARGM'
+         BRM   ARGHLT
          LDA   SDMARK
          STA   0
-SDOK     LDA   SDW
-         ETR   =037777
-         STA*  SDSLOT
-         MIN   SDSLOT
-         MRG   =020000000
-         STA*  SDSLOT
-         BRR   0
-SDFLAG   DATA  0
+         LDA   SDA
+         BRU   SDPUT
+SDX      DATA  0
+SDA      DATA  0
 SDMARK   DATA  0
-SDSLOT   DATA  0
-SDW      DATA  0
 *
-* 202SYS: every actual consumed, else ERR ARGN. Either way the table is then empty
-* (015 <- 071), so that a later CALL without arguments, which writes no table word and
-* so never resets the write pointer, does not find the previous call's actuals there [I].
+* 202SYS: every actual consumed (016 = 015), else ERR ARGN, typed in the going-on form
+* (BRM 0401), and the program continues. The write pointer 015 is left where the call's
+* last actual put it: the next call's XFA/FFA restarts it at 071 (a CALL with no
+* arguments writes no table word and so does not).
 ARGCHK   DATA  0
          LDA   016
          SKE   015
          BRU   ACBAD
-         BRU   ACDONE
-ACBAD    BRM*  0265
+         BRR   ARGCHK
+ACBAD    BRM   0401
          DATA  'ARGN'
-ACDONE   LDA   071
-         STA   015
          BRR   ARGCHK
 *
 * ---- DO with a non-unit step (5.4): A = step, operand = limit, next word = address of the
@@ -693,6 +688,11 @@ ARGTAB   BSS   22
          AORG  0401
          DATA  0
          BRU   ERRTYP
+* ARGHLT: the halt of a wrong-type dummy (XSD/FSD), P = 0416 at the halt
+         AORG  0414
+ARGHLT   DATA  0
+         HLT
+         BRR   ARGHLT
 * back to the relocatable section, so that the literal pool follows the code
          ORG   RELEND
          END

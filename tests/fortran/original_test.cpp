@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <random>
 
@@ -499,6 +500,156 @@ TEST_F(OriginalLibrary, OriginalAndOurRoutinesMix) {
               octal_words(own_->call("POWER", {PopDriver::real(b), PopDriver::real(y)}).value))
         << "230SYS " << octal_words(b) << " " << octal_words(y);
   }
+}
+
+}  // namespace
+}  // namespace sds::fortran
+
+namespace sds::fortran {
+namespace {
+
+// ------------------------------------------------------------------ the callee's dummies
+// A CALL as compiled code makes it, run in both systems: XFA/FFA then XNA/FNA for the
+// actuals (each maybe indexed: an array element), BRM to a subprogram whose prologue is
+// BRM* 0201 and one XSD/FSD per dummy (0100/0101), then BRM* 0202 (or a HLT right after
+// the last dummy, to see A and B as FSD/XSD leave them). Compared: A, B, X, OV, the two
+// words of every slot, 015 and 016 (from the table base 071), what is typed, where a
+// wrong-type dummy halts (the ERR ARGM halt, RUN goes on), and the 920 time of the whole.
+struct Dummies {
+  Word a = 0, b = 0, x = 0;
+  bool ov = false;
+  std::vector<Word> words;  // slots, then 015 and 016 less (071)
+  std::string typed;
+  std::vector<Word> halts;  // P at every halt, the last the program's own
+  Cycle cycles = 0;
+};
+
+struct CallShape {
+  std::vector<bool> real;     // the actuals' types
+  std::vector<bool> dummy;    // the dummies' types
+  std::vector<bool> index;    // the actual indexed by X (an array element)
+  Word x = 0;                 // X at the call
+  bool check = true;          // BRM* 0202 at the end
+};
+
+Dummies run_call(Machine& m, const std::function<std::string()>& paper, const CallShape& c) {
+  auto& mem = m.cpu().memory();
+  const Word prog = PopDriver::kProgram, sub = prog + 040, cells = PopDriver::kOperand, slots = cells + 0100;
+  auto pop = [](const char* n) { return abi::find_pop(n)->code << 15; };
+  Word at = prog;
+  for (std::size_t k = 0; k < c.real.size(); ++k) {
+    // an indexed actual (an array element): the POP word's address is the cell less X
+    // (doubled for a REAL), so that the element is the actual's own cell
+    const Word cell = cells + 2 * static_cast<Word>(k), step = c.real[k] ? 2 : 1;
+    const char* n = k == 0 ? (c.real[k] ? "FFA" : "XFA") : (c.real[k] ? "FNA" : "XNA");
+    mem.write(at++, pop(n) | (c.index[k] ? kIndexBit | ((cell - step * c.x) & kAddrMask) : cell));
+  }
+  mem.write(at++, 04300000 | (sub & kAddrMask));
+  mem.write(at, 0);
+  Word s = sub;
+  mem.write(s++, 0);
+  mem.write(s++, 04340000 | 0201);
+  for (std::size_t k = 0; k < c.dummy.size(); ++k) {
+    mem.write(s++, pop(c.dummy[k] ? "FSD" : "XSD") | (slots + 2 * static_cast<Word>(k)));
+    mem.write(slots + 2 * k, 0);
+    mem.write(slots + 2 * k + 1, 0);
+  }
+  if (c.check) mem.write(s++, 04340000 | 0202);
+  mem.write(s, 0);
+  mem.write(abi::kOverflowFlag, 0);
+  Registers& r = m.cpu().regs();
+  r.a = r.b = 0;
+  r.x = c.x;
+  r.p = prog;
+  r.ov = false;
+  const std::size_t p0 = paper().size();
+  Dummies out;
+  const Cycle c0 = m.cpu().cycles();
+  for (int n = 0; n < 4; ++n) {
+    const Stop st = m.run(0, 100000);
+    EXPECT_EQ(st.reason, StopReason::Halt);
+    out.halts.push_back(r.p);
+    if (r.p == s + 1 || st.reason != StopReason::Halt) break;
+  }
+  out.cycles = m.cpu().cycles() - c0 - out.halts.size();
+  // after 201SYS or 202SYS, A holds the table pointer 016: it is compared from the table
+  // base too (the two systems' tables lie at different places: (071) is 0300 in ours)
+  out.a = c.check || c.dummy.empty() ? (r.a - mem.read(071)) & kWordMask : r.a;
+  out.b = r.b, out.x = r.x, out.ov = r.ov;
+  for (std::size_t k = 0; k < 2 * c.dummy.size(); ++k) out.words.push_back(mem.read(slots + static_cast<Word>(k)));
+  out.words.push_back((mem.read(015) - mem.read(071)) & kWordMask);
+  out.words.push_back((mem.read(016) - mem.read(071)) & kWordMask);
+  out.typed = paper().substr(p0);
+  return out;
+}
+
+// Everything but the time, for one comparison that shows all of it.
+std::string show(const Dummies& d) {
+  std::string s = "A " + octal(d.a) + " B " + octal(d.b) + " X " + octal(d.x) + (d.ov ? " OV" : "") + " words";
+  for (Word w : d.words) s += " " + octal(w);
+  s += " halts";
+  for (Word h : d.halts) s += " " + octal(h);
+  return s + " typed \"" + d.typed + "\"";
+}
+
+TEST_F(OriginalLibrary, DummiesAreIdenticalAndAsFast) {
+  std::mt19937_64 g(19630100);
+  Harness& ours = *own_;
+  OriginalSystem& theirs = *original_;
+  std::vector<double> t_fsd, o_fsd, t_xsd, o_xsd;
+  int identical = 0, wrong = 0, argn = 0, calls = 0;
+  const int n = 100000;
+  for (int i = 0; i < n + 64; ++i) {
+    CallShape c;
+    const unsigned nargs = i < 64 ? 1 + i % 4 : 1 + static_cast<unsigned>(g() % (g() % 4 == 0 ? 8 : 3));
+    for (unsigned k = 0; k < nargs; ++k) {
+      const bool real = i < 64 ? ((i >> (k + 2)) & 1) != 0 : (g() & 1) != 0;
+      c.real.push_back(real);
+      c.index.push_back(g() % 4 == 0);
+      // one call in 200 with a dummy of the other type (ERR ARGM)
+      c.dummy.push_back(g() % 200 == 0 ? !real : real);
+    }
+    // X at the call: any word, or a small one (then some actuals are indexed by it)
+    c.x = i % 3 == 0 ? static_cast<Word>(g() & kWordMask) : static_cast<Word>(g() % 16);
+    if (c.x >= 16) c.index.assign(nargs, false);
+    // one call in 50 with a dummy more or less than the actuals (202SYS: ERR ARGN; an
+    // XSD/FSD beyond the actuals takes the table word there), one in 100 without actuals
+    // (no XFA/FFA: the table pointers as the previous call left them)
+    if (const unsigned r = static_cast<unsigned>(g() % 100); r < 2) {
+      c.dummy.push_back(g() & 1);
+    } else if (r < 4 && nargs > 1) {
+      c.dummy.pop_back();
+    } else if (r == 4) {
+      c.real.clear(), c.index.clear();
+      c.dummy.resize(g() % 2);
+    }
+    c.check = g() % 4 != 0;
+    const Dummies a = run_call(theirs.machine(), [&] { return theirs.paper(); }, c);
+    const Dummies b = run_call(ours.machine(), [&] { return ours.paper(); }, c);
+    ++calls;
+    std::string what = "X " + octal(c.x) + " actuals";
+    for (std::size_t k = 0; k < c.real.size(); ++k) what += std::string(c.real[k] ? " R" : " I") + (c.index[k] ? "(X)" : "");
+    what += " dummies";
+    for (const bool d : c.dummy) what += d ? " R" : " I";
+    if (!c.check) what += " no 202SYS";
+    ASSERT_EQ(show(b), show(a)) << what << " (ours = 1963/1965)";
+    ++identical;
+    if (a.typed.find("ARGN") != std::string::npos) ++argn;
+    if (a.halts.size() > 1) ++wrong;
+    // the time of a call that types is the message typer's and the typewriter's (the
+    // typer is this project's: fortran/runtime/README.md)
+    if (!a.typed.empty()) continue;
+    ASSERT_EQ(b.cycles, a.cycles) << what << ": cycles";
+    if (c.real.size() == 1 && c.dummy.size() == 1 && c.check) (c.real[0] ? t_fsd : t_xsd).push_back(static_cast<double>(a.cycles)),
+        (c.real[0] ? o_fsd : o_xsd).push_back(static_cast<double>(b.cycles));
+  }
+  std::printf("FSD/XSD %d calls identical of %d (%d with a wrong-type dummy, %d ERR ARGN)   one argument "
+              "with 202SYS: FSD 1965 %.0f ours %.0f cycles, XSD 1965 %.0f ours %.0f\n",
+              identical, calls, wrong, argn, median(t_fsd), median(o_fsd), median(t_xsd), median(o_xsd));
+  EXPECT_GT(wrong, 100);
+  EXPECT_GT(argn, 100);
+  EXPECT_NEAR(median(o_fsd) / median(t_fsd), 1.0, 0.03);
+  EXPECT_NEAR(median(o_xsd) / median(t_xsd), 1.0, 0.03);
 }
 
 }  // namespace

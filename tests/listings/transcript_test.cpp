@@ -99,12 +99,13 @@ TEST(Transcript, OuterDeadPointStartAgreesWithTheNativeModel) {
     EXPECT_NEAR(r.cycles[i].pb_odp, native.cycles[i].pb_odp, 0.01) << "cycle " << i + 1;
   }
   // The 920's time per engine cycle with the dead-point and breakpoint typeouts on, with
-  // the 1963 run-time's POPs and the 1965-66 library's functions: 166.3 s = 2.77 min
+  // the 1963 run-time's POPs and argument POPs and the 1965-66 library's functions and
+  // 202SYS: 165.1 s = 2.75 min
   // (memo §5.1: "about 2.5 minutes per cycle with type-outs"; the goal is within 15 %).
   // A breakpoint typeout (S SW 3) takes 4.0 s at 12.5 characters a second (memo: "3 to 4").
   const double per = (r.cycles.back().emulated_s - r.cycles.front().emulated_s) / 39;
   EXPECT_NEAR(per / 60, 2.5, 0.15 * 2.5) << per << " s per engine cycle";
-  EXPECT_NEAR(per, 167.4, 0.5);
+  EXPECT_NEAR(per, 165.1, 0.5);
   EXPECT_GE(r.breakpoint_typeout_s, 3.0);
   EXPECT_LE(r.breakpoint_typeout_s, 4.1);
 }
