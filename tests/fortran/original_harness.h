@@ -59,7 +59,11 @@ inline const char* kOriginalDriver =
     "C     DRIVER: NAMES THE LIBRARY ROUTINES SO THAT THE LOADER BRINGS THEM IN\n"
     "      X=1.5\n      Y=2.3\n      I=3\n"
     "      Z=EXP(X)\n      Z=ALOG(X)\n      Z=SQRT(X)\n      Z=SIN(X)\n      Z=COS(X)\n"
-    "      Z=ATAN(X)\n      Z=X**Y\n      Z=ABS(X)\n      I=IABS(I)\n      CALL SUB(X,Y,I)\n      STOP\n      END\n"
+    "      Z=ATAN(X)\n      Z=X**Y\n      Z=ABS(X)\n      I=IABS(I)\n"
+    "      Z=AINT(X)\n      Z=AMOD(X,Y)\n      I=MOD(I,J)\n      Z=DIM(X,Y)\n      I=IDIM(I,J)\n"
+    "      Z=SIGN(X,Y)\n      I=ISIGN(I,J)\n      I=IFIX(X)\n      Z=FLOAT(I)\n      Z=AMAX1(X,Y)\n"
+    "      I=LOCF(X)\n"
+    "      CALL SUB(X,Y,I)\n      STOP\n      END\n"
     "      SUBROUTINE SUB(A,B,J)\n      A=B\n      RETURN\n      END\n";
 
 // The machine comes before the PopDriver that drives its CPU.

@@ -48,7 +48,8 @@ struct PopResult {
 inline std::vector<std::string> arithmetic_units() {
   return {"fp.s",       "stmt.s",     "math.s",     "mathsqrt.s", "mathexp.s",  "mathlog.s",
           "mathsin.s",  "mathatan.s", "mathabs.s",  "mathiabs.s", "mathfloat.s", "mathifix.s",
-          "mathmod.s",  "mathsign.s", "mathisgn.s", "mathpow.s"};
+          "mathmod.s",  "mathsign.s", "mathisgn.s", "mathpow.s",  "mathamod.s", "mathdim.s",
+          "mathidim.s", "mathlocf.s"};
 }
 
 // Runs POPs and library calls on a loaded 920: the operand cells, the POP word or the
