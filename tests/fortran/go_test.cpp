@@ -168,11 +168,21 @@ TEST(Go, FSuffixedNamesAndIbmNames) {
                         "      I = IABSF(-3) - IABS(-3) + IFIXF(2.5) - IFIX(2.5)\n"
                         "      I = I + INTF(2.5) - INT(2.5)\n"
                         "      J = ISIGNF(1,-1) - ISIGN(1,-1) + MODF(7,3) - MOD(7,3)\n"
-                        "      TYPE 10, A, B, C, D, I, J\n   10 FORMAT (4F6.2, 2I3)\n      STOP\n      END\n");
+                        "      E = AINTF(-2.5) - AINT(-2.5) + AMODF(7.5,2.0) - AMOD(7.5,2.0)\n"
+                        "      E = E + DIMF(5.0,3.0) - DIM(5.0,3.0)\n"
+                        "      K = IDIMF(5,3) - IDIM(5,3) + INTF(2.5) - INT(2.5)\n"
+                        "      TYPE 10, A, B, C, D, I, J\n   10 FORMAT (4F6.2, 2I3)\n"
+                        "      F = AINT(-2.5)\n      G = AMOD(-7.5,2.0)\n      H = DIM(3.0,5.0)\n"
+                        "      O = DIM(5.0,3.0)\n      TYPE 11, E, K, F, G, H, O\n"
+                        "      L = LOCF(E) - LOCF(A)\n      M = IDIM(5,3)\n      N = IDIM(3,5)\n"
+                        "      NN = MOD(-17,5)\n      TYPE 12, M, N, NN, L\n"
+                        "   11 FORMAT (F6.2, I3, 4F6.2)\n   12 FORMAT (4I4)\n      STOP\n      END\n");
   std::ostringstream tty, err;
   GoResult r = go(options({src}), tty, err);
   ASSERT_TRUE(r.ok) << r.error << err.str();
   EXPECT_NE(r.typed.find("  0.00  0.00  0.00  0.00  0  0"), std::string::npos) << r.typed;
+  EXPECT_NE(r.typed.find("  0.00  0 -2.00 -1.50  0.00  2.00"), std::string::npos) << r.typed;
+  EXPECT_NE(r.typed.find("   2   0  -2"), std::string::npos) << r.typed;
   auto ibm = write_temp("go_ibm.f", "      X = LOGF(2.0)\n      STOP\n      END\n");
   GoResult b = go(options({ibm}), tty, err);
   EXPECT_EQ(b.status, 1);
