@@ -1103,6 +1103,12 @@ std::int32_t ipow(std::int32_t i, std::int32_t j) {
 }
 
 Real39 abs(Real39 x) { return x.negative() ? fln(x) : x; }
+Real39 aint(Real39 x) { return float_int(fix(x)); }
+Real39 amod(Real39 x, Real39 y) { return fln(fls(flm(aint(fld(x, y)), y), x)); }
+Real39 dim(Real39 x, Real39 y) {
+  const Real39 d = fls(x, y);
+  return d.negative() ? Real39() : d;
+}
 Real39 sign(Real39 a, Real39 b) { return b.negative() ? fln(abs(a)) : abs(a); }
 
 // ---------------------------------------------------------------------------------------

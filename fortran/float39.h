@@ -172,6 +172,12 @@ Real39 cos(Real39 x);
 Real39 atan(Real39 x);
 Real39 pow(Real39 x, Real39 y);  // ** (230SYS): EXP(y * ALOG(x)); y = 2.0: x*x; x < 0, x = 0: see .cpp
 Real39 atan_yx(Real39 y, Real39 x);  // ATQA, the two-argument ATAN of the 1965 deck
+// The IFIX deck's AINT (FLOAT of IFIX: beyond the 24-bit integers, what FIX makes of x),
+// the AMOD deck's -(FLOAT(IFIX(x/y))*y - x) (y = 0: x, the indicator set by FLD) and the
+// DIM deck's x - y, 0 when negative, each the 1965-66 deck's sequence of POPs.
+Real39 aint(Real39 x);
+Real39 amod(Real39 x, Real39 y);
+Real39 dim(Real39 x, Real39 y);
 Real39 abs(Real39 x);
 Real39 sign(Real39 a, Real39 b);  // SIGN: |a| with the sign of b
 std::int32_t ipow(std::int32_t i, std::int32_t j);  // I**J (230SYS): repeated XMP

@@ -536,7 +536,9 @@ TEST_F(OriginalLibrary, SmallDecksAreIdenticalAndAsFast) {
     std::vector<double> theirs, ours;
     auto one = [&](const std::vector<PopDriver::Arg>& a) {
       clear_library_errors();
-      compare(d.name, a, theirs, ours, Real39(), false, std::string(d.name) != "IDIM");
+      const std::string n = d.name;
+      const Real39 twin = n == "AINT" ? aint(a[0].r) : n == "AMOD" ? amod(a[0].r, a[1].r) : n == "DIM" ? dim(a[0].r, a[1].r) : Real39();
+      compare(d.name, a, theirs, ours, twin, n == "AINT" || n == "AMOD" || n == "DIM", n != "IDIM");
     };
     auto arg = [&](int i) { return d.real ? PopDriver::real(real_arg(i)) : PopDriver::integer(int_arg(i)); };
     std::vector<PopDriver::Arg> edges;
