@@ -231,7 +231,7 @@ class OriginalLibrary : public Original {
       std::vector<loader::ObjectUnit> units;
       for (const char* f : {"mathsqrt.s", "mathexp.s", "mathlog.s", "mathsin.s", "mathatan.s", "mathpow.s", "mathabs.s",
                             "mathiabs.s", "mathifix.s", "mathmod.s", "mathamod.s", "mathdim.s", "mathidim.s",
-                            "mathlocf.s"})
+                            "mathlocf.s", "mathsign.s", "mathisgn.s"})
         units.push_back(test::assemble_unit(f));
       ours_in_original_ = original_->link_ours(units, 010000);
     }
@@ -570,6 +570,34 @@ TEST_F(OriginalLibrary, SmallDecksAreIdenticalAndAsFast) {
     std::printf("%-5s %6zu identical   median 920 time per call 1965 %5.0f  ours %5.0f cycles  ratio %.3f\n", d.name,
                 theirs.size(), t, o, o / t);
     EXPECT_NEAR(o / t, 1.0, 0.03) << d.name;
+  }
+  // SIGN and ISIGN take reals or integers, in all four mixes.
+  for (const char* f : {"SIGN", "ISIGN"}) {
+    std::vector<double> theirs, ours;
+    const std::string n = f;
+    auto one = [&](const PopDriver::Arg& x, const PopDriver::Arg& y) {
+      clear_library_errors();
+      compare(f, {x, y}, theirs, ours, x.real && y.real ? sign(x.r, y.r) : Real39(), n == "SIGN" && x.real && y.real,
+              n == "SIGN" || x.real);
+    };
+    std::vector<PopDriver::Arg> edges;
+    for (const Real39 x : real_edges) edges.push_back(PopDriver::real(x));
+    for (const std::int32_t x : int_edges) edges.push_back(PopDriver::integer(x));
+    for (const auto& x : edges)
+      for (const auto& y : edges) {
+        one(x, y);
+        if (HasFatalFailure()) return;
+      }
+    for (int i = 0; i < 20000; ++i) {
+      const PopDriver::Arg x = i % 4 < 2 ? PopDriver::real(real_arg(i)) : PopDriver::integer(int_arg(i));
+      const PopDriver::Arg y = i % 2 ? PopDriver::real(real_arg(i + 1)) : PopDriver::integer(int_arg(i + 1));
+      one(x, y);
+      if (HasFatalFailure()) return;
+    }
+    const double t = median(theirs), o = median(ours);
+    std::printf("%-5s %6zu identical   median 920 time per call 1965 %5.0f  ours %5.0f cycles  ratio %.3f\n", f,
+                theirs.size(), t, o, o / t);
+    EXPECT_NEAR(o / t, 1.0, 0.03) << f;
   }
   // LOCF: the address of a real or an integer actual, whatever X the caller has.
   std::vector<double> theirs, ours;
