@@ -223,14 +223,16 @@ def run(args):
             check(state(page)["pause"] == 3 and "L,C[L]\r\n\r\n3,150.,\r\n" in page.evaluate("sds920.paper()"),
                   "the keys typed on the paper are read: 3,150., and PAUSE 3 again")
 
-            # ---- the outer-dead-point start, played; a screenshot in the middle of it
+            # ---- the outer-dead-point start, played, halted by hand, and a screenshot of it
+            # (taken after HALT: the page runs some 6,000 s of 920 time a second, so the
+            # second or two a screenshot takes would carry the run to its 6,000-s limit)
             start(page, "odp")
             page.wait_for("sds920.paper().split('RPM').length > 2", 600)
+            click(page, "halt")
+            wait_idle(page, 120)
             if args.screenshot:
                 with open(args.screenshot, "wb") as f:
                     f.write(page.screenshot())
-            click(page, "halt")
-            wait_idle(page, 120)
             s = state(page)
             figures["odp_instructions_per_s"] = page.evaluate("sds920.last.instructions / sds920.last.busyMs * 1000")
             check(page.evaluate("sds920.last.ending") == "HALT pressed", "HALT ends the procedure")
