@@ -21,10 +21,10 @@ sds_fuzz_target(link linker.cpp sds_loader)
 sds_fuzz_target(console console_script.cpp sds_machine)
 sds_fuzz_target(operator operator_procedure.cpp sds_machine)
 sds_fuzz_target(cpu cpu.cpp sds_machine)
-# The deck reader alone (model/deck.cpp needs only its headers), not the model and its
-# Cairo plots.
+# The deck reader alone (model/deck.cpp and the size-limited file reader it uses), not
+# the model and its Cairo plots.
 sds_fuzz_target(deck model_deck.cpp)
-target_sources(fuzz_deck PRIVATE ${PROJECT_SOURCE_DIR}/model/deck.cpp)
+target_sources(fuzz_deck PRIVATE ${PROJECT_SOURCE_DIR}/model/deck.cpp ${PROJECT_SOURCE_DIR}/emulator/input_file.cpp)
 
 add_custom_target(fuzz_all DEPENDS ${SDS_FUZZ_TARGETS})
 
