@@ -155,13 +155,17 @@ DeckReadResult read_standard_binary(const std::vector<std::uint8_t>& bytes, cons
       const bool has_bits = aw & 02000000;
       relocatable |= rel;
       const int data = n - 2 - (has_bits ? 1 : 0);
+      if (has_bits && data > 24) {  // one relocation bit per word, 24 in the word
+        fail(card_no, "data record of " + std::to_string(data) + " words with relocation bits (at most 24)");
+        continue;
+      }
       const Word bits = has_bits ? w[static_cast<std::size_t>(n - 1)] : 0;
       for (int k = 0; k < data; ++k) {
         ObjectWord ow;
         ow.section = rel ? Section::Relocatable : Section::Absolute;
         ow.location = ((aw & kAddrMask) + static_cast<Word>(k)) & kAddrMask;
         ow.value = w[static_cast<std::size_t>(2 + k)];
-        ow.reloc = (bits >> (23 - k)) & 1 ? Reloc::Relative : Reloc::None;
+        ow.reloc = has_bits && (bits >> (23 - k)) & 1 ? Reloc::Relative : Reloc::None;
         if (rel) unit.size = std::max(unit.size, ow.location + 1);
         unit.words.push_back(ow);
       }
